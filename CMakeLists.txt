@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.16)
+project(grasp_in_clutter)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  actionlib_msgs
+  geometry_msgs
+  message_generation
+  std_msgs
+)
+find_package(Eigen3 REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+add_message_files(FILES ObjectState.msg WorldState.msg)
+add_service_files(FILES LoadScene.srv)
+add_action_files(FILES GraspInClutter.action)
+generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES grasp_in_clutter_core
+  CATKIN_DEPENDS actionlib_msgs geometry_msgs message_runtime std_msgs
+  DEPENDS EIGEN3
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# ---------------------------------------------------------------------------
+# The ROS-free core: scene, MuJoCo world, (later) cost, PBSTO, OR, NR.
+# It must not include ROS headers: the core_is_ros_free check of `make test`.
+add_library(grasp_in_clutter_core
+  src/core/mjcf.cpp
+  src/core/number_format.cpp
+  src/core/random_scene.cpp
+  src/core/scene.cpp
+  src/core/scene_file.cpp
+  src/core/straight_line.cpp
+  src/core/uncertainty.cpp
+  src/core/world.cpp
+  src/core/world_model.cpp
+  src/core/world_options.cpp
+  src/core/yaml_fields.cpp
+)
+target_include_directories(grasp_in_clutter_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_compile_options(grasp_in_clutter_core PRIVATE -Wall -Wextra -Werror)
+target_compile_definitions(grasp_in_clutter_core PRIVATE
+  GIC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(grasp_in_clutter_core PUBLIC Eigen3::Eigen mujoco::mujoco yaml-cpp Threads::Threads)
+
+# Command-line tools over the core (no ROS master needed).
+add_executable(demo_straight_line src/tools/demo_straight_line.cpp)
+target_link_libraries(demo_straight_line grasp_in_clutter_core)
+add_executable(bench_world src/tools/bench_world.cpp)
+target_link_libraries(bench_world grasp_in_clutter_core)
+add_executable(make_scene src/tools/make_scene.cpp)
+target_link_libraries(make_scene grasp_in_clutter_core)
+
+install(TARGETS grasp_in_clutter_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS demo_straight_line bench_world make_scene
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_core
+    test/core/test_scene.cpp
+    test/core/test_scene_file.cpp
+    test/core/test_random_scene.cpp
+    test/core/test_uncertainty.cpp
+    test/core/test_world.cpp
+    test/core/test_physics.cpp
+    test/core/test_main.cpp
+  )
+  target_link_libraries(test_core grasp_in_clutter_core)
+  target_compile_definitions(test_core PRIVATE
+    GIC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    GIC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,51 @@
+# grasp_in_clutter: the two commands of the README.
+#   make demo   install what is needed, build, run the simulated stack headless
+#   make test   install what is needed, build, run every test; ends with "N passed, N failed"
+# Other targets: deps, build, bench, catkin-ws, lint, clean.
+
+SHELL := /bin/bash
+# catkin needs Debian's python3 (with catkin_pkg), not a pyenv one on PATH.
+export PATH := /usr/bin:$(PATH)
+BUILD ?= build
+JOBS ?= 2
+BIN := $(BUILD)/devel/lib/grasp_in_clutter
+
+DEBIAN_PACKAGES := \
+  ros-base-dev catkin ros-message-generation ros-message-runtime \
+  libnodeletlib-dev libnodeletlib-tools pluginlib-dev \
+  libactionlib-dev python3-actionlib libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev \
+  ros-geometry-msgs ros-std-msgs ros-visualization-msgs ros-nav-msgs ros-sensor-msgs \
+  librostest-dev python3-rostest python3-roslaunch python3-rosmaster python3-rosnode python3-rostopic \
+  libdiagnostic-updater-dev libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \
+  catkin-lint cmake g++ make
+
+.PHONY: demo test deps build tests bench catkin-ws lint clean
+
+demo: build
+	$(BIN)/demo_straight_line $(DEMO_ARGS)
+
+test: deps
+	@bash scripts/run_tests.sh $(BUILD) $(JOBS)
+
+deps:
+	@bash scripts/install_deps.sh $(DEBIAN_PACKAGES)
+
+build: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON > $(BUILD).cmake.log 2>&1 || (cat $(BUILD).cmake.log; exit 1)
+	cmake --build $(BUILD) -j$(JOBS)
+
+tests: build
+	cmake --build $(BUILD) --target tests -j$(JOBS)
+
+bench: build
+	$(BIN)/bench_world
+
+# The same package built inside a catkin workspace with catkin_make.
+catkin-ws: deps
+	bash scripts/build_in_catkin_ws.sh
+
+lint: deps
+	catkin_lint --strict -W1 .
+
+clean:
+	rm -rf $(BUILD) $(BUILD).cmake.log ws

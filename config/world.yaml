@@ -1,0 +1,18 @@
+# The MuJoCo world and the task's predicates (include/grasp_in_clutter/core/world_options.h).
+# None of these values is in the paper; each is a choice, tested in test/core/test_world.cpp.
+physics:
+  # 10 ms: the largest step at which objects at rest drift < 1 mm in 10 s and the
+  # 60 s random-control run shows no warning or NaN,
+  # with contact_timeconst 0.03 s.
+  timestep: 0.01
+  solver_iterations: 20
+  solver_tolerance: 1.0e-8
+  contact_timeconst: 0.03   # s; at 0.02 (= 2 x timestep, the least MuJoCo allows) resting cylinders creep
+  multiccd: true        # several contacts per convex pair: cylinders stand still
+  table_friction: 0.1   # objects have contact priority: their own friction applies
+regions:
+  pregrasp_half_length: 0.03   # m, along the fingers, around the grasp_point site
+  pregrasp_half_width: 0.02    # m, across the fingers
+  pregrasp_max_tilt: 0.35      # rad (20 deg): a tilted target is not graspable
+  off_table_drop: 0.02         # m below the table top
+  topple_tilt: 0.785           # rad (45 deg)

@@ -1,0 +1,55 @@
+// Settings of the MuJoCo world and of the task predicates, read from
+// config/world.yaml. Each value is a choice of ours (the paper gives none of
+// them); the file says why each has the value it has.
+#pragma once
+
+#include <string>
+
+namespace gic {
+
+struct PhysicsOptions {
+  double timestep = 0.01;  // s
+  int solver_iterations = 20;
+  double solver_tolerance = 1e-8;
+  // Multi-point convex collisions: without them a cylinder on the table has
+  // one contact and rocks; with them it stands still.
+  bool multiccd = true;
+  // Contact stiffness as MuJoCo's solref time constant [s]; MuJoCo needs it
+  // to be at least twice the time step.
+  double contact_timeconst = 0.02;
+  // Friction of the table and the robot. Objects have contact priority over
+  // both, so an object's own friction is what it slides with; between two
+  // objects MuJoCo uses the larger of the two.
+  double table_friction = 0.1;
+};
+
+struct TaskRegionOptions {
+  // The pre-grasp region: a rectangle in the gripper frame centred on the
+  // grasp_point site (models/robot.xml): the target's centre must be within
+  // half_length along the fingers and half_width across them.
+  double pregrasp_half_length = 0.03;
+  double pregrasp_half_width = 0.02;
+  // The target must also stand within this tilt [rad] to count as graspable.
+  double pregrasp_max_tilt = 0.35;
+  // An object is off the table when its centre leaves the table's rectangle
+  // or sinks this far below the table top [m].
+  double off_table_drop = 0.02;
+  // An object is toppled when its own z axis is tilted more than this [rad].
+  double topple_tilt = 0.785;
+};
+
+struct WorldOptions {
+  PhysicsOptions physics;
+  TaskRegionOptions regions;
+  // Where models/robot.xml lives; empty means the package's models/ folder.
+  std::string models_dir;
+};
+
+// Reads config/world.yaml; throws InputError naming the file and the field.
+WorldOptions loadWorldOptions(const std::string& path);
+// The package's models/ folder: $GIC_MODELS_DIR if set, else the source tree's.
+std::string defaultModelsDir();
+// The package's config/ folder: $GIC_CONFIG_DIR if set, else the source tree's.
+std::string defaultConfigDir();
+
+}  // namespace gic

@@ -1,0 +1,24 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>grasp_in_clutter</name>
+  <version>0.1.0</version>
+  <description>
+    Grasping a target through clutter with online re-planning: a physics-based
+    stochastic trajectory optimiser over MuJoCo (Agboh and Dogar, Humanoids 2018),
+    a ROS-free core library and thin ROS 1 nodelets for a UR5 on a Ridgeback.
+  </description>
+  <maintainer email="maintainers@grasp-in-clutter.org">grasp_in_clutter developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <depend>actionlib_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>mujoco</depend>
+  <exec_depend>message_runtime</exec_depend>
+  <test_depend>gtest</test_depend>
+</package>

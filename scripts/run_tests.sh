@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# `make test`: builds the package and its tests, runs every gtest and rostest
+# (catkin's run_tests), then the package checks below, and prints one line
+# "N passed, N failed". Exits non-zero on any failure.
+#
+# Package checks, each reported as one test case:
+#   core_is_ros_free   no ros header in the core library (src/core, include/.../core)
+#   catkin_lint        catkin_lint finds no error
+#   catkin_workspace   the package builds with catkin_make in a workspace
+set -uo pipefail
+export PATH=/usr/bin:$PATH
+build=${1:-build}
+jobs=${2:-2}
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+
+results="$build/test_results"
+rm -rf "$results"
+mkdir -p "$results/package_checks"
+
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON > "$build.cmake.log" 2>&1 ||
+  { cat "$build.cmake.log"; echo "0 passed, 1 failed"; exit 1; }
+cmake --build "$build" -j"$jobs" && cmake --build "$build" --target tests -j"$jobs" ||
+  { echo "build failed"; echo "0 passed, 1 failed"; exit 1; }
+
+# gtests and rostests; failures are counted from the XML below.
+make -C "$build" run_tests -j1 2>&1 | grep -vE '^(make|gmake)\[' | tail -n 200
+
+check() {  # name, command...: runs the command, writes a JUnit file
+  local name=$1; shift
+  local log="$results/package_checks/$name.log"
+  if "$@" > "$log" 2>&1; then
+    printf '<testsuite name="package_checks" tests="1" failures="0"><testcase name="%s"/></testsuite>\n' "$name" \
+      > "$results/package_checks/$name.xml"
+    echo "[package check] $name: passed"
+  else
+    printf '<testsuite name="package_checks" tests="1" failures="1"><testcase name="%s"><failure message="see %s"/></testcase></testsuite>\n' \
+      "$name" "$log" > "$results/package_checks/$name.xml"
+    echo "[package check] $name: FAILED"; tail -n 30 "$log"
+  fi
+}
+check core_is_ros_free bash -c '! grep -rnE "#include [<\"](ros|nodelet|actionlib|tf2_ros|pluginlib)/" src/core include/grasp_in_clutter/core'
+check catkin_lint catkin_lint -W0 .
+check catkin_workspace bash scripts/build_in_catkin_ws.sh
+
+/usr/bin/python3 scripts/summarize_test_results.py "$results"

@@ -1,0 +1,59 @@
+// Small helpers shared by the core tests.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "grasp_in_clutter/core/errors.h"
+#include "grasp_in_clutter/core/scene.h"
+#include "grasp_in_clutter/core/world_options.h"
+
+namespace gic::test {
+
+inline WorldOptions worldOptions() {
+  return loadWorldOptions(std::string(GIC_SOURCE_DIR) + "/config/world.yaml");
+}
+
+// One object on an otherwise empty table, for hand-built situations.
+inline ObjectSpec box(const std::string& name, double x, double y, double yaw = 0.0,
+                      double extent = 0.04) {
+  ObjectSpec o;
+  o.name = name;
+  o.shape = Shape::kBox;
+  o.extent_x = o.extent_y = extent;
+  o.height = 0.04;
+  o.mass = 0.5;
+  o.friction = 0.4;
+  o.pose = {x, y, yaw};
+  return o;
+}
+
+inline ObjectSpec cylinder(const std::string& name, double x, double y, double radius = 0.035) {
+  ObjectSpec o;
+  o.name = name;
+  o.shape = Shape::kCylinder;
+  o.radius = radius;
+  o.height = 0.05;
+  o.mass = 0.5;
+  o.friction = 0.4;
+  o.pose = {x, y, 0.0};
+  return o;
+}
+
+// Expects `body` to throw InputError whose message contains every fragment.
+inline void expectInputError(const std::function<void()>& body,
+                             std::initializer_list<std::string> fragments) {
+  try {
+    body();
+    ADD_FAILURE() << "no InputError thrown";
+  } catch (const InputError& e) {
+    for (const std::string& fragment : fragments)
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos)
+          << "'" << e.what() << "' does not mention '" << fragment << "'";
+  }
+}
+
+}  // namespace gic::test
