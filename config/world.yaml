@@ -1,13 +1,13 @@
 # The MuJoCo world and the task's predicates (include/grasp_in_clutter/core/world_options.h).
 # None of these values is in the paper; each is a choice, tested in test/core/test_world.cpp.
 physics:
-  # 10 ms: the largest step at which objects at rest drift < 1 mm in 10 s and the
-  # 60 s random-control run shows no warning or NaN,
-  # with contact_timeconst 0.03 s.
-  timestep: 0.01
+  # 20 ms (50 steps per 1 s action): half the planner's rollout cost of 10 ms, and
+  # still objects at rest drift < 1 mm in 10 s and the 60 s random-control run
+  # shows no warning or NaN (test/core/test_physics.cpp), with contact_timeconst 0.05.
+  timestep: 0.02
   solver_iterations: 20
   solver_tolerance: 1.0e-8
-  contact_timeconst: 0.03   # s; at 0.02 (= 2 x timestep, the least MuJoCo allows) resting cylinders creep
+  contact_timeconst: 0.05   # s; at 2 x timestep (the least MuJoCo allows) resting cylinders creep
   multiccd: true        # several contacts per convex pair: cylinders stand still
   table_friction: 0.1   # objects have contact priority: their own friction applies
 regions:
