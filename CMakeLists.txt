@@ -36,12 +36,21 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 # The ROS-free core: scene, MuJoCo world, (later) cost, PBSTO, OR, NR.
 # It must not include ROS headers: the core_is_ros_free check of `make test`.
 add_library(grasp_in_clutter_core
+  src/core/cost.cpp
+  src/core/execution_tracker.cpp
+  src/core/experiment.cpp
   src/core/mjcf.cpp
   src/core/number_format.cpp
+  src/core/pbsto.cpp
+  src/core/planner_options.cpp
   src/core/random_scene.cpp
+  src/core/replanning.cpp
   src/core/scene.cpp
   src/core/scene_file.cpp
+  src/core/sim_execution_world.cpp
+  src/core/state_deviation.cpp
   src/core/straight_line.cpp
+  src/core/thread_pool.cpp
   src/core/uncertainty.cpp
   src/core/world.cpp
   src/core/world_model.cpp
@@ -62,12 +71,16 @@ add_executable(bench_world src/tools/bench_world.cpp)
 target_link_libraries(bench_world grasp_in_clutter_core)
 add_executable(make_scene src/tools/make_scene.cpp)
 target_link_libraries(make_scene grasp_in_clutter_core)
+add_executable(experiment src/tools/experiment.cpp)
+target_link_libraries(experiment grasp_in_clutter_core)
+add_executable(bench_planner src/tools/bench_planner.cpp)
+target_link_libraries(bench_planner grasp_in_clutter_core)
 
 install(TARGETS grasp_in_clutter_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS demo_straight_line bench_world make_scene
+install(TARGETS demo_straight_line bench_world make_scene experiment bench_planner
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -11,7 +11,7 @@ physics:
   multiccd: true        # several contacts per convex pair: cylinders stand still
   table_friction: 0.1   # objects have contact priority: their own friction applies
 regions:
-  pregrasp_half_length: 0.03   # m, along the fingers, around the grasp_point site
+  pregrasp_half_length: 0.02   # m, along the fingers, around the grasp_point site (a target nearer the tips slips out when closing)
   pregrasp_half_width: 0.02    # m, across the fingers
   pregrasp_max_tilt: 0.35      # rad (20 deg): a tilted target is not graspable
   off_table_drop: 0.02         # m below the table top

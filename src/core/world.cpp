@@ -38,6 +38,11 @@ void World::reset() {
 
 WorldState World::state() const {
   WorldState state;
+  readState(state);
+  return state;
+}
+
+void World::readState(WorldState& state) const {
   const mjtNum* q = data_->qpos;
   state.robot << q[model_->robotQpos(0)], q[model_->robotQpos(1)], q[model_->robotQpos(2)],
       q[model_->robotQpos(3)] + q[model_->robotQpos(4)];
@@ -47,7 +52,6 @@ WorldState World::state() const {
     state.objects[i].position << p[0], p[1], p[2];
     state.objects[i].orientation = Eigen::Quaterniond(p[3], p[4], p[5], p[6]).normalized();
   }
-  return state;
 }
 
 void World::setState(const WorldState& state) {

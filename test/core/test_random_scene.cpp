@@ -28,7 +28,7 @@ TEST(RandomScene, SeedZeroIsTheSameEverywhere) {
   const Scene s = makeRandomScene(0);
   EXPECT_EQ(shapeName(s.objects[0].shape), std::string("box"));
   EXPECT_EQ(s.objects[0].pose.x, -0.012532471076139348);
-  EXPECT_EQ(s.objects[15].mass, 0.53142291601175906);
+  EXPECT_EQ(s.objects[15].mass, 0.4767847206970195);
 }
 
 TEST(RandomScene, ParametersStayInThePapersRanges) {

@@ -18,7 +18,7 @@ TEST(World, StartsInTheScenesState) {
   const auto model = buildTwoObjects();
   World world(model);
   const WorldState s = world.state();
-  EXPECT_NEAR(s.robot[kRobotY], -0.40, 1e-12);
+  EXPECT_NEAR(s.robot[kRobotY], -0.29, 1e-12);
   EXPECT_NEAR(s.robot[kRobotRotation], M_PI / 2, 1e-12);
   EXPECT_NEAR(s.robot[kGripperOpening], 0.12, 1e-12);
   EXPECT_NEAR(s.objects[1].position.x(), 0.15, 1e-12);
@@ -77,10 +77,10 @@ TEST(Predicates, PregraspRegionIsAroundTheGraspPoint) {
   // Gripper facing +y with the grasp point on the target: inside.
   s.robot << 0.0, -reach, M_PI / 2, 0.12;
   EXPECT_TRUE(model->inPregrasp(s, 0));
-  // 2.9 cm short along the fingers: inside; 3.1 cm: outside.
-  s.robot[kRobotY] = -reach - 0.029;
+  // 1.9 cm short along the fingers: inside; 2.1 cm: outside.
+  s.robot[kRobotY] = -reach - 0.019;
   EXPECT_TRUE(model->inPregrasp(s, 0));
-  s.robot[kRobotY] = -reach - 0.031;
+  s.robot[kRobotY] = -reach - 0.021;
   EXPECT_FALSE(model->inPregrasp(s, 0));
   // 1.9 cm to the side: inside; 2.1 cm: outside.
   s.robot << 0.019, -reach, M_PI / 2, 0.12;

@@ -46,7 +46,7 @@ struct TableSpec {
 // Joint values of the planar robot, q^R in the paper.
 struct RobotSpec {
   double x = 0.0;         // x prismatic joint [m], table frame
-  double y = -0.40;       // y prismatic joint [m]
+  double y = -0.29;       // y prismatic joint [m]: fingertips 4 cm over the edge, 0.24 m from the centre
   double rotation = 1.5707963267948966;  // about +z; 0 points the gripper along +x
   double gripper = 0.12;  // opening between the fingers [m]
 };

@@ -43,6 +43,8 @@ class World {
   // Back to the scene's initial state, at rest.
   void reset();
   WorldState state() const;
+  // The same into an existing state, without allocating once it has the size.
+  void readState(WorldState& out) const;
   // Poses as given, all velocities zero.
   void setState(const WorldState& state);
   Snapshot snapshot() const;

@@ -1,0 +1,73 @@
+// The bookkeeping OR and NR share: executing one action and accounting its
+// Eq. (2) cost on the observed states, the time budget (planning wall time
+// plus executed robot time), the checks for dropped objects and success,
+// closing the gripper, and the zero-velocity stop on every way out.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+#include "grasp_in_clutter/core/cost.h"
+#include "grasp_in_clutter/core/execution_world.h"
+#include "grasp_in_clutter/core/pbsto.h"
+#include "grasp_in_clutter/core/planner_options.h"
+#include "grasp_in_clutter/core/run_result.h"
+#include "grasp_in_clutter/core/world_model.h"
+
+namespace gic {
+
+class ExecutionTracker {
+ public:
+  ExecutionTracker(ExecutionWorld& world, const WorldModel& planning_model, const CostModel& cost,
+                   const ReplanOptions& options, const RunHooks& hooks);
+  // Commands zero velocity: whatever way a run ends, the robot stops.
+  ~ExecutionTracker() { world_.stop(); }
+
+  const WorldState& observe();  // x_current, also kept as current()
+  const WorldState& current() const { return current_; }
+
+  // Times a planning call: counts it against the budget; the first call is
+  // the initial plan, the others re-plans.
+  template <typename F>
+  PbstoResult timePlanning(F&& plan) {
+    const auto start = std::chrono::steady_clock::now();
+    PbstoResult result = plan();
+    recordPlanning(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    result_.unstable_rollouts += result.unstable_rollouts;
+    if (!result.last_problem.empty()) result_.last_unstable_problem = result.last_problem;
+    return result;
+  }
+
+  // Executes u for Delta_t and observes. Returns an outcome if the run ends
+  // here (an object dropped, the world failed, time ran out, a stop).
+  std::optional<Outcome> execute(const Control& u, double duration);
+  // Before planning or acting: time limit and stop request.
+  std::optional<Outcome> checkBudget();
+
+  bool targetInPregrasp() const;
+  // Closes the gripper and fills the result as a success.
+  RunResult succeed();
+  RunResult finish(Outcome outcome, std::string message);
+
+  void report(Phase phase, double predicted_cost, double deviation);
+  RunResult& result() { return result_; }
+
+ private:
+  void recordPlanning(double seconds);
+  double elapsed() const;
+
+  ExecutionWorld& world_;
+  const WorldModel& model_;
+  const CostModel& cost_;
+  ReplanOptions options_;
+  RunHooks hooks_;
+  RunResult result_;
+  WorldState current_;
+  Control previous_control_ = Control::Zero();
+  double planning_s_ = 0.0;  // all planning, initial included
+  double robot_s_ = 0.0;
+  bool planned_once_ = false;
+};
+
+}  // namespace gic

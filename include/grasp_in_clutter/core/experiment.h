@@ -1,0 +1,53 @@
+// One run of the paper's simulation study ("Simulation experiments"): the
+// execution world of a random scene, the planning world of an uncertainty
+// level, and OR or NR between them; and the CSV rows and summary of a study.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "grasp_in_clutter/core/planner_options.h"
+#include "grasp_in_clutter/core/replanning.h"
+#include "grasp_in_clutter/core/uncertainty.h"
+#include "grasp_in_clutter/core/world_options.h"
+
+namespace gic {
+
+struct RunSpec {
+  std::uint64_t scene_seed = 0;
+  UncertaintyLevel level = UncertaintyLevel::kNone;
+  Strategy strategy = Strategy::kOnlineReplanning;
+  // "scene_seed,level,planner", the key a resumed study skips.
+  std::string key() const;
+};
+
+struct RunRecord {
+  RunSpec spec;
+  RunResult result;
+  bool success = false;  // in the true execution world: target in the pre-grasp region, nothing dropped
+  double replan_s_sum = 0, replan_s_sumsq = 0;
+};
+
+// The planning world of scene_seed at the level is drawn with seed scene_seed;
+// the execution noise and PBSTO's noise are seeded from it too, so a run is
+// reproducible (up to the wall-clock times).
+RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world, const PlannerOptions& planner,
+                        const RunHooks& hooks = {});
+
+// CSV: one header, one row per run.
+std::string csvHeader();
+std::string csvRow(const RunRecord& record);
+// Rows of an existing results file, by key (an absent file is empty).
+std::vector<RunRecord> readCsv(const std::string& path);
+
+// Fig. 4a-d of the paper for each (level, planner): success rate; mean
+// re-plans, execution cost of the successes and elapsed time of the
+// successes, each with the half-width of a 95% confidence interval; and the
+// initial-plan and re-plan times over all runs.
+std::string summaryTable(const std::vector<RunRecord>& records);
+
+}  // namespace gic

@@ -1,0 +1,90 @@
+// PBSTO, Alg. 1 of the paper: K noisy copies of the control sequence rolled
+// out in parallel in MuJoCo from x_0, the cheapest kept if it lowers the
+// cost, until the cost falls below C_thresh or the iterations run out.
+//
+// Built once per planning model: the thread pool, one World (mjData) per
+// worker and the sample buffers live as long as the Pbsto object, so an
+// iteration creates no thread, model or data. Results depend only on the
+// inputs and the seed, never on the number of threads: sample k of
+// iteration i draws its noise from its own generator seeded by (seed, i, k).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "grasp_in_clutter/core/cost.h"
+#include "grasp_in_clutter/core/planner_options.h"
+#include "grasp_in_clutter/core/thread_pool.h"
+#include "grasp_in_clutter/core/world.h"
+
+namespace gic {
+
+struct Trajectory {
+  std::vector<Control> controls;  // u_{0:n-1}
+  std::vector<WorldState> states; // x_{0:n} as the planning world predicts them
+  double cost = std::numeric_limits<double>::infinity();  // Eq. (2)
+  bool stable = true;             // false: the physics went wrong; never chosen
+  std::string problem;            // what went wrong, when !stable
+};
+
+struct PbstoResult {
+  Trajectory plan;
+  int iterations = 0;             // iterations run (the while loop of lines 2-13)
+  bool below_threshold = false;   // the plan reaches the goal (reachesGoal)
+  bool cut_short = false;         // returned by lines 8-9
+  int unstable_rollouts = 0;      // discarded because the physics broke
+  std::string last_problem;       // the last such rollout's problem
+};
+
+class Pbsto {
+ public:
+  Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOptions& options, int target);
+
+  // Alg. 1. x0: the state to plan from (velocities zero); initial: u_{0:n-1}.
+  // alternative (ours, may be empty): a second initial sequence rolled out
+  // beside the first in line 1; the cheaper of the two is the candidate.
+  // OR passes a fresh straight line here, so that a warm start that has gone
+  // stale (the target pushed away) is not refined for ever.
+  PbstoResult optimize(const WorldState& x0, const std::vector<Control>& initial,
+                       int max_iterations, std::uint64_t seed,
+                       const std::vector<Control>& alternative = {});
+
+  // Rolls out trajectory.controls from `start` in `world` and fills its
+  // states and cost. With cut_at_threshold, stops at the first t >= n_min
+  // whose (u_{0:t}, x_{0:t+1}) reaches the goal and truncates (Alg. 1 line 8).
+  // Returns whether it was cut short.
+  bool rollout(World& world, const Snapshot& start, Trajectory& trajectory,
+               bool cut_at_threshold) const;
+
+  // "Cost <= C_thresh implying success" (lines 2 and 8). Ours: the cost alone
+  // cannot say that the target is in the gripper (w_phi phi^2 outweighs d^2
+  // and the running terms add up on the way), so success also needs the
+  // target in the pre-grasp region of the predicted state.
+  bool reachesGoal(const WorldState& final_state, double cost) const;
+  bool reachesGoal(const Trajectory& trajectory) const;
+
+  const CostModel& cost() const { return cost_; }
+  const WorldModel& model() const { return *model_; }
+  int threads() const { return pool_.size(); }
+  const PlannerOptions& options() const { return options_; }
+
+ private:
+  void addNoise(const std::vector<Control>& mean, std::uint64_t seed, int iteration, int sample,
+                std::vector<Control>& out) const;
+
+  std::shared_ptr<const WorldModel> model_;
+  PlannerOptions options_;
+  CostModel cost_;
+  ThreadPool pool_;
+  std::vector<std::unique_ptr<World>> worlds_;  // one per worker
+  std::vector<Trajectory> samples_;             // K
+  Trajectory alternative_;
+  std::vector<Control> mean_;  // the controls the samples of an iteration perturb
+  std::vector<char> cut_;                       // per sample: cut short by lines 8-9
+  Control control_min_, control_max_;
+};
+
+}  // namespace gic

@@ -1,0 +1,55 @@
+// What one grasping run ended with (OR or NR), and how it is reported while
+// it goes on.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace gic {
+
+enum class Outcome {
+  kSucceeded,      // target in the pre-grasp region, nothing dropped
+  kObjectDropped,  // an object left the table: failure
+  kTimedOut,       // planning wall time + executed robot time over the limit
+  kStopped,        // the caller asked to stop (preempt, cancel, shutdown)
+  kError,          // the execution world or the planner failed
+};
+
+const char* outcomeName(Outcome outcome);
+
+struct RunResult {
+  Outcome outcome = Outcome::kError;
+  std::string message;         // why, in words
+  bool grasped = false;        // after closing, the target is held
+  int replans = 0;             // PBSTO calls after the initial plan
+  int executed_actions = 0;
+  double execution_cost = 0;   // Eq. (2) over the executed (observed) trajectory
+  double initial_plan_s = 0;   // wall time of the first PBSTO call
+  double elapsed_s = 0;        // after the first move: re-planning wall time + robot time
+  std::vector<double> replan_s;          // wall time of each re-plan
+  std::vector<std::string> dropped;      // objects off the table
+  int unstable_rollouts = 0;             // planning rollouts discarded (physics broke)
+  std::string last_unstable_problem;
+};
+
+enum class Phase { kPlanning, kExecuting, kReplanning, kGrasping };
+const char* phaseName(Phase phase);
+
+struct Progress {
+  Phase phase = Phase::kPlanning;
+  int executed_actions = 0;
+  int replans = 0;
+  double predicted_cost = 0;
+  double state_deviation = 0;
+  double last_replan_s = 0;
+};
+
+// Hooks an executor calls: progress for feedback, stop_requested polled
+// before every action and every PBSTO call.
+struct RunHooks {
+  std::function<void(const Progress&)> on_progress;
+  std::function<bool()> stop_requested;
+};
+
+}  // namespace gic

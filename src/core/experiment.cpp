@@ -1,0 +1,190 @@
+#include "grasp_in_clutter/core/experiment.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "grasp_in_clutter/core/errors.h"
+#include "grasp_in_clutter/core/number_format.h"
+#include "grasp_in_clutter/core/random_scene.h"
+#include "grasp_in_clutter/core/sim_execution_world.h"
+
+namespace gic {
+
+std::string RunSpec::key() const {
+  return std::to_string(scene_seed) + "," + uncertaintyLevelName(level) + "," + strategyName(strategy);
+}
+
+RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world_options,
+                        const PlannerOptions& planner_options, const RunHooks& hooks) {
+  const Scene truth = makeRandomScene(spec.scene_seed);
+  const Scene planning = makePlanningScene(truth, spec.level, spec.scene_seed);
+  const auto true_model = WorldModel::build(truth, world_options, "execution world");
+  const auto planning_model = WorldModel::build(planning, world_options, "planning world");
+  Pbsto planner(planning_model, planner_options, planning_model->targetIndex());
+  SimExecutionWorld execution(true_model, planning, executionVelocityNoise(spec.level),
+                              spec.scene_seed * 7919 + 1);
+
+  RunRecord record;
+  record.spec = spec;
+  record.result = runStrategy(spec.strategy, planner, execution, spec.scene_seed * 104729 + 3, hooks);
+  const WorldState end = execution.trueState();
+  record.success = record.result.outcome == Outcome::kSucceeded &&
+                   true_model->inPregrasp(end, true_model->targetIndex()) &&
+                   true_model->objectsOffTable(end).empty();
+  for (double s : record.result.replan_s) {
+    record.replan_s_sum += s;
+    record.replan_s_sumsq += s * s;
+  }
+  return record;
+}
+
+std::string csvHeader() {
+  return "scene_seed,level,planner,success,outcome,grasped,replans,execution_cost,elapsed_s,"
+         "initial_plan_s,mean_replan_s,dropped,executed_actions,replan_s_sum,replan_s_sumsq,"
+         "unstable_rollouts";
+}
+
+std::string csvRow(const RunRecord& r) {
+  std::ostringstream out;
+  const RunResult& x = r.result;
+  std::string dropped;
+  for (const auto& name : x.dropped) dropped += (dropped.empty() ? "" : " ") + name;
+  const double mean_replan = x.replans > 0 ? r.replan_s_sum / x.replans : 0.0;
+  out << r.spec.key() << "," << (r.success ? 1 : 0) << "," << outcomeName(x.outcome) << ","
+      << (x.grasped ? 1 : 0) << "," << x.replans << "," << formatExact(x.execution_cost) << ","
+      << formatExact(x.elapsed_s) << "," << formatExact(x.initial_plan_s) << ","
+      << formatExact(mean_replan) << "," << dropped << "," << x.executed_actions << ","
+      << formatExact(r.replan_s_sum) << "," << formatExact(r.replan_s_sumsq) << ","
+      << x.unstable_rollouts;
+  return out.str();
+}
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.push_back("");
+  return fields;
+}
+
+Outcome parseOutcome(const std::string& name) {
+  for (Outcome o : {Outcome::kSucceeded, Outcome::kObjectDropped, Outcome::kTimedOut,
+                    Outcome::kStopped, Outcome::kError})
+    if (name == outcomeName(o)) return o;
+  throw std::invalid_argument("unknown outcome '" + name + "'");
+}
+
+}  // namespace
+
+std::vector<RunRecord> readCsv(const std::string& path) {
+  std::vector<RunRecord> records;
+  std::ifstream in(path);
+  if (!in) return records;
+  std::string line;
+  const size_t columns = split(csvHeader()).size();
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (number == 1) {
+      if (line != csvHeader())
+        throw InputError(path, "line 1", "not a results file of this version (header differs)");
+      continue;
+    }
+    if (line.empty()) continue;
+    const auto f = split(line);
+    // A row cut off by a stop mid-write is ignored; the run is done again.
+    if (f.size() != columns) continue;
+    try {
+      RunRecord r;
+      r.spec.scene_seed = std::stoull(f[0]);
+      r.spec.level = parseUncertaintyLevel(f[1]);
+      if (f[2] != "OR" && f[2] != "NR") throw std::invalid_argument("planner '" + f[2] + "'");
+      r.spec.strategy = f[2] == "OR" ? Strategy::kOnlineReplanning : Strategy::kNaiveReplanning;
+      r.success = f[3] == "1";
+      r.result.outcome = parseOutcome(f[4]);
+      r.result.grasped = f[5] == "1";
+      r.result.replans = std::stoi(f[6]);
+      r.result.execution_cost = std::stod(f[7]);
+      r.result.elapsed_s = std::stod(f[8]);
+      r.result.initial_plan_s = std::stod(f[9]);
+      std::stringstream names(f[11]);
+      for (std::string name; names >> name;) r.result.dropped.push_back(name);
+      r.result.executed_actions = std::stoi(f[12]);
+      r.replan_s_sum = std::stod(f[13]);
+      r.replan_s_sumsq = std::stod(f[14]);
+      r.result.unstable_rollouts = std::stoi(f[15]);
+      records.push_back(r);
+    } catch (const std::exception& e) {
+      throw InputError(path, "line " + std::to_string(number), e.what());
+    }
+  }
+  return records;
+}
+
+namespace {
+
+struct Stats {
+  double n = 0, sum = 0, sumsq = 0;
+  void add(double x) { ++n, sum += x, sumsq += x * x; }
+  double mean() const { return n > 0 ? sum / n : NAN; }
+  double sd() const { return n > 1 ? std::sqrt(std::max(0.0, (sumsq - sum * sum / n) / (n - 1))) : 0.0; }
+  // Normal approximation; fine for the 100 runs per cell of the study.
+  double ci95() const { return n > 1 ? 1.96 * sd() / std::sqrt(n) : 0.0; }
+};
+
+std::string meanCi(const Stats& s, const char* format) {
+  if (s.n == 0) return "-";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, s.mean(), s.ci95());
+  return buffer;
+}
+
+}  // namespace
+
+std::string summaryTable(const std::vector<RunRecord>& records) {
+  struct Cell {
+    int runs = 0, successes = 0, grasped = 0;
+    Stats replans, cost, elapsed, initial;
+    double replan_n = 0, replan_sum = 0, replan_sumsq = 0;
+  };
+  std::map<std::pair<int, std::string>, Cell> cells;
+  for (const RunRecord& r : records) {
+    Cell& c = cells[{static_cast<int>(r.spec.level), strategyName(r.spec.strategy)}];
+    ++c.runs;
+    c.replans.add(r.result.replans);
+    c.initial.add(r.result.initial_plan_s);
+    c.replan_n += r.result.replans;
+    c.replan_sum += r.replan_s_sum;
+    c.replan_sumsq += r.replan_s_sumsq;
+    if (r.success) {
+      ++c.successes;
+      c.grasped += r.result.grasped;
+      c.cost.add(r.result.execution_cost);
+      c.elapsed.add(r.result.elapsed_s);
+    }
+  }
+  std::ostringstream out;
+  out << "| level | planner | runs | success | grasped | re-plans | execution cost (successes) | "
+         "elapsed s (successes) | initial plan s (mean ± sd) | re-plan s (mean ± sd) |\n"
+      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& [key, c] : cells) {
+    char line[512];
+    const double rmean = c.replan_n > 0 ? c.replan_sum / c.replan_n : NAN;
+    const double rsd = c.replan_n > 1 ? std::sqrt(std::max(0.0, (c.replan_sumsq - c.replan_sum * c.replan_sum / c.replan_n) / (c.replan_n - 1))) : 0.0;
+    std::snprintf(line, sizeof line,
+                  "| %s | %s | %d | %.0f%% | %.0f%% | %s | %s | %s | %.2f ± %.2f | %.3f ± %.3f |\n",
+                  uncertaintyLevelName(static_cast<UncertaintyLevel>(key.first)), key.second.c_str(),
+                  c.runs, 100.0 * c.successes / c.runs,
+                  c.successes ? 100.0 * c.grasped / c.successes : 0.0,
+                  meanCi(c.replans, "%.1f ± %.1f").c_str(), meanCi(c.cost, "%.3g ± %.2g").c_str(),
+                  meanCi(c.elapsed, "%.1f ± %.1f").c_str(), c.initial.mean(), c.initial.sd(),
+                  rmean, rsd);
+    out << line;
+  }
+  return out.str();
+}
+
+}  // namespace gic

@@ -1,0 +1,159 @@
+#include "grasp_in_clutter/core/pbsto.h"
+
+#include <algorithm>
+
+#include "grasp_in_clutter/core/rng.h"
+
+namespace gic {
+
+namespace {
+
+// SplitMix64 finaliser: independent seeds for (seed, iteration, sample).
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+Pbsto::Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOptions& options,
+             int target)
+    : model_(std::move(planning_model)),
+      options_(options),
+      cost_(*model_, options.cost, target),
+      pool_(options.pbsto.threads),
+      samples_(options.pbsto.samples),
+      cut_(options.pbsto.samples, 0) {
+  for (int w = 0; w < pool_.size(); ++w) worlds_.push_back(std::make_unique<World>(model_));
+  // The robot's velocity limits (actuator ctrlrange); the opening rate is
+  // split over two fingers.
+  const mjtNum* range = model_->model()->actuator_ctrlrange;
+  for (int j = 0; j < 3; ++j) control_min_[j] = range[2 * j], control_max_[j] = range[2 * j + 1];
+  control_min_[3] = 2.0 * range[6];
+  control_max_[3] = 2.0 * range[7];
+}
+
+void Pbsto::addNoise(const std::vector<Control>& mean, std::uint64_t seed, int iteration,
+                     int sample, std::vector<Control>& out) const {
+  Rng rng(mix(seed ^ mix(static_cast<std::uint64_t>(iteration) << 20 ^ sample)));
+  const Control stddev = options_.pbsto.sampling_stddev * options_.pbsto.noise_scale;
+  out.resize(mean.size());
+  for (size_t t = 0; t < mean.size(); ++t)
+    for (int j = 0; j < 4; ++j)
+      out[t][j] = std::clamp(mean[t][j] + (stddev[j] > 0.0 ? rng.gaussian(0.0, stddev[j]) : 0.0),
+                             control_min_[j], control_max_[j]);
+}
+
+bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
+                    bool cut_at_threshold) const {
+  const int n = static_cast<int>(trajectory.controls.size());
+  const double duration = options_.pbsto.control_duration;
+  world.restore(start);
+  trajectory.states.resize(n + 1);
+  world.readState(trajectory.states[0]);
+  trajectory.stable = true;
+  trajectory.problem.clear();
+  double running = 0.0;
+  Control previous = Control::Zero();  // u_t = 0 for t < 0
+  for (int t = 0; t < n; ++t) {
+    const Control& u = trajectory.controls[t];
+    const StepResult step = world.step(u, duration);
+    if (!step.ok) {
+      trajectory.problem = step.problem;
+      // Keep only what was predicted before the physics broke; never chosen.
+      trajectory.controls.resize(t);
+      trajectory.states.resize(t + 1);
+      trajectory.stable = false;
+      trajectory.cost = std::numeric_limits<double>::infinity();
+      return false;
+    }
+    world.readState(trajectory.states[t + 1]);
+    running += cost_.step(previous, u, trajectory.states[t], trajectory.states[t + 1]);
+    previous = u;
+    const double total = running + cost_.terminal(trajectory.states[t + 1]);
+    if (cut_at_threshold && t + 1 >= options_.pbsto.min_steps && t + 1 < n &&
+        reachesGoal(trajectory.states[t + 1], total)) {
+      trajectory.controls.resize(t + 1);  // lines 8-9
+      trajectory.states.resize(t + 2);
+      trajectory.cost = total;
+      return true;
+    }
+    if (t == n - 1) trajectory.cost = total;
+  }
+  if (n == 0) trajectory.cost = cost_.terminal(trajectory.states[0]);
+  return false;
+}
+
+bool Pbsto::reachesGoal(const WorldState& final_state, double cost) const {
+  return cost <= options_.pbsto.cost_threshold && model_->inPregrasp(final_state, cost_.target());
+}
+
+bool Pbsto::reachesGoal(const Trajectory& trajectory) const {
+  return trajectory.stable && !trajectory.states.empty() &&
+         reachesGoal(trajectory.states.back(), trajectory.cost);
+}
+
+PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& initial,
+                            int max_iterations, std::uint64_t seed,
+                            const std::vector<Control>& alternative) {
+  PbstoResult result;
+  const int K = options_.pbsto.samples;
+
+  worlds_[0]->setState(x0);
+  const Snapshot start = worlds_[0]->snapshot();
+  result.plan.controls = initial;
+  const bool has_alternative = !alternative.empty();
+  if (has_alternative) alternative_.controls = alternative;
+
+  // Line 1 (task K, and the alternative as task K + 1) runs alongside the
+  // first iteration's K samples, so that a one-iteration re-plan costs one
+  // parallel batch, not two. The samples perturb `initial`; they are used
+  // only if the while condition of line 2 holds.
+  const int first_batch = (max_iterations > 0 ? K : 0) + 1 + (has_alternative ? 1 : 0);
+  for (int iteration = 0;; ++iteration) {
+    const int batch = iteration == 0 ? first_batch : K;
+    const int offset = max_iterations > 0 ? K : 0;  // index of the nominal in the first batch
+    mean_ = result.plan.controls;  // a failed nominal rollout truncates its own controls
+    pool_.parallelFor(batch, [&](int task, int worker) {
+      if (iteration == 0 && task == offset) {
+        rollout(*worlds_[worker], start, result.plan, false);
+      } else if (iteration == 0 && task == offset + 1) {
+        rollout(*worlds_[worker], start, alternative_, false);
+      } else {
+        addNoise(mean_, seed, iteration, task, samples_[task].controls);
+        cut_[task] = rollout(*worlds_[worker], start, samples_[task], true);
+      }
+    });
+    if (iteration == 0) {
+      if (!result.plan.stable) ++result.unstable_rollouts, result.last_problem = result.plan.problem;
+      if (has_alternative && alternative_.stable && alternative_.cost < result.plan.cost)
+        std::swap(result.plan, alternative_);
+    }
+    if (iteration >= max_iterations || reachesGoal(result.plan)) break;  // line 2
+    result.iterations = iteration + 1;
+
+    int best = -1;
+    for (int k = 0; k < K; ++k) {
+      if (!samples_[k].stable) {
+        ++result.unstable_rollouts;
+        result.last_problem = samples_[k].problem;
+        continue;
+      }
+      if (cut_[k]) {  // lines 8-9: the first sample to reach the threshold
+        std::swap(result.plan, samples_[k]);
+        result.cut_short = result.below_threshold = true;
+        return result;
+      }
+      if (best < 0 || samples_[k].cost < samples_[best].cost) best = k;
+    }
+    if (best >= 0 && samples_[best].cost < result.plan.cost)  // lines 10-13
+      std::swap(result.plan, samples_[best]);
+    if (result.iterations >= max_iterations || reachesGoal(result.plan)) break;
+  }
+  result.below_threshold = reachesGoal(result.plan);
+  return result;
+}
+
+}  // namespace gic

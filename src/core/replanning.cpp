@@ -1,0 +1,107 @@
+#include "grasp_in_clutter/core/replanning.h"
+
+#include <exception>
+
+#include "grasp_in_clutter/core/execution_tracker.h"
+#include "grasp_in_clutter/core/state_deviation.h"
+#include "grasp_in_clutter/core/straight_line.h"
+
+namespace gic {
+
+const char* strategyName(Strategy strategy) {
+  return strategy == Strategy::kOnlineReplanning ? "OR" : "NR";
+}
+
+namespace {
+
+std::vector<Control> initialControls(const Pbsto& planner, const WorldState& x) {
+  const ReplanOptions& o = planner.options().replan;
+  return straightLineControls(planner.model(), x, planner.cost().target(), o.initial_actions,
+                              o.initial_speed, planner.options().pbsto.control_duration);
+}
+
+// Runs `body`, turning an exception into an error result: the tracker's
+// destructor has already stopped the robot when this returns.
+template <typename Body>
+RunResult guarded(ExecutionTracker& tracker, Body&& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    return tracker.finish(Outcome::kError, std::string("planner failed: ") + e.what());
+  }
+}
+
+}  // namespace
+
+RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_t seed,
+                              const RunHooks& hooks) {
+  const ReplanOptions& o = planner.options().replan;
+  const double dt = planner.options().pbsto.control_duration;
+  const int target = planner.cost().target();
+  ExecutionTracker tracker(world, planner.model(), planner.cost(), o, hooks);
+  return guarded(tracker, [&]() -> RunResult {
+    std::uint64_t call = 0;
+    const WorldState& x = tracker.observe();  // line 1
+    tracker.report(Phase::kPlanning, 0.0, 0.0);
+    if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
+    PbstoResult plan = tracker.timePlanning(  // line 2
+        [&] { return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call++); });
+    Trajectory& p = plan.plan;
+
+    while (true) {  // line 3: until grasped
+      if (tracker.targetInPregrasp()) return tracker.succeed();
+      if (p.controls.empty())  // cannot happen after a re-plan; keeps the loop safe
+        p.controls.push_back(straightStepToward(planner.model(), tracker.current(), target,
+                                                o.initial_speed, dt));
+      tracker.report(Phase::kExecuting, p.cost, 0.0);
+      if (auto end = tracker.execute(p.controls.front(), dt)) return tracker.finish(*end, "");  // line 4
+      p.controls.erase(p.controls.begin());  // line 5
+      if (p.states.size() > 1) p.states.erase(p.states.begin());  // line 6
+      const WorldState& now = tracker.current();  // line 7
+      if (tracker.targetInPregrasp()) return tracker.succeed();
+
+      const double deviation = stateDeviation(p.states.front(), now);
+      const bool predicted_grasp = planner.model().inPregrasp(p.states.back(), target);
+      const bool replan = !predicted_grasp || deviation > o.state_deviation_threshold ||  // lines 8-10
+                          static_cast<int>(p.controls.size()) < planner.options().pbsto.min_steps;
+      if (!replan) continue;  // line 14: n <- n - 1 (the erase above)
+      tracker.report(Phase::kReplanning, p.cost, deviation);
+      if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
+      std::vector<Control> warm = p.controls;  // line 11: shifted plan + a straight step
+      warm.push_back(straightStepToward(planner.model(), p.states.back(), target, o.initial_speed, dt));
+      plan = tracker.timePlanning([&] {  // line 12, with a fresh straight line beside the warm start
+        return planner.optimize(now, warm, o.few_iterations, seed + call++, initialControls(planner, now));
+      });
+    }
+  });
+}
+
+RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_t seed,
+                             const RunHooks& hooks) {
+  const ReplanOptions& o = planner.options().replan;
+  const double dt = planner.options().pbsto.control_duration;
+  ExecutionTracker tracker(world, planner.model(), planner.cost(), o, hooks);
+  return guarded(tracker, [&]() -> RunResult {
+    tracker.observe();
+    for (std::uint64_t call = 0;; ++call) {  // line 1: until grasped
+      if (tracker.targetInPregrasp()) return tracker.succeed();
+      const WorldState x = tracker.current();  // line 2
+      tracker.report(call == 0 ? Phase::kPlanning : Phase::kReplanning, 0.0, 0.0);
+      if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
+      const PbstoResult plan = tracker.timePlanning(  // lines 3-4
+          [&] { return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call); });
+      for (const Control& u : plan.plan.controls) {  // line 5: open loop
+        tracker.report(Phase::kExecuting, plan.plan.cost, 0.0);
+        if (auto end = tracker.execute(u, dt)) return tracker.finish(*end, "");
+      }
+    }
+  });
+}
+
+RunResult runStrategy(Strategy strategy, Pbsto& planner, ExecutionWorld& world,
+                      std::uint64_t seed, const RunHooks& hooks) {
+  return strategy == Strategy::kOnlineReplanning ? runOnlineReplanning(planner, world, seed, hooks)
+                                                 : runNaiveReplanning(planner, world, seed, hooks);
+}
+
+}  // namespace gic

@@ -1,0 +1,53 @@
+#include "grasp_in_clutter/core/sim_execution_world.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace gic {
+
+SimExecutionWorld::SimExecutionWorld(std::shared_ptr<const WorldModel> truth,
+                                     const Scene& planning_scene, double velocity_noise,
+                                     std::uint64_t noise_seed)
+    : world_(std::move(truth)) {
+  const Scene& true_scene = world_.worldModel().scene();
+  if (planning_scene.objects.size() != true_scene.objects.size())
+    throw std::invalid_argument("the planning scene and the true scene have different objects");
+  for (size_t i = 0; i < true_scene.objects.size(); ++i) {
+    const ObjectSpec& t = true_scene.objects[i];
+    const ObjectSpec& p = planning_scene.objects[i];
+    height_offset_.push_back(0.5 * (p.height - t.height));
+  }
+  world_.setVelocityNoise(velocity_noise, noise_seed);
+}
+
+WorldState SimExecutionWorld::observe() {
+  WorldState x = world_.state();
+  for (size_t i = 0; i < x.objects.size(); ++i) {
+    x.objects[i].position.z() += height_offset_[i];
+  }
+  return x;
+}
+
+bool SimExecutionWorld::execute(const Control& u, double duration, std::string& problem) {
+  const StepResult r = world_.step(u, duration);
+  if (!r.ok) problem = "execution world: " + r.problem;
+  return r.ok;
+}
+
+bool SimExecutionWorld::closeGripper(int object, double rate, double duration) {
+  // Held: both fingers touch the object in most of the last ten physics
+  // steps (the execution noise breaks a squeezed contact for a step now and
+  // then, so one instant says little).
+  constexpr int kWindow = 10;
+  const Control close(0, 0, 0, rate);
+  const int steps = std::max(kWindow, world_.worldModel().stepsFor(duration));
+  if (!world_.stepPhysics(close, steps - kWindow).ok) return false;
+  int touching = 0;
+  for (int s = 0; s < kWindow; ++s) {
+    if (!world_.stepPhysics(close, 1).ok) return false;
+    touching += world_.fingersTouch(object);
+  }
+  return touching > kWindow / 2;
+}
+
+}  // namespace gic
