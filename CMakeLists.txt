@@ -65,8 +65,8 @@ target_compile_definitions(grasp_in_clutter_core PRIVATE
 target_link_libraries(grasp_in_clutter_core PUBLIC Eigen3::Eigen mujoco::mujoco yaml-cpp Threads::Threads)
 
 # Command-line tools over the core (no ROS master needed).
-add_executable(demo_straight_line src/tools/demo_straight_line.cpp)
-target_link_libraries(demo_straight_line grasp_in_clutter_core)
+add_executable(grasp_demo src/tools/grasp_demo.cpp)
+target_link_libraries(grasp_demo grasp_in_clutter_core)
 add_executable(bench_world src/tools/bench_world.cpp)
 target_link_libraries(bench_world grasp_in_clutter_core)
 add_executable(make_scene src/tools/make_scene.cpp)
@@ -80,7 +80,7 @@ install(TARGETS grasp_in_clutter_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS demo_straight_line bench_world make_scene experiment bench_planner
+install(TARGETS grasp_demo bench_world make_scene experiment bench_planner
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -94,10 +94,16 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_uncertainty.cpp
     test/core/test_world.cpp
     test/core/test_physics.cpp
+    test/core/test_cost.cpp
+    test/core/test_pbsto.cpp
+    test/core/test_replanning.cpp
+    test/core/test_experiment.cpp
     test/core/test_main.cpp
   )
   target_link_libraries(test_core grasp_in_clutter_core)
+  add_dependencies(test_core experiment)
   target_compile_definitions(test_core PRIVATE
     GIC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    GIC_EXPERIMENT_BIN="$<TARGET_FILE:experiment>"
     GIC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

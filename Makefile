@@ -17,12 +17,12 @@ DEBIAN_PACKAGES := \
   ros-geometry-msgs ros-std-msgs ros-visualization-msgs ros-nav-msgs ros-sensor-msgs \
   librostest-dev python3-rostest python3-roslaunch python3-rosmaster python3-rosnode python3-rostopic \
   libdiagnostic-updater-dev libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \
-  catkin-lint cmake g++ make
+  python3-matplotlib catkin-lint cmake g++ make
 
 .PHONY: demo test deps build tests bench catkin-ws lint clean
 
 demo: build
-	$(BIN)/demo_straight_line $(DEMO_ARGS)
+	$(BIN)/grasp_demo $(DEMO_ARGS)
 
 test: deps
 	@bash scripts/run_tests.sh $(BUILD) $(JOBS)
@@ -39,6 +39,7 @@ tests: build
 
 bench: build
 	$(BIN)/bench_world
+	$(BIN)/bench_planner --json
 
 # The same package built inside a catkin workspace with catkin_make.
 catkin-ws: deps

@@ -10,5 +10,5 @@ mkdir -p "$ws/src"
 ln -sfn "$root" "$ws/src/grasp_in_clutter"
 cd "$ws"
 catkin_make -j2 -DCMAKE_BUILD_TYPE=Release > "$ws/catkin_make.log" 2>&1 || { tail -40 "$ws/catkin_make.log"; exit 1; }
-test -x "$ws/devel/lib/grasp_in_clutter/demo_straight_line"
+test -x "$ws/devel/lib/grasp_in_clutter/grasp_demo"
 echo "catkin workspace build OK: $ws"

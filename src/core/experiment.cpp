@@ -29,10 +29,12 @@ RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world_options,
   RunRecord record;
   record.spec = spec;
   record.result = runStrategy(spec.strategy, planner, execution, spec.scene_seed * 104729 + 3, hooks);
-  const WorldState end = execution.trueState();
+  // The paper's success: the run stopped with the target in the pre-grasp
+  // region and nothing dropped. The executor decides it on the observed
+  // state before closing the gripper, which here is the true one; closing
+  // may then move the target, so the end state is no judge of it.
   record.success = record.result.outcome == Outcome::kSucceeded &&
-                   true_model->inPregrasp(end, true_model->targetIndex()) &&
-                   true_model->objectsOffTable(end).empty();
+                   true_model->objectsOffTable(execution.trueState()).empty();
   for (double s : record.result.replan_s) {
     record.replan_s_sum += s;
     record.replan_s_sumsq += s * s;

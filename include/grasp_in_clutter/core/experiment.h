@@ -28,7 +28,7 @@ struct RunSpec {
 struct RunRecord {
   RunSpec spec;
   RunResult result;
-  bool success = false;  // in the true execution world: target in the pre-grasp region, nothing dropped
+  bool success = false;  // stopped with the target in the pre-grasp region, nothing off the table
   double replan_s_sum = 0, replan_s_sumsq = 0;
 };
 

@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Draws the paper's Fig. 4a-d from a results CSV of the experiment tool:
+success rate, mean re-plans, mean execution cost of the successes (log
+scale) and mean elapsed time of the successes, per uncertainty level and
+planner, with 95% confidence intervals of the mean.
+
+    /usr/bin/python3 scripts/plot_results.py docs/results/results.csv docs/results/fig4.png
+"""
+import csv
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+LEVELS = ["none", "low", "medium", "high"]
+
+
+def mean_ci(values):
+    n = len(values)
+    if n == 0:
+        return float("nan"), 0.0
+    mean = sum(values) / n
+    if n == 1:
+        return mean, 0.0
+    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
+    return mean, 1.96 * sd / math.sqrt(n)
+
+
+def main(path, out):
+    rows = list(csv.DictReader(open(path)))
+    planners = sorted({r["planner"] for r in rows}, reverse=True)  # OR first
+    fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
+    panels = [
+        ("(a) success rate [%]", lambda rs: ([100.0 * sum(r["success"] == "1" for r in rs) / len(rs)], False)),
+        ("(b) re-plans", lambda rs: ([float(r["replans"]) for r in rs], True)),
+        ("(c) execution cost (successes)", lambda rs: ([float(r["execution_cost"]) for r in rs if r["success"] == "1"], True)),
+        ("(d) elapsed time [s] (successes)", lambda rs: ([float(r["elapsed_s"]) for r in rs if r["success"] == "1"], True)),
+    ]
+    for axis, (title, values_of) in zip(axes, panels):
+        for offset, planner in enumerate(planners):
+            xs, ys, errs = [], [], []
+            for i, level in enumerate(LEVELS):
+                rs = [r for r in rows if r["planner"] == planner and r["level"] == level]
+                if not rs:
+                    continue
+                values, with_ci = values_of(rs)
+                mean, ci = mean_ci(values) if with_ci else (values[0], 0.0)
+                xs.append(i + (offset - 0.5) * 0.1)
+                ys.append(mean)
+                errs.append(ci)
+            axis.errorbar(xs, ys, yerr=errs, marker="o", capsize=3, label=planner)
+        axis.set_title(title)
+        axis.set_xticks(range(len(LEVELS)))
+        axis.set_xticklabels(LEVELS)
+        if "cost" in title:
+            axis.set_yscale("log")
+        axis.grid(alpha=0.3)
+    axes[0].legend()
+    counts = {p: sum(r["planner"] == p for r in rows) for p in planners}
+    fig.suptitle("grasp_in_clutter simulation study: " + ", ".join(f"{p} {n} runs" for p, n in counts.items()))
+    fig.tight_layout()
+    fig.savefig(out, dpi=100)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2])

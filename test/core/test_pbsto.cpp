@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include "grasp_in_clutter/core/pbsto.h"
+#include "grasp_in_clutter/core/random_scene.h"
+#include "grasp_in_clutter/core/straight_line.h"
+#include "test_helpers.h"
+
+namespace gic {
+namespace {
+
+PlannerOptions plannerOptions(int threads) {
+  PlannerOptions o = loadPlannerOptions(std::string(GIC_SOURCE_DIR) + "/config/planner.yaml");
+  o.pbsto.threads = threads;
+  return o;
+}
+
+// The target off to the side; the initial controls go straight ahead, so
+// the straight line ends far from it and there is cost to remove.
+struct OffsetScene {
+  OffsetScene() {
+    Scene s;
+    s.objects = {test::cylinder("target", 0.08, 0.02), test::box("object_1", -0.15, 0.15)};
+    model = WorldModel::build(s, test::worldOptions());
+    x0 = model->initialState();
+    controls.assign(6, Control(0.0, 0.04, 0.0, 0.0));
+  }
+  std::shared_ptr<const WorldModel> model;
+  WorldState x0;
+  std::vector<Control> controls;
+};
+
+TEST(Pbsto, LowersTheCostAndNeverRaisesIt) {
+  OffsetScene scene;
+  Pbsto planner(scene.model, plannerOptions(2), 0);
+  const PbstoResult none = planner.optimize(scene.x0, scene.controls, 0, 1);
+  const PbstoResult some = planner.optimize(scene.x0, scene.controls, 20, 1);
+  EXPECT_EQ(none.iterations, 0);
+  EXPECT_GT(some.iterations, 0);
+  EXPECT_LT(some.plan.cost, 0.5 * none.plan.cost);
+  // The cost each iteration keeps is never above the one before (lines 10-13).
+  double previous = none.plan.cost;
+  for (int iterations = 1; iterations <= 4; ++iterations) {
+    const double cost = planner.optimize(scene.x0, scene.controls, iterations, 7).plan.cost;
+    EXPECT_LE(cost, previous);
+    previous = cost;
+  }
+}
+
+TEST(Pbsto, PredictedStatesMatchAReplayOfTheControls) {
+  OffsetScene scene;
+  Pbsto planner(scene.model, plannerOptions(2), 0);
+  const PbstoResult r = planner.optimize(scene.x0, scene.controls, 5, 3);
+  ASSERT_EQ(r.plan.states.size(), r.plan.controls.size() + 1);
+  World world(scene.model);
+  world.setState(scene.x0);
+  for (const Control& u : r.plan.controls) ASSERT_TRUE(world.step(u, 1.0).ok);
+  EXPECT_EQ(world.state().robot, r.plan.states.back().robot);
+  EXPECT_EQ(world.state().objects[0].position, r.plan.states.back().objects[0].position);
+}
+
+TEST(Pbsto, SameResultForAnyNumberOfThreads) {
+  // Paper scene 2, aimed off to the side so that the iterations have work.
+  const auto model = WorldModel::build(makeRandomScene(2), test::worldOptions());
+  const WorldState x0 = model->initialState();
+  const std::vector<Control> controls(6, Control(0.02, 0.04, 0.0, 0.0));
+  Pbsto one(model, plannerOptions(1), 0), two(model, plannerOptions(2), 0),
+      three(model, plannerOptions(3), 0);
+  const PbstoResult a = one.optimize(x0, controls, 4, 11);
+  const PbstoResult b = two.optimize(x0, controls, 4, 11);
+  const PbstoResult c = three.optimize(x0, controls, 4, 11);
+  ASSERT_GT(a.iterations, 0);
+  EXPECT_EQ(one.threads(), 1);
+  EXPECT_EQ(two.threads(), 2);
+  ASSERT_EQ(a.plan.controls.size(), b.plan.controls.size());
+  ASSERT_EQ(a.plan.controls.size(), c.plan.controls.size());
+  for (size_t t = 0; t < a.plan.controls.size(); ++t) {
+    EXPECT_EQ(a.plan.controls[t], b.plan.controls[t]) << t;
+    EXPECT_EQ(a.plan.controls[t], c.plan.controls[t]) << t;
+  }
+  EXPECT_EQ(a.plan.cost, b.plan.cost);
+  EXPECT_EQ(a.plan.cost, c.plan.cost);
+  // And another seed explores differently.
+  EXPECT_NE(one.optimize(x0, controls, 4, 12).plan.cost, a.plan.cost);
+}
+
+TEST(Pbsto, StopsAtTheGoalAndCutsTheSequenceShort) {
+  // The target 10 cm ahead of the grasp point: two 0.05 m/s actions reach it,
+  // so ten straight actions are cut short once the goal is reached.
+  Scene s;
+  s.robot = {0.0, -0.15, M_PI / 2, 0.12};
+  s.objects = {test::cylinder("target", 0.0, 0.0), test::box("object_1", 0.2, 0.2)};
+  const auto model = WorldModel::build(s, test::worldOptions());
+  Pbsto planner(model, plannerOptions(2), 0);
+  const WorldState x0 = model->initialState();
+  std::vector<Control> controls(10, Control(0.0, 0.05, 0.0, 0.0));
+  const PbstoResult nominal = planner.optimize(x0, controls, 0, 1);
+  EXPECT_FALSE(planner.reachesGoal(nominal.plan));  // ten actions overshoot by 40 cm
+  const PbstoResult r = planner.optimize(x0, controls, 50, 1);
+  EXPECT_TRUE(r.below_threshold);
+  EXPECT_TRUE(r.cut_short);
+  EXPECT_LT(r.plan.controls.size(), controls.size());
+  EXPECT_GE(static_cast<int>(r.plan.controls.size()), planner.options().pbsto.min_steps);
+  EXPECT_TRUE(model->inPregrasp(r.plan.states.back(), 0));
+}
+
+}  // namespace
+}  // namespace gic
