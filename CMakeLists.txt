@@ -36,6 +36,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 # The ROS-free core: scene, MuJoCo world, (later) cost, PBSTO, OR, NR.
 # It must not include ROS headers: the core_is_ros_free check of `make test`.
 add_library(grasp_in_clutter_core
+  src/core/base_transform.cpp
   src/core/cost.cpp
   src/core/execution_tracker.cpp
   src/core/experiment.cpp
@@ -43,6 +44,7 @@ add_library(grasp_in_clutter_core
   src/core/number_format.cpp
   src/core/pbsto.cpp
   src/core/planner_options.cpp
+  src/core/pose_tracker.cpp
   src/core/random_scene.cpp
   src/core/replanning.cpp
   src/core/scene.cpp
@@ -51,6 +53,7 @@ add_library(grasp_in_clutter_core
   src/core/state_deviation.cpp
   src/core/straight_line.cpp
   src/core/thread_pool.cpp
+  src/core/velocity_limiter.cpp
   src/core/uncertainty.cpp
   src/core/world.cpp
   src/core/world_model.cpp
@@ -98,6 +101,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_pbsto.cpp
     test/core/test_replanning.cpp
     test/core/test_experiment.cpp
+    test/core/test_base_control.cpp
+    test/core/test_pose_tracker.cpp
     test/core/test_main.cpp
   )
   target_link_libraries(test_core grasp_in_clutter_core)
