@@ -8,25 +8,34 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
+  actionlib
   actionlib_msgs
+  diagnostic_updater
   geometry_msgs
   message_generation
+  nav_msgs
+  nodelet
+  pluginlib
+  roscpp
   std_msgs
+  tf2_ros
+  visualization_msgs
 )
 find_package(Eigen3 REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
-add_message_files(FILES ObjectState.msg WorldState.msg)
+add_message_files(FILES GripperVelocity.msg ObjectState.msg WorldState.msg)
 add_service_files(FILES LoadScene.srv)
 add_action_files(FILES GraspInClutter.action)
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES grasp_in_clutter_core
-  CATKIN_DEPENDS actionlib_msgs geometry_msgs message_runtime std_msgs
+  LIBRARIES grasp_in_clutter_core grasp_in_clutter_nodelets
+  CATKIN_DEPENDS actionlib actionlib_msgs diagnostic_updater geometry_msgs message_runtime nav_msgs
+    nodelet pluginlib roscpp std_msgs tf2_ros visualization_msgs
   DEPENDS EIGEN3
 )
 
@@ -79,7 +88,21 @@ target_link_libraries(experiment grasp_in_clutter_core)
 add_executable(bench_planner src/tools/bench_planner.cpp)
 target_link_libraries(bench_planner grasp_in_clutter_core)
 
-install(TARGETS grasp_in_clutter_core
+# ---------------------------------------------------------------------------
+# The ROS layer: thin nodelets over the core, one plugin library.
+add_library(grasp_in_clutter_nodelets
+  src/ros/base_controller_nodelet.cpp
+  src/ros/conversions.cpp
+  src/ros/planner_nodelet.cpp
+  src/ros/ros_execution_world.cpp
+  src/ros/sim_world_nodelet.cpp
+  src/ros/state_estimator_nodelet.cpp
+)
+target_link_libraries(grasp_in_clutter_nodelets grasp_in_clutter_core ${catkin_LIBRARIES})
+target_compile_options(grasp_in_clutter_nodelets PRIVATE -Wall -Wextra)
+add_dependencies(grasp_in_clutter_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS grasp_in_clutter_core grasp_in_clutter_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
@@ -87,6 +110,7 @@ install(TARGETS grasp_demo bench_world make_scene experiment bench_planner
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

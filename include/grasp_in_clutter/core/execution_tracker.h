@@ -36,6 +36,7 @@ class ExecutionTracker {
     recordPlanning(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     result_.unstable_rollouts += result.unstable_rollouts;
     if (!result.last_problem.empty()) result_.last_unstable_problem = result.last_problem;
+    if (hooks_.on_plan) hooks_.on_plan(result.plan.states);
     return result;
   }
 

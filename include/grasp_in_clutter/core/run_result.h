@@ -47,9 +47,12 @@ struct Progress {
 
 // Hooks an executor calls: progress for feedback, stop_requested polled
 // before every action and every PBSTO call.
+struct WorldState;
 struct RunHooks {
   std::function<void(const Progress&)> on_progress;
   std::function<bool()> stop_requested;
+  // After every PBSTO call: the states the new plan predicts (for rviz).
+  std::function<void(const std::vector<WorldState>&)> on_plan;
 };
 
 }  // namespace gic

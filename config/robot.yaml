@@ -1,0 +1,9 @@
+# The real robot's fixed geometry and the base's limits (shared by the
+# base controller, the state estimator and the simulated world).
+# gripper_in_base: where the UR5 holds the gripper's palm centre in the
+# Ridgeback's base frame, and the gripper's heading relative to the base.
+# Measure it on your robot; these are the values the simulation uses.
+gripper_in_base: {x: 0.8, y: 0.0, yaw: 0.0}
+# The Ridgeback's own limits (ridgeback_control/config/control.yaml).
+limits: {max_linear: 1.1, max_linear_accel: 2.5, max_angular: 2.0, max_angular_accel: 1.0}
+cmd_timeout: 0.25   # s: zero twist when no command came for this long (as the Ridgeback's controller)

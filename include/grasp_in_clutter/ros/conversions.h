@@ -1,0 +1,29 @@
+// Between the ROS messages and the core's types. The only place that knows both.
+#pragma once
+
+#include <grasp_in_clutter/WorldState.h>
+
+#include <string>
+
+#include "grasp_in_clutter/core/scene.h"
+#include "grasp_in_clutter/core/world_model.h"
+#include "grasp_in_clutter/core/world_state.h"
+
+namespace gic::ros_bridge {
+
+// A WorldState message for a core state of `model`'s scene.
+grasp_in_clutter::WorldState toMessage(const WorldState& state, const WorldModel& model,
+                                       const std::string& frame_id);
+
+// The core state in `model`'s object order, from a message naming objects.
+// Returns false with `problem` naming the first object the message lacks,
+// or a non-finite value.
+bool fromMessage(const grasp_in_clutter::WorldState& msg, const WorldModel& model, WorldState& out,
+                 std::string& problem);
+
+// The scene that nodes agree on: a scene file if given, else random paper
+// scene `seed` (the planning world at `uncertainty` when `planning`).
+Scene sceneFromParameters(const std::string& scene_file, int seed, const std::string& uncertainty,
+                          bool planning);
+
+}  // namespace gic::ros_bridge

@@ -1,0 +1,52 @@
+// The execution world of the ROS stack: observations from /world_state,
+// commands to the base controller on gripper_velocity at a fixed rate. OR
+// and NR drive it exactly as they drive the in-process world.
+#pragma once
+
+#include <grasp_in_clutter/WorldState.h>
+#include <ros/ros.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <string>
+
+#include "grasp_in_clutter/core/execution_world.h"
+#include "grasp_in_clutter/core/world_model.h"
+
+namespace gic::ros_bridge {
+
+class RosExecutionWorld : public ExecutionWorld {
+ public:
+  RosExecutionWorld(ros::NodeHandle& nh, std::shared_ptr<const WorldModel> planning_model,
+                    double command_rate, double state_timeout);
+
+  // Waits up to `timeout` for a world state; false if none came.
+  bool waitForState(double timeout);
+
+  WorldState observe() override;  // throws std::runtime_error if the state is lost
+  bool execute(const Control& u, double duration, std::string& problem) override;
+  bool closeGripper(int object, double rate, double duration) override;
+  void stop() override;
+
+  // Set from the action server's thread: ends execute() early.
+  void requestStop(bool stop) { stop_requested_ = stop; }
+
+ private:
+  void onState(const grasp_in_clutter::WorldState::ConstPtr& msg);
+  void publish(const Control& u);
+  // Publishes u at the command rate for `duration`; false if stopped.
+  bool hold(const Control& u, double duration, std::string& problem);
+
+  std::shared_ptr<const WorldModel> model_;
+  ros::Publisher command_pub_;
+  ros::Subscriber state_sub_;
+  double command_rate_, state_timeout_;
+  std::mutex mutex_;
+  std::condition_variable arrived_;
+  grasp_in_clutter::WorldState::ConstPtr latest_;
+  ros::Time latest_arrival_;
+  std::atomic<bool> stop_requested_{false};
+};
+
+}  // namespace gic::ros_bridge

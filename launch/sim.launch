@@ -1,0 +1,48 @@
+<!-- The simulated stack: the MuJoCo execution world standing in for the UR5,
+     the Ridgeback, the Robotiq and the OptiTrack, and the same state
+     estimator, base controller and planner as on the real robot, all in one
+     nodelet manager. Send a goal to /grasp_in_clutter (see README). -->
+<launch>
+  <arg name="scene" default="" doc="a scene file; empty: random paper scene 'seed'"/>
+  <arg name="seed" default="0"/>
+  <arg name="uncertainty" default="none" doc="none, low, medium or high"/>
+  <arg name="rviz" default="false"/>
+  <arg name="threads" default="0" doc="planner threads, 0 = one per core"/>
+  <arg name="manager" default="grasp_in_clutter_manager"/>
+
+  <group>
+    <param name="scene_file" value="$(arg scene)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="uncertainty" value="$(arg uncertainty)"/>
+
+    <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+
+    <node pkg="nodelet" type="nodelet" name="sim_world" args="load grasp_in_clutter/sim_world $(arg manager)" output="screen">
+      <rosparam command="load" file="$(find grasp_in_clutter)/config/robot.yaml"/>
+      <param name="scene_file" value="$(arg scene)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="uncertainty" value="$(arg uncertainty)"/>
+    </node>
+
+    <node pkg="nodelet" type="nodelet" name="state_estimator" args="load grasp_in_clutter/state_estimator $(arg manager)" output="screen">
+      <rosparam command="load" file="$(find grasp_in_clutter)/config/robot.yaml"/>
+      <rosparam command="load" file="$(find grasp_in_clutter)/config/mocap.yaml"/>
+      <param name="scene_file" value="$(arg scene)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="uncertainty" value="$(arg uncertainty)"/>
+    </node>
+
+    <node pkg="nodelet" type="nodelet" name="base_controller" args="load grasp_in_clutter/base_controller $(arg manager)" output="screen">
+      <rosparam command="load" file="$(find grasp_in_clutter)/config/robot.yaml"/>
+    </node>
+
+    <node pkg="nodelet" type="nodelet" name="planner" args="load grasp_in_clutter/planner $(arg manager)" output="screen">
+      <param name="scene_file" value="$(arg scene)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="uncertainty" value="$(arg uncertainty)"/>
+      <param name="threads" value="$(arg threads)"/>
+    </node>
+  </group>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find grasp_in_clutter)/config/grasp_in_clutter.rviz"/>
+</launch>

@@ -1,0 +1,14 @@
+<library path="lib/libgrasp_in_clutter_nodelets">
+  <class name="grasp_in_clutter/planner" type="gic::ros_bridge::PlannerNodelet" base_class_type="nodelet::Nodelet">
+    <description>Serves the GraspInClutter action with online (Alg. 2) or naive (Alg. 3) re-planning.</description>
+  </class>
+  <class name="grasp_in_clutter/state_estimator" type="gic::ros_bridge::StateEstimatorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Fuses OptiTrack rigid-body poses into /world_state.</description>
+  </class>
+  <class name="grasp_in_clutter/base_controller" type="gic::ros_bridge::BaseControllerNodelet" base_class_type="nodelet::Nodelet">
+    <description>Maps gripper velocities to Ridgeback twists, with limits, a command timeout and an e-stop.</description>
+  </class>
+  <class name="grasp_in_clutter/sim_world" type="gic::ros_bridge::SimWorldNodelet" base_class_type="nodelet::Nodelet">
+    <description>The MuJoCo execution world standing in for the robot and the motion capture.</description>
+  </class>
+</library>

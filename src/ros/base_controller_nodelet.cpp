@@ -1,0 +1,115 @@
+// base_controller: the planner's gripper velocity (GripperVelocity, table
+// frame) to the Ridgeback's body twist on cmd_vel through the fixed
+// gripper-in-base transform (core/base_transform.h), and the opening rate to
+// an opening command for the Robotiq on gripper/command. After
+// diff_drive_controller: velocity and acceleration limits, non-finite
+// commands ignored, zero twist once no command has come for cmd_timeout,
+// and e_stop (true) latches zero until it is released (false).
+#include <geometry_msgs/Twist.h>
+#include <grasp_in_clutter/GripperVelocity.h>
+#include <grasp_in_clutter/WorldState.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/Float64.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include "grasp_in_clutter/core/base_transform.h"
+#include "grasp_in_clutter/core/velocity_limiter.h"
+#include "grasp_in_clutter/ros/params.h"
+
+namespace gic::ros_bridge {
+
+class BaseControllerNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    mount_ = mountParam(pnh);
+    limits_.max_linear = positiveParam(pnh, "limits/max_linear", 1.1);
+    limits_.max_linear_accel = positiveParam(pnh, "limits/max_linear_accel", 2.5);
+    limits_.max_angular = positiveParam(pnh, "limits/max_angular", 2.0);
+    limits_.max_angular_accel = positiveParam(pnh, "limits/max_angular_accel", 1.0);
+    cmd_timeout_ = positiveParam(pnh, "cmd_timeout", 0.25);
+    max_opening_ = positiveParam(pnh, "max_opening", 0.14);
+    opening_lookahead_ = positiveParam(pnh, "opening_lookahead", 0.25);
+    twist_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+    gripper_pub_ = nh.advertise<std_msgs::Float64>("gripper/command", 1);
+    command_sub_ = nh.subscribe("gripper_velocity", 1, &BaseControllerNodelet::onCommand, this);
+    state_sub_ = nh.subscribe("world_state", 1, &BaseControllerNodelet::onState, this);
+    estop_sub_ = nh.subscribe("e_stop", 1, &BaseControllerNodelet::onEStop, this);
+    timer_ = nh.createTimer(ros::Duration(1.0 / positiveParam(pnh, "rate", 50.0)),
+                            &BaseControllerNodelet::update, this);
+  }
+
+  void onCommand(const grasp_in_clutter::GripperVelocity& msg) {
+    if (!std::isfinite(msg.x_dot) || !std::isfinite(msg.y_dot) || !std::isfinite(msg.rotation_dot) ||
+        !std::isfinite(msg.opening_dot)) {
+      NODELET_WARN_THROTTLE(1.0, "base_controller: ignoring a non-finite gripper_velocity command");
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    command_ = msg;
+    last_command_ = ros::Time::now();
+    have_command_ = true;
+  }
+
+  void onState(const grasp_in_clutter::WorldState& msg) {
+    if (!std::isfinite(msg.robot_rotation) || !std::isfinite(msg.gripper_opening)) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    base_theta_ = msg.robot_rotation - mount_.yaw;
+    opening_ = msg.gripper_opening;
+    have_state_ = true;
+  }
+
+  void onEStop(const std_msgs::Bool& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (msg.data && !estopped_) NODELET_WARN("base_controller: e-stop pressed: the base is held at zero");
+    if (!msg.data && estopped_) NODELET_INFO("base_controller: e-stop released");
+    estopped_ = msg.data;
+  }
+
+  void update(const ros::TimerEvent& event) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const ros::Time now = ros::Time::now();
+    const bool fresh = have_command_ && (now - last_command_).toSec() <= cmd_timeout_;
+    BaseTwist wanted;
+    if (fresh && !estopped_ && have_state_)
+      wanted = gripperToBaseTwist(Eigen::Vector3d(command_.x_dot, command_.y_dot, command_.rotation_dot),
+                                  base_theta_, mount_);
+    const double dt = event.last_real.isZero() ? 0.0 : (event.current_real - event.last_real).toSec();
+    // Stopping is not rate limited: a timed-out or e-stopped base gets zero at once.
+    output_ = (fresh && !estopped_) ? limitTwist(wanted, output_, dt, limits_) : BaseTwist{};
+    geometry_msgs::Twist twist;
+    twist.linear.x = output_.vx;
+    twist.linear.y = output_.vy;
+    twist.angular.z = output_.wz;
+    twist_pub_.publish(twist);
+    if (fresh && !estopped_ && have_state_) {
+      std_msgs::Float64 opening;
+      opening.data = std::clamp(opening_ + command_.opening_dot * opening_lookahead_, 0.0, max_opening_);
+      gripper_pub_.publish(opening);
+    }
+  }
+
+  GripperInBase mount_;
+  VelocityLimits limits_;
+  double cmd_timeout_ = 0.25, max_opening_ = 0.14, opening_lookahead_ = 0.25;
+  std::mutex mutex_;
+  grasp_in_clutter::GripperVelocity command_;
+  ros::Time last_command_;
+  bool have_command_ = false, have_state_ = false, estopped_ = false;
+  double base_theta_ = 0.0, opening_ = 0.0;
+  BaseTwist output_;
+  ros::Publisher twist_pub_, gripper_pub_;
+  ros::Subscriber command_sub_, state_sub_, estop_sub_;
+  ros::Timer timer_;
+};
+
+}  // namespace gic::ros_bridge
+
+PLUGINLIB_EXPORT_CLASS(gic::ros_bridge::BaseControllerNodelet, nodelet::Nodelet)

@@ -1,0 +1,207 @@
+// planner: serves the GraspInClutter action. For each goal it runs OR
+// (Alg. 2) or NR (Alg. 3) from the core over RosExecutionWorld, with
+// x_current from /world_state and a planning model built from the scene
+// description it is given (shapes, masses, frictions; the poses come from
+// the world state). After move_base: the server is started last, the
+// execute callback polls for preemption and shutdown through the run's
+// stop hook, every abort carries a sentence, and the robot is commanded to
+// zero on every way out. Publishes the planned gripper path and markers.
+#include <actionlib/server/simple_action_server.h>
+#include <grasp_in_clutter/GraspInClutterAction.h>
+#include <nav_msgs/Path.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <atomic>
+#include <memory>
+
+#include "grasp_in_clutter/core/replanning.h"
+#include "grasp_in_clutter/ros/conversions.h"
+#include "grasp_in_clutter/ros/params.h"
+#include "grasp_in_clutter/ros/ros_execution_world.h"
+
+namespace gic::ros_bridge {
+
+using grasp_in_clutter::GraspInClutterAction;
+using grasp_in_clutter::GraspInClutterGoalConstPtr;
+using grasp_in_clutter::GraspInClutterResult;
+using Server = actionlib::SimpleActionServer<GraspInClutterAction>;
+
+class PlannerNodelet : public nodelet::Nodelet {
+ public:
+  ~PlannerNodelet() override {
+    shutting_down_ = true;
+    if (world_) world_->requestStop(true);
+    if (server_) server_->shutdown();
+  }
+
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    frame_ = param<std::string>(pnh, "table_frame", "table");
+    const std::string world_config = param<std::string>(pnh, "world_config", defaultConfigDir() + "/world.yaml");
+    const std::string planner_config = param<std::string>(pnh, "planner_config", defaultConfigDir() + "/planner.yaml");
+    const std::string scene_file = param<std::string>(pnh, "scene_file", "");
+    // A bad file stops the nodelet here, with the file and the field named.
+    options_ = loadPlannerOptions(planner_config);
+    options_.pbsto.threads = param(pnh, "threads", options_.pbsto.threads);
+    model_ = WorldModel::build(sceneFromParameters(scene_file, param(pnh, "seed", 0),
+                                                   param<std::string>(pnh, "uncertainty", "none"), true),
+                               loadWorldOptions(world_config), scene_file.empty() ? "random scene" : scene_file);
+    state_wait_ = positiveParam(pnh, "state_wait", 3.0);
+    world_ = std::make_unique<RosExecutionWorld>(nh, model_, positiveParam(pnh, "command_rate", 20.0),
+                                                 positiveParam(pnh, "state_timeout", 1.0));
+    path_pub_ = nh.advertise<nav_msgs::Path>("grasp_in_clutter/planned_path", 1, true);
+    marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("grasp_in_clutter/markers", 1, true);
+    server_ = std::make_unique<Server>(nh, "grasp_in_clutter",
+                                       [this](const GraspInClutterGoalConstPtr& goal) { execute(goal); }, false);
+    server_->start();
+    NODELET_INFO("planner: serving grasp_in_clutter with %zu objects in the planning scene",
+                 model_->scene().objects.size());
+  }
+
+  void finish(uint8_t outcome, const std::string& message, GraspInClutterResult result = {}) {
+    world_->stop();
+    result.outcome = outcome;
+    result.message = message;
+    if (outcome == GraspInClutterResult::SUCCEEDED) {
+      server_->setSucceeded(result, message);
+    } else if (outcome == GraspInClutterResult::PREEMPTED) {
+      server_->setPreempted(result, message);
+    } else {
+      NODELET_WARN("planner: goal aborted: %s", message.c_str());
+      server_->setAborted(result, message);
+    }
+  }
+
+  void execute(const GraspInClutterGoalConstPtr& goal) {
+    world_->requestStop(false);
+    const int target = goal->target.empty() ? -1 : model_->scene().indexOf(goal->target);
+    if (target < 0)
+      return finish(GraspInClutterResult::INVALID_GOAL,
+                    goal->target.empty() ? "the goal names no target"
+                                         : "unknown target '" + goal->target + "': no such object in the planning scene");
+    if (goal->strategy > grasp_in_clutter::GraspInClutterGoal::NAIVE_REPLANNING)
+      return finish(GraspInClutterResult::INVALID_GOAL, "unknown strategy " + std::to_string(goal->strategy));
+    if (!world_->waitForState(state_wait_))
+      return finish(GraspInClutterResult::NO_STATE,
+                    "no world state with a tracked robot within " + std::to_string(state_wait_) + " s");
+
+    PlannerOptions options = options_;
+    if (goal->time_limit.toSec() > 0) options.replan.time_limit = goal->time_limit.toSec();
+    try {
+      Pbsto planner(model_, options, target);
+      RunHooks hooks;
+      hooks.stop_requested = [this] {
+        const bool stop = shutting_down_ || !ros::ok() || server_->isPreemptRequested();
+        if (stop) world_->requestStop(true);
+        return stop;
+      };
+      hooks.on_progress = [this](const Progress& p) {
+        grasp_in_clutter::GraspInClutterFeedback f;
+        f.phase = phaseName(p.phase);
+        f.executed_actions = p.executed_actions;
+        f.replans = p.replans;
+        f.predicted_cost = p.predicted_cost;
+        f.state_deviation = p.state_deviation;
+        f.last_replan_time = ros::Duration(p.last_replan_s);
+        server_->publishFeedback(f);
+      };
+      hooks.on_plan = [this, target](const std::vector<WorldState>& states) { publishPlan(states, target); };
+      const Strategy strategy = goal->strategy == grasp_in_clutter::GraspInClutterGoal::NAIVE_REPLANNING
+                                    ? Strategy::kNaiveReplanning
+                                    : Strategy::kOnlineReplanning;
+      const RunResult r = runStrategy(strategy, planner, *world_, static_cast<std::uint64_t>(ros::Time::now().toNSec()), hooks);
+      GraspInClutterResult result;
+      result.grasped = r.grasped;
+      result.replans = r.replans;
+      result.execution_cost = r.execution_cost;
+      result.elapsed = ros::Duration(r.elapsed_s);
+      result.initial_planning_time = ros::Duration(r.initial_plan_s);
+      switch (r.outcome) {
+        case Outcome::kSucceeded: return finish(GraspInClutterResult::SUCCEEDED, r.message, result);
+        case Outcome::kObjectDropped: return finish(GraspInClutterResult::OBJECT_DROPPED, r.message, result);
+        case Outcome::kTimedOut: return finish(GraspInClutterResult::TIMED_OUT, r.message, result);
+        case Outcome::kStopped: return finish(GraspInClutterResult::PREEMPTED, "the goal was preempted or cancelled", result);
+        case Outcome::kError: return finish(GraspInClutterResult::PLANNER_ERROR, r.message, result);
+      }
+    } catch (const std::exception& e) {
+      return finish(GraspInClutterResult::PLANNER_ERROR, std::string("planner failed: ") + e.what());
+    }
+  }
+
+  void publishPlan(const std::vector<WorldState>& states, int target) {
+    if (states.empty()) return;
+    nav_msgs::Path path;
+    path.header.frame_id = frame_;
+    path.header.stamp = ros::Time::now();
+    const double reach = model_->gripper().grasp_point;
+    for (const WorldState& x : states) {
+      geometry_msgs::PoseStamped p;
+      p.header = path.header;
+      p.pose.position.x = x.robot[kRobotX] + reach * std::cos(x.robot[kRobotRotation]);
+      p.pose.position.y = x.robot[kRobotY] + reach * std::sin(x.robot[kRobotRotation]);
+      p.pose.position.z = 0.03;
+      p.pose.orientation.z = std::sin(0.5 * x.robot[kRobotRotation]);
+      p.pose.orientation.w = std::cos(0.5 * x.robot[kRobotRotation]);
+      path.poses.push_back(p);
+    }
+    path_pub_.publish(path);
+
+    visualization_msgs::MarkerArray markers;
+    visualization_msgs::Marker table;
+    table.header = path.header;
+    table.ns = "table";
+    table.type = visualization_msgs::Marker::CUBE;
+    table.pose.position.z = -0.01;
+    table.pose.orientation.w = 1.0;
+    table.scale.x = model_->scene().table.size_x;
+    table.scale.y = model_->scene().table.size_y;
+    table.scale.z = 0.02;
+    table.color.r = 0.8, table.color.g = 0.7, table.color.b = 0.55, table.color.a = 1.0;
+    markers.markers.push_back(table);
+    auto objects = [&](const WorldState& x, const std::string& ns, float alpha) {
+      for (int i = 0; i < model_->objectCount(); ++i) {
+        const ObjectSpec& o = model_->scene().objects[i];
+        visualization_msgs::Marker m;
+        m.header = path.header;
+        m.ns = ns;
+        m.id = i;
+        m.type = o.shape == Shape::kBox ? visualization_msgs::Marker::CUBE : visualization_msgs::Marker::CYLINDER;
+        m.pose.position.x = x.objects[i].position.x();
+        m.pose.position.y = x.objects[i].position.y();
+        m.pose.position.z = x.objects[i].position.z();
+        m.pose.orientation.w = x.objects[i].orientation.w();
+        m.pose.orientation.x = x.objects[i].orientation.x();
+        m.pose.orientation.y = x.objects[i].orientation.y();
+        m.pose.orientation.z = x.objects[i].orientation.z();
+        m.scale.x = o.shape == Shape::kBox ? o.extent_x : 2 * o.radius;
+        m.scale.y = o.shape == Shape::kBox ? o.extent_y : 2 * o.radius;
+        m.scale.z = o.height;
+        m.color.a = alpha;
+        if (i == target) m.color.r = 0.9, m.color.g = 0.1, m.color.b = 0.1;
+        else m.color.r = 0.2, m.color.g = 0.5, m.color.b = 0.9;
+        markers.markers.push_back(m);
+      }
+    };
+    objects(states.front(), "objects", 1.0f);
+    objects(states.back(), "predicted_at_plan_end", 0.35f);
+    marker_pub_.publish(markers);
+  }
+
+  std::string frame_;
+  PlannerOptions options_;
+  std::shared_ptr<const WorldModel> model_;
+  double state_wait_ = 3.0;
+  std::unique_ptr<RosExecutionWorld> world_;
+  std::unique_ptr<Server> server_;
+  ros::Publisher path_pub_, marker_pub_;
+  std::atomic<bool> shutting_down_{false};
+};
+
+}  // namespace gic::ros_bridge
+
+PLUGINLIB_EXPORT_CLASS(gic::ros_bridge::PlannerNodelet, nodelet::Nodelet)
