@@ -131,6 +131,13 @@ if(CATKIN_ENABLE_TESTING)
   )
   target_link_libraries(test_core grasp_in_clutter_core)
   add_dependencies(test_core experiment)
+
+  # rostests: the nodelets in the simulated stack.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_stack test/ros/stack.test test/ros/test_stack.cpp)
+  target_link_libraries(test_stack ${catkin_LIBRARIES})
+  add_dependencies(test_stack grasp_in_clutter_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS})
+  add_rostest(test/ros/hz.test DEPENDENCIES grasp_in_clutter_nodelets)
   target_compile_definitions(test_core PRIVATE
     GIC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     GIC_EXPERIMENT_BIN="$<TARGET_FILE:experiment>"

@@ -59,6 +59,8 @@ std::optional<Outcome> ExecutionTracker::execute(const Control& u, double durati
   const WorldState before = current_;
   std::string problem;
   if (!world_.execute(u, duration, problem)) {
+    // An action cut short because a stop was asked for is a stop, not a fault.
+    if (hooks_.stop_requested && hooks_.stop_requested()) return Outcome::kStopped;
     result_.message = problem;
     return Outcome::kError;
   }

@@ -58,6 +58,9 @@ class PlannerNodelet : public nodelet::Nodelet {
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("grasp_in_clutter/markers", 1, true);
     server_ = std::make_unique<Server>(nh, "grasp_in_clutter",
                                        [this](const GraspInClutterGoalConstPtr& goal) { execute(goal); }, false);
+    // A preempt (cancel or a new goal) ends the action being executed at the
+    // next command cycle, not only between actions.
+    server_->registerPreemptCallback([this] { world_->requestStop(true); });
     server_->start();
     NODELET_INFO("planner: serving grasp_in_clutter with %zu objects in the planning scene",
                  model_->scene().objects.size());
