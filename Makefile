@@ -1,7 +1,7 @@
 # grasp_in_clutter: the two commands of the README.
 #   make demo   install what is needed, build, run the simulated stack headless
 #   make test   install what is needed, build, run every test; ends with "N passed, N failed"
-# Other targets: deps, build, bench, catkin-ws, lint, clean.
+# Other targets: demo-core (no ROS), deps, build, bench, catkin-ws, lint, clean.
 
 SHELL := /bin/bash
 # catkin needs Debian's python3 (with catkin_pkg), not a pyenv one on PATH.
@@ -19,9 +19,15 @@ DEBIAN_PACKAGES := \
   libdiagnostic-updater-dev libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \
   python3-matplotlib catkin-lint cmake g++ make
 
-.PHONY: demo test deps build tests bench catkin-ws lint clean
+.PHONY: demo demo-core test deps build tests bench catkin-ws lint clean
 
+# The simulated ROS stack, headless, grasping a target (scripts/demo.sh).
+# SEED, LEVEL (none|low|medium|high) and STRATEGY (OR|NR) choose the run.
 demo: build
+	BUILD=$(abspath $(BUILD)) bash scripts/demo.sh $(or $(SEED),3) $(or $(LEVEL),low) $(or $(STRATEGY),OR)
+
+# The same in-process, without ROS: the core alone.
+demo-core: build
 	$(BIN)/grasp_demo $(DEMO_ARGS)
 
 test: deps

@@ -190,6 +190,28 @@ class PlannerNodelet : public nodelet::Nodelet {
         markers.markers.push_back(m);
       }
     };
+    // The gripper now: palm and fingers (sizes of models/robot.xml).
+    const WorldState& now = states.front();
+    const double theta = now.robot[kRobotRotation], c = std::cos(theta), s = std::sin(theta);
+    auto part = [&](int id, double forward, double lateral, double length, double width) {
+      visualization_msgs::Marker m;
+      m.header = path.header;
+      m.ns = "gripper";
+      m.id = id;
+      m.type = visualization_msgs::Marker::CUBE;
+      m.pose.position.x = now.robot[kRobotX] + c * forward - s * lateral;
+      m.pose.position.y = now.robot[kRobotY] + s * forward + c * lateral;
+      m.pose.position.z = 0.03;
+      m.pose.orientation.z = std::sin(0.5 * theta);
+      m.pose.orientation.w = std::cos(0.5 * theta);
+      m.scale.x = length, m.scale.y = width, m.scale.z = 0.05;
+      m.color.r = m.color.g = m.color.b = 0.25f, m.color.a = 1.0f;
+      markers.markers.push_back(m);
+    };
+    const double half_opening = 0.5 * now.robot[kGripperOpening];
+    part(0, 0.0, 0.0, 0.02, 0.16);
+    part(1, 0.05, half_opening + 0.005, 0.08, 0.01);
+    part(2, 0.05, -half_opening - 0.005, 0.08, 0.01);
     objects(states.front(), "objects", 1.0f);
     objects(states.back(), "predicted_at_plan_end", 0.35f);
     marker_pub_.publish(markers);

@@ -1,0 +1,47 @@
+<!-- The real robot: UR5 on a Ridgeback with a Robotiq 2F gripper, objects
+     tracked by OptiTrack. Start these yourself first (README, "On the real
+     robot"): the mocap_optitrack driver (/mocap_node/<body>/pose), the
+     Ridgeback's base driver (takes /cmd_vel), the UR5 driver holding the
+     arm still, and a Robotiq driver bridged to /gripper/command and
+     /gripper/opening (std_msgs/Float64, metres).
+
+     The planner can run on a separate workstation: set planner_machine and
+     planner_address (a <machine> entry; the machine needs this package and
+     env-loader set up, see the ROS machine tag documentation). -->
+<launch>
+  <arg name="scene" doc="the planning scene: shapes, masses and frictions of the objects on the table"/>
+  <arg name="position_noise" default="0.0" doc="artificial mocap noise [m] (paper: 0.005, 0.01, 0.015)"/>
+  <arg name="threads" default="0"/>
+  <arg name="planner_machine" default="localhost"/>
+  <arg name="planner_address" default="localhost"/>
+  <arg name="planner_env_loader" default="/opt/ros/env.sh"/>
+
+  <machine name="$(arg planner_machine)" address="$(arg planner_address)"
+           env-loader="$(arg planner_env_loader)" default="never"
+           unless="$(eval planner_machine == 'localhost')"/>
+
+  <node pkg="nodelet" type="nodelet" name="robot_manager" args="manager" output="screen"/>
+
+  <node pkg="nodelet" type="nodelet" name="state_estimator" args="load grasp_in_clutter/state_estimator robot_manager" output="screen">
+    <rosparam command="load" file="$(find grasp_in_clutter)/config/robot.yaml"/>
+    <rosparam command="load" file="$(find grasp_in_clutter)/config/mocap.yaml"/>
+    <param name="scene_file" value="$(arg scene)"/>
+    <param name="position_noise" value="$(arg position_noise)"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="base_controller" args="load grasp_in_clutter/base_controller robot_manager" output="screen">
+    <rosparam command="load" file="$(find grasp_in_clutter)/config/robot.yaml"/>
+  </node>
+
+  <!-- Standalone, so that it can run on the planning workstation. -->
+  <node pkg="nodelet" type="nodelet" name="planner" args="standalone grasp_in_clutter/planner" output="screen"
+        machine="$(arg planner_machine)" if="$(eval planner_machine != 'localhost')">
+    <param name="scene_file" value="$(arg scene)"/>
+    <param name="threads" value="$(arg threads)"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="planner" args="standalone grasp_in_clutter/planner" output="screen"
+        if="$(eval planner_machine == 'localhost')">
+    <param name="scene_file" value="$(arg scene)"/>
+    <param name="threads" value="$(arg threads)"/>
+  </node>
+</launch>
