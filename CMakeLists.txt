@@ -17,6 +17,7 @@ find_package(catkin REQUIRED COMPONENTS
   nodelet
   pluginlib
   roscpp
+  rosgraph_msgs
   std_msgs
   tf2_ros
   visualization_msgs
@@ -35,7 +36,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES grasp_in_clutter_core grasp_in_clutter_nodelets
   CATKIN_DEPENDS actionlib actionlib_msgs diagnostic_updater geometry_msgs message_runtime nav_msgs
-    nodelet pluginlib roscpp std_msgs tf2_ros visualization_msgs
+    nodelet pluginlib roscpp rosgraph_msgs std_msgs tf2_ros visualization_msgs
   DEPENDS EIGEN3
 )
 
@@ -111,6 +112,7 @@ install(TARGETS grasp_demo bench_world make_scene experiment bench_planner
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/send_goal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

@@ -20,6 +20,7 @@
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <depend>geometry_msgs</depend>
@@ -28,6 +29,7 @@
   <depend>yaml-cpp</depend>
   <depend>mujoco</depend>
   <exec_depend>message_runtime</exec_depend>
+  <exec_depend>rviz</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
 

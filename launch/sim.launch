@@ -9,6 +9,9 @@
   <arg name="rviz" default="false"/>
   <arg name="threads" default="0" doc="planner threads, 0 = one per core"/>
   <arg name="manager" default="grasp_in_clutter_manager"/>
+  <arg name="use_sim_time" default="false" doc="the simulator publishes /clock"/>
+  <arg name="speedup" default="1.0" doc="with use_sim_time: how many times faster than real time"/>
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
   <group>
     <param name="scene_file" value="$(arg scene)"/>
@@ -22,6 +25,7 @@
       <param name="scene_file" value="$(arg scene)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="uncertainty" value="$(arg uncertainty)"/>
+      <param name="speedup" value="$(arg speedup)"/>
     </node>
 
     <node pkg="nodelet" type="nodelet" name="state_estimator" args="load grasp_in_clutter/state_estimator $(arg manager)" output="screen">

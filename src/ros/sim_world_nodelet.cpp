@@ -4,12 +4,15 @@
 // through the fixed base-gripper transform, steps the physics in real time,
 // and publishes mocap-like poses (/mocap_node/<body>/pose), the gripper's
 // opening, and the ground truth. Service load_scene swaps the scene.
+// With /use_sim_time it is the clock: it publishes /clock and runs at
+// ~speedup times real time (the other nodes follow /clock).
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <grasp_in_clutter/LoadScene.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Float64.h>
 
 #include <atomic>
@@ -42,6 +45,9 @@ class SimWorldNodelet : public nodelet::Nodelet {
     base_body_ = param<std::string>(pnh, "base_body", "ridgeback");
     cmd_timeout_ = positiveParam(pnh, "cmd_timeout", 0.25);
     mocap_noise_ = param(pnh, "mocap_noise", 0.0);
+    sim_time_ = param(nh, "/use_sim_time", false);
+    speedup_ = sim_time_ ? positiveParam(pnh, "speedup", 1.0) : 1.0;
+    if (sim_time_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 1);
     world_options_ = loadWorldOptions(param<std::string>(pnh, "world_config", defaultConfigDir() + "/world.yaml"));
     std::string problem;
     if (!load(param<std::string>(pnh, "scene_file", ""), param(pnh, "seed", 0),
@@ -54,8 +60,10 @@ class SimWorldNodelet : public nodelet::Nodelet {
     cmd_sub_ = nh.subscribe("cmd_vel", 1, &SimWorldNodelet::onTwist, this);
     gripper_sub_ = nh.subscribe("gripper/command", 1, &SimWorldNodelet::onGripper, this);
     load_srv_ = nh.advertiseService("sim_world/load_scene", &SimWorldNodelet::onLoadScene, this);
-    mocap_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / positiveParam(pnh, "mocap_rate", 120.0)),
-                                      &SimWorldNodelet::publishMocap, this);
+    mocap_period_ = 1.0 / positiveParam(pnh, "mocap_rate", 120.0);
+    if (!sim_time_)
+      mocap_timer_ = nh.createWallTimer(ros::WallDuration(mocap_period_),
+                                        [this](const ros::WallTimerEvent&) { publishMocap(); });
     running_ = true;
     physics_ = std::thread([this] { run(); });
   }
@@ -101,7 +109,7 @@ class SimWorldNodelet : public nodelet::Nodelet {
     }
     std::lock_guard<std::mutex> lock(mutex_);
     twist_ = {msg.linear.x, msg.linear.y, msg.angular.z};
-    last_twist_ = ros::WallTime::now();
+    last_twist_ = ros::Time::now();
   }
 
   void onGripper(const std_msgs::Float64& msg) {
@@ -110,31 +118,43 @@ class SimWorldNodelet : public nodelet::Nodelet {
     opening_target_ = msg.data;
   }
 
-  // Real time: one physics step every timestep of wall time.
+  // One physics step every timestep / speedup of wall time. In sim time the
+  // step advances /clock, and the mocap poses go out with it at their rate.
   void run() {
     const double dt = world_options_.physics.timestep;
-    ros::WallRate rate(1.0 / dt);
+    ros::WallRate rate(speedup_ / dt);
+    double sim_seconds = 0.0, next_mocap = 0.0;
     while (running_ && ros::ok()) {
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        const WorldState x = world_->state();
-        // Like the Ridgeback's controller: a twist older than cmd_timeout is zero.
-        const BaseTwist twist = (ros::WallTime::now() - last_twist_).toSec() > cmd_timeout_ ? BaseTwist{} : twist_;
-        const Eigen::Vector3d v = baseTwistToGripper(twist, x.robot[kRobotRotation] - mount_.yaw, mount_);
-        // The Robotiq drives to the commanded opening at up to 0.1 m/s.
-        const double opening_rate = std::clamp(5.0 * (opening_target_ - x.robot[kGripperOpening]), -0.1, 0.1);
-        const StepResult r = world_->stepPhysics(Control(v.x(), v.y(), v.z(), opening_rate), 1);
-        if (!r.ok) NODELET_ERROR_THROTTLE(1.0, "sim_world: %s", r.problem.c_str());
-        state_ = world_->state();
-        grasp_in_clutter::WorldState truth = toMessage(state_, *model_, frame_);
-        truth.header.stamp = ros::Time::now();
-        truth_pub_.publish(truth);
-        std_msgs::Float64 opening;
-        opening.data = state_.robot[kGripperOpening];
-        opening_pub_.publish(opening);
+      if (sim_time_) {
+        sim_seconds += dt;
+        rosgraph_msgs::Clock clock;
+        clock.clock = ros::Time(sim_seconds);
+        clock_pub_.publish(clock);
       }
+      step();
+      if (sim_time_)
+        for (; next_mocap <= sim_seconds; next_mocap += mocap_period_) publishMocap();
       rate.sleep();
     }
+  }
+
+  void step() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const WorldState x = world_->state();
+    // Like the Ridgeback's controller: a twist older than cmd_timeout is zero.
+    const BaseTwist twist = (ros::Time::now() - last_twist_).toSec() > cmd_timeout_ ? BaseTwist{} : twist_;
+    const Eigen::Vector3d v = baseTwistToGripper(twist, x.robot[kRobotRotation] - mount_.yaw, mount_);
+    // The Robotiq drives to the commanded opening at up to 0.1 m/s.
+    const double opening_rate = std::clamp(5.0 * (opening_target_ - x.robot[kGripperOpening]), -0.1, 0.1);
+    const StepResult r = world_->stepPhysics(Control(v.x(), v.y(), v.z(), opening_rate), 1);
+    if (!r.ok) NODELET_ERROR_THROTTLE(1.0, "sim_world: %s", r.problem.c_str());
+    state_ = world_->state();
+    grasp_in_clutter::WorldState truth = toMessage(state_, *model_, frame_);
+    truth.header.stamp = ros::Time::now();
+    truth_pub_.publish(truth);
+    std_msgs::Float64 opening;
+    opening.data = state_.robot[kGripperOpening];
+    opening_pub_.publish(opening);
   }
 
   void publishPose(const std::string& body, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
@@ -154,7 +174,7 @@ class SimWorldNodelet : public nodelet::Nodelet {
 
   double noise() { return noise_rng_.gaussian(0.0, mocap_noise_); }
 
-  void publishMocap(const ros::WallTimerEvent&) {
+  void publishMocap() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (state_.objects.empty()) return;
     const ros::Time stamp = ros::Time::now();
@@ -176,7 +196,10 @@ class SimWorldNodelet : public nodelet::Nodelet {
   std::unique_ptr<World> world_;
   WorldState state_;
   BaseTwist twist_;
-  ros::WallTime last_twist_;
+  ros::Time last_twist_;
+  bool sim_time_ = false;
+  double speedup_ = 1.0, mocap_period_ = 1.0 / 120.0;
+  ros::Publisher clock_pub_;
   double opening_target_ = 0.12;
   Rng noise_rng_{12345};
   std::map<std::string, ros::Publisher> pose_pubs_;
