@@ -140,6 +140,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_stack ${catkin_LIBRARIES})
   add_dependencies(test_stack grasp_in_clutter_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS})
   add_rostest(test/ros/hz.test DEPENDENCIES grasp_in_clutter_nodelets)
+  add_rostest_gtest(test_faults test/ros/faults.test test/ros/test_faults.cpp)
+  target_link_libraries(test_faults ${catkin_LIBRARIES})
+  add_dependencies(test_faults grasp_in_clutter_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS})
   target_compile_definitions(test_core PRIVATE
     GIC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     GIC_EXPERIMENT_BIN="$<TARGET_FILE:experiment>"

@@ -63,6 +63,8 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     base_theta_ = msg.robot_rotation - mount_.yaw;
     opening_ = msg.gripper_opening;
+    robot_stale_ = msg.robot_stale;
+    last_state_ = ros::Time::now();
     have_state_ = true;
   }
 
@@ -76,7 +78,9 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   void update(const ros::TimerEvent& event) {
     std::lock_guard<std::mutex> lock(mutex_);
     const ros::Time now = ros::Time::now();
-    const bool fresh = have_command_ && (now - last_command_).toSec() <= cmd_timeout_;
+    // Moving needs a fresh command and a tracked robot (its heading sets the transform).
+    const bool tracked = have_state_ && !robot_stale_ && (now - last_state_).toSec() <= cmd_timeout_;
+    const bool fresh = have_command_ && (now - last_command_).toSec() <= cmd_timeout_ && tracked;
     BaseTwist wanted;
     if (fresh && !estopped_ && have_state_)
       wanted = gripperToBaseTwist(Eigen::Vector3d(command_.x_dot, command_.y_dot, command_.rotation_dot),
@@ -102,7 +106,8 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   grasp_in_clutter::GripperVelocity command_;
   ros::Time last_command_;
-  bool have_command_ = false, have_state_ = false, estopped_ = false;
+  bool have_command_ = false, have_state_ = false, estopped_ = false, robot_stale_ = true;
+  ros::Time last_state_;
   double base_theta_ = 0.0, opening_ = 0.0;
   BaseTwist output_;
   ros::Publisher twist_pub_, gripper_pub_;

@@ -12,6 +12,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <atomic>
@@ -53,7 +54,13 @@ class PlannerNodelet : public nodelet::Nodelet {
                                loadWorldOptions(world_config), scene_file.empty() ? "random scene" : scene_file);
     state_wait_ = positiveParam(pnh, "state_wait", 3.0);
     world_ = std::make_unique<RosExecutionWorld>(nh, model_, positiveParam(pnh, "command_rate", 20.0),
-                                                 positiveParam(pnh, "state_timeout", 1.0));
+                                                 positiveParam(pnh, "state_timeout", 0.5),
+                                                 positiveParam(pnh, "robot_grace", 3.0),
+                                                 param<std::string>(pnh, "robot_body", "ridgeback"));
+    estop_sub_ = nh.subscribe<std_msgs::Bool>("e_stop", 1, [this](const std_msgs::Bool::ConstPtr& m) {
+      if (m->data && !estopped_) world_->requestStop(true);
+      estopped_ = m->data;
+    });
     path_pub_ = nh.advertise<nav_msgs::Path>("grasp_in_clutter/planned_path", 1, true);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("grasp_in_clutter/markers", 1, true);
     server_ = std::make_unique<Server>(nh, "grasp_in_clutter",
@@ -82,6 +89,9 @@ class PlannerNodelet : public nodelet::Nodelet {
 
   void execute(const GraspInClutterGoalConstPtr& goal) {
     world_->requestStop(false);
+    world_->clearStateLost();
+    if (estopped_)
+      return finish(GraspInClutterResult::E_STOPPED, "the e-stop is pressed: release it (e_stop false) first");
     const int target = goal->target.empty() ? -1 : model_->scene().indexOf(goal->target);
     if (target < 0)
       return finish(GraspInClutterResult::INVALID_GOAL,
@@ -99,7 +109,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       Pbsto planner(model_, options, target);
       RunHooks hooks;
       hooks.stop_requested = [this] {
-        const bool stop = shutting_down_ || !ros::ok() || server_->isPreemptRequested();
+        const bool stop = shutting_down_ || !ros::ok() || estopped_ || server_->isPreemptRequested();
         if (stop) world_->requestStop(true);
         return stop;
       };
@@ -124,6 +134,11 @@ class PlannerNodelet : public nodelet::Nodelet {
       result.execution_cost = r.execution_cost;
       result.elapsed = ros::Duration(r.elapsed_s);
       result.initial_planning_time = ros::Duration(r.initial_plan_s);
+      if (estopped_)
+        return finish(GraspInClutterResult::E_STOPPED,
+                      "the e-stop was pressed: the goal ended and the robot is held at zero", result);
+      if (world_->stateLost())
+        return finish(GraspInClutterResult::NO_STATE, r.message, result);
       switch (r.outcome) {
         case Outcome::kSucceeded: return finish(GraspInClutterResult::SUCCEEDED, r.message, result);
         case Outcome::kObjectDropped: return finish(GraspInClutterResult::OBJECT_DROPPED, r.message, result);
@@ -224,7 +239,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::unique_ptr<RosExecutionWorld> world_;
   std::unique_ptr<Server> server_;
   ros::Publisher path_pub_, marker_pub_;
-  std::atomic<bool> shutting_down_{false};
+  ros::Subscriber estop_sub_;
+  std::atomic<bool> shutting_down_{false}, estopped_{false};
 };
 
 }  // namespace gic::ros_bridge

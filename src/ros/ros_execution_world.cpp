@@ -9,8 +9,13 @@
 namespace gic::ros_bridge {
 
 RosExecutionWorld::RosExecutionWorld(ros::NodeHandle& nh, std::shared_ptr<const WorldModel> planning_model,
-                                     double command_rate, double state_timeout)
-    : model_(std::move(planning_model)), command_rate_(command_rate), state_timeout_(state_timeout) {
+                                     double command_rate, double state_timeout, double robot_grace,
+                                     std::string robot_body)
+    : model_(std::move(planning_model)),
+      command_rate_(command_rate),
+      state_timeout_(state_timeout),
+      robot_grace_(robot_grace),
+      robot_body_(std::move(robot_body)) {
   command_pub_ = nh.advertise<grasp_in_clutter::GripperVelocity>("gripper_velocity", 1);
   state_sub_ = nh.subscribe("world_state", 1, &RosExecutionWorld::onState, this);
 }
@@ -31,10 +36,17 @@ bool RosExecutionWorld::waitForState(double timeout) {
   });
 }
 
+bool RosExecutionWorld::robotTracked() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return latest_ && !latest_->robot_stale && (ros::Time::now() - latest_arrival_).toSec() < state_timeout_;
+}
+
 WorldState RosExecutionWorld::observe() {
-  if (!waitForState(state_timeout_))
-    throw std::runtime_error("no fresh world state for " + std::to_string(state_timeout_) +
-                             " s (is the state estimator running and the robot tracked?)");
+  if (!waitForState(robot_grace_)) {
+    state_lost_ = true;
+    throw std::runtime_error("lost the robot: no world state with rigid body '" + robot_body_ +
+                             "' tracked for " + std::to_string(robot_grace_) + " s");
+  }
   grasp_in_clutter::WorldState::ConstPtr msg;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -58,12 +70,35 @@ void RosExecutionWorld::publish(const Control& u) {
 
 bool RosExecutionWorld::hold(const Control& u, double duration, std::string& problem) {
   ros::Rate rate(command_rate_);
-  const ros::Time end = ros::Time::now() + ros::Duration(duration);
+  ros::Time end = ros::Time::now() + ros::Duration(duration);
   while (ros::Time::now() < end) {
     if (stop_requested_ || !ros::ok()) {
       stop();
       problem = "stopped on request";
       return false;
+    }
+    if (!robotTracked()) {
+      // The robot's tracking is gone: stop, wait up to the grace for it to
+      // come back, and then finish the action's remaining time.
+      const ros::Time paused = ros::Time::now();
+      ROS_WARN("planner: rigid body '%s' not tracked: robot stopped, waiting up to %.1f s",
+               robot_body_.c_str(), robot_grace_);
+      while (!robotTracked()) {
+        stop();
+        if (stop_requested_ || !ros::ok()) {
+          problem = "stopped on request";
+          return false;
+        }
+        if ((ros::Time::now() - paused).toSec() > robot_grace_) {
+          state_lost_ = true;
+          problem = "lost the robot: rigid body '" + robot_body_ + "' not tracked for " +
+                    std::to_string(robot_grace_) + " s";
+          return false;
+        }
+        rate.sleep();
+      }
+      end += ros::Time::now() - paused;
+      ROS_INFO("planner: rigid body '%s' tracked again: resuming", robot_body_.c_str());
     }
     publish(u);
     rate.sleep();

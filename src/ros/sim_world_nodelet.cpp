@@ -14,6 +14,9 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Float64.h>
+#include <std_msgs/String.h>
+
+#include <set>
 
 #include <atomic>
 #include <map>
@@ -59,6 +62,14 @@ class SimWorldNodelet : public nodelet::Nodelet {
     opening_pub_ = nh.advertise<std_msgs::Float64>("gripper/opening", 1);
     cmd_sub_ = nh.subscribe("cmd_vel", 1, &SimWorldNodelet::onTwist, this);
     gripper_sub_ = nh.subscribe("gripper/command", 1, &SimWorldNodelet::onGripper, this);
+    // Fault injection: "sim_world/occlude" with a body's name stops its mocap
+    // stream (a marker occluded), "-name" starts it again, "" clears all.
+    occlude_sub_ = nh.subscribe<std_msgs::String>("sim_world/occlude", 10, [this](const std_msgs::String::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (m->data.empty()) occluded_.clear();
+      else if (m->data[0] == '-') occluded_.erase(m->data.substr(1));
+      else occluded_.insert(m->data);
+    });
     load_srv_ = nh.advertiseService("sim_world/load_scene", &SimWorldNodelet::onLoadScene, this);
     mocap_period_ = 1.0 / positiveParam(pnh, "mocap_rate", 120.0);
     if (!sim_time_)
@@ -169,7 +180,7 @@ class SimWorldNodelet : public nodelet::Nodelet {
     msg.pose.orientation.x = q.x();
     msg.pose.orientation.y = q.y();
     msg.pose.orientation.z = q.z();
-    pose_pubs_[body].publish(msg);
+    if (!occluded_.count(body)) pose_pubs_[body].publish(msg);
   }
 
   double noise() { return noise_rng_.gaussian(0.0, mocap_noise_); }
@@ -204,7 +215,8 @@ class SimWorldNodelet : public nodelet::Nodelet {
   Rng noise_rng_{12345};
   std::map<std::string, ros::Publisher> pose_pubs_;
   ros::Publisher truth_pub_, opening_pub_;
-  ros::Subscriber cmd_sub_, gripper_sub_;
+  ros::Subscriber cmd_sub_, gripper_sub_, occlude_sub_;
+  std::set<std::string> occluded_;
   ros::ServiceServer load_srv_;
   ros::WallTimer mocap_timer_;
   std::atomic<bool> running_{false};

@@ -18,8 +18,11 @@ namespace gic::ros_bridge {
 
 class RosExecutionWorld : public ExecutionWorld {
  public:
+  // robot_grace: how long an action waits, robot at zero, for the robot's
+  // tracking to come back before the run ends; robot_body names it.
   RosExecutionWorld(ros::NodeHandle& nh, std::shared_ptr<const WorldModel> planning_model,
-                    double command_rate, double state_timeout);
+                    double command_rate, double state_timeout, double robot_grace,
+                    std::string robot_body);
 
   // Waits up to `timeout` for a world state; false if none came.
   bool waitForState(double timeout);
@@ -31,6 +34,9 @@ class RosExecutionWorld : public ExecutionWorld {
 
   // Set from the action server's thread: ends execute() early.
   void requestStop(bool stop) { stop_requested_ = stop; }
+  // The last run ended because the robot's state was lost for longer than the grace.
+  bool stateLost() const { return state_lost_; }
+  void clearStateLost() { state_lost_ = false; }
 
  private:
   void onState(const grasp_in_clutter::WorldState::ConstPtr& msg);
@@ -41,7 +47,10 @@ class RosExecutionWorld : public ExecutionWorld {
   std::shared_ptr<const WorldModel> model_;
   ros::Publisher command_pub_;
   ros::Subscriber state_sub_;
-  double command_rate_, state_timeout_;
+  bool robotTracked();
+  double command_rate_, state_timeout_, robot_grace_;
+  std::string robot_body_;
+  std::atomic<bool> state_lost_{false};
   std::mutex mutex_;
   std::condition_variable arrived_;
   grasp_in_clutter::WorldState::ConstPtr latest_;

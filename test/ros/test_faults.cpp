@@ -1,0 +1,225 @@
+// Faults against the simulated stack: the e-stop, a second goal, the
+// robot's mocap stream lost for a while or for good, and bad commands to the
+// base controller. Each checks what reaches /cmd_vel and how the goal ends.
+#include <actionlib/client/simple_action_client.h>
+#include <geometry_msgs/Twist.h>
+#include <grasp_in_clutter/GraspInClutterAction.h>
+#include <grasp_in_clutter/GripperVelocity.h>
+#include <grasp_in_clutter/LoadScene.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/String.h>
+
+#include <atomic>
+#include <cmath>
+#include <deque>
+#include <mutex>
+
+using grasp_in_clutter::GraspInClutterAction;
+using grasp_in_clutter::GraspInClutterGoal;
+using grasp_in_clutter::GraspInClutterResult;
+using Client = actionlib::SimpleActionClient<GraspInClutterAction>;
+using State = actionlib::SimpleClientGoalState;
+
+namespace {
+
+struct Twist {
+  ros::WallTime at;
+  double vx, vy, wz;
+};
+
+struct Rig {
+  Rig() : client("grasp_in_clutter", true), second("grasp_in_clutter", true) {
+    twist_sub = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 100, [this](const geometry_msgs::Twist::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex);
+      twists.push_back({ros::WallTime::now(), m->linear.x, m->linear.y, m->angular.z});
+      if (twists.size() > 2000) twists.pop_front();
+    });
+    estop_pub = nh.advertise<std_msgs::Bool>("e_stop", 1, true);
+    occlude_pub = nh.advertise<std_msgs::String>("sim_world/occlude", 10);
+    command_pub = nh.advertise<grasp_in_clutter::GripperVelocity>("gripper_velocity", 10);
+  }
+  bool waitFor(const std::function<bool()>& condition, double seconds) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::WallTime::now() < end) {
+      if (condition()) return true;
+      ros::WallDuration(0.01).sleep();
+    }
+    return condition();
+  }
+  Twist last() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return twists.empty() ? Twist{} : twists.back();
+  }
+  bool moving() { const Twist t = last(); return std::hypot(t.vx, t.vy) > 1e-4 || std::abs(t.wz) > 1e-4; }
+  // True once a zero twist has been published after `since`.
+  bool zeroSince(ros::WallTime since) {
+    const Twist t = last();
+    return t.at > since && t.vx == 0.0 && t.vy == 0.0 && t.wz == 0.0;
+  }
+  void reload() {
+    grasp_in_clutter::LoadScene srv;
+    srv.request.seed = 3;
+    srv.request.uncertainty = "none";
+    ASSERT_TRUE(ros::service::call("sim_world/load_scene", srv));
+    ASSERT_TRUE(srv.response.success) << srv.response.message;
+    ros::WallDuration(0.6).sleep();  // the estimator takes the teleported base once it went stale
+  }
+  // Sends a goal and returns once it is executing and the base moves.
+  void startGoal(Client& c) {
+    executing = false;
+    GraspInClutterGoal goal;
+    goal.target = "target";
+    c.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+               [this](const grasp_in_clutter::GraspInClutterFeedbackConstPtr& f) {
+                 if (f->phase == "EXECUTING") executing = true;
+               });
+    ASSERT_TRUE(waitFor([this] { return executing.load(); }, 60.0));
+    ASSERT_TRUE(waitFor([this] { return moving(); }, 5.0)) << "the base never moved";
+  }
+  void publishString(const std::string& s) {
+    std_msgs::String m;
+    m.data = s;
+    occlude_pub.publish(m);
+  }
+
+  ros::NodeHandle nh;
+  Client client, second;
+  ros::Subscriber twist_sub;
+  ros::Publisher estop_pub, occlude_pub, command_pub;
+  std::mutex mutex;
+  std::deque<Twist> twists;
+  std::atomic<bool> executing{false};
+};
+
+Rig* rig = nullptr;
+
+TEST(Faults, ComesUp) { ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0))); }
+
+TEST(Faults, EStopEndsTheGoalAndHoldsZeroUntilReleased) {
+  rig->reload();
+  rig->startGoal(rig->client);
+  std_msgs::Bool press;
+  press.data = true;
+  const ros::WallTime pressed = ros::WallTime::now();
+  rig->estop_pub.publish(press);
+  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(pressed); }, 0.5)) << "cmd_vel not zero 0.5 s after the e-stop";
+  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(rig->client.getState(), State::ABORTED);
+  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::E_STOPPED);
+  EXPECT_NE(rig->client.getResult()->message.find("e-stop"), std::string::npos);
+  // A goal while it is pressed ends at once; commands sent by hand move nothing.
+  GraspInClutterGoal goal;
+  goal.target = "target";
+  rig->client.sendGoal(goal);
+  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::E_STOPPED);
+  for (int i = 0; i < 20; ++i) {
+    grasp_in_clutter::GripperVelocity cmd;
+    cmd.header.stamp = ros::Time::now();
+    cmd.x_dot = 0.05;
+    rig->command_pub.publish(cmd);
+    ros::WallDuration(0.02).sleep();
+  }
+  EXPECT_FALSE(rig->moving());
+  press.data = false;
+  rig->estop_pub.publish(press);
+  ros::WallDuration(0.2).sleep();
+}
+
+TEST(Faults, ASecondGoalPreemptsTheFirst) {
+  rig->reload();
+  rig->startGoal(rig->client);
+  GraspInClutterGoal goal;
+  goal.target = "target";
+  rig->second.sendGoal(goal);
+  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(rig->client.getState(), State::PREEMPTED);
+  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::PREEMPTED);
+  ASSERT_TRUE(rig->second.waitForResult(ros::Duration(120.0)));
+  EXPECT_EQ(rig->second.getResult()->outcome, GraspInClutterResult::SUCCEEDED) << rig->second.getResult()->message;
+}
+
+TEST(Faults, RobotOccludedBrieflyPausesThenResumes) {
+  rig->reload();
+  rig->startGoal(rig->client);
+  const ros::WallTime occluded = ros::WallTime::now();
+  rig->publishString("ridgeback");
+  // The estimator marks the base stale after 0.25 s; the base controller then gives zero.
+  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(occluded + ros::WallDuration(0.3)); }, 1.0))
+      << "cmd_vel not zero after the robot's stream stopped";
+  ros::WallDuration(1.0).sleep();
+  EXPECT_FALSE(rig->moving());
+  rig->publishString("-ridgeback");
+  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(120.0)));
+  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::SUCCEEDED) << rig->client.getResult()->message;
+}
+
+TEST(Faults, RobotLostForGoodEndsNoStateNamingTheBody) {
+  rig->reload();
+  rig->startGoal(rig->client);
+  rig->publishString("ridgeback");
+  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(30.0)));
+  EXPECT_EQ(rig->client.getState(), State::ABORTED);
+  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::NO_STATE);
+  EXPECT_NE(rig->client.getResult()->message.find("ridgeback"), std::string::npos)
+      << rig->client.getResult()->message;
+  EXPECT_FALSE(rig->moving());
+  rig->publishString("");
+}
+
+// No goal is active; commands go straight to the base controller.
+TEST(Faults, BaseControllerLimitsAnyInput) {
+  rig->reload();
+  auto send = [&](double vx, double vy) {
+    grasp_in_clutter::GripperVelocity cmd;
+    cmd.header.stamp = ros::Time::now();
+    cmd.x_dot = vx;
+    cmd.y_dot = vy;
+    rig->command_pub.publish(cmd);
+  };
+  // NaN: ignored, the base stays at zero.
+  for (int i = 0; i < 10; ++i, ros::WallDuration(0.02).sleep()) send(std::nan(""), 0.0);
+  EXPECT_FALSE(rig->moving());
+  // Far too large, then flipping sign at every message: speed <= 1.1 m/s,
+  // change between outputs <= 2.5 m/s^2 over their interval.
+  const ros::WallTime start = ros::WallTime::now();
+  for (int i = 0; i < 60; ++i, ros::WallDuration(0.02).sleep()) send(i < 30 ? 10.0 : (i % 2 ? 5.0 : -5.0), 0.0);
+  send(0.0, 0.0);
+  std::vector<Twist> seen;
+  {
+    std::lock_guard<std::mutex> lock(rig->mutex);
+    for (const Twist& t : rig->twists)
+      if (t.at > start) seen.push_back(t);
+  }
+  ASSERT_GT(seen.size(), 40u);
+  double fastest = 0.0;
+  for (size_t i = 0; i < seen.size(); ++i) {
+    fastest = std::max(fastest, std::hypot(seen[i].vx, seen[i].vy));
+    EXPECT_LE(std::hypot(seen[i].vx, seen[i].vy), 1.1 + 1e-9);
+    if (i > 0 && !(seen[i].vx == 0.0 && seen[i].vy == 0.0)) {  // stopping is not rate limited
+      const double dt = (seen[i].at - seen[i - 1].at).toSec();
+      // The controller's own period is 20 ms; allow for delivery jitter.
+      EXPECT_LE(std::abs(seen[i].vx - seen[i - 1].vx), 2.5 * 0.02 + 1e-9) << "dt " << dt;
+    }
+  }
+  EXPECT_GT(fastest, 0.3);  // it did speed up under the large command
+  // No command for cmd_timeout: zero.
+  const ros::WallTime quiet = ros::WallTime::now();
+  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(quiet + ros::WallDuration(0.25)); }, 0.6));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_faults");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  Rig r;
+  rig = &r;
+  const int result = RUN_ALL_TESTS();
+  rig = nullptr;
+  return result;
+}
