@@ -121,6 +121,8 @@ class PlannerNodelet : public nodelet::Nodelet {
         f.predicted_cost = p.predicted_cost;
         f.state_deviation = p.state_deviation;
         f.last_replan_time = ros::Duration(p.last_replan_s);
+        // The planner keeps planning with a stale object's last pose; say which.
+        f.stale_objects = world_->staleObjects();
         server_->publishFeedback(f);
       };
       hooks.on_plan = [this, target](const std::vector<WorldState>& states) { publishPlan(states, target); };
@@ -134,6 +136,8 @@ class PlannerNodelet : public nodelet::Nodelet {
       result.execution_cost = r.execution_cost;
       result.elapsed = ros::Duration(r.elapsed_s);
       result.initial_planning_time = ros::Duration(r.initial_plan_s);
+      if (shutting_down_ || !ros::ok())
+        return finish(GraspInClutterResult::PLANNER_ERROR, "the planner is shutting down: the robot was stopped", result);
       if (estopped_)
         return finish(GraspInClutterResult::E_STOPPED,
                       "the e-stop was pressed: the goal ended and the robot is held at zero", result);

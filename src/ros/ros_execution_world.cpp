@@ -58,6 +58,15 @@ WorldState RosExecutionWorld::observe() {
   return x;
 }
 
+std::vector<std::string> RosExecutionWorld::staleObjects() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::string> names;
+  if (latest_)
+    for (const auto& o : latest_->objects)
+      if (o.stale) names.push_back(o.name);
+  return names;
+}
+
 void RosExecutionWorld::publish(const Control& u) {
   grasp_in_clutter::GripperVelocity msg;
   msg.header.stamp = ros::Time::now();

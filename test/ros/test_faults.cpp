@@ -169,6 +169,36 @@ TEST(Faults, RobotLostForGoodEndsNoStateNamingTheBody) {
   rig->publishString("");
 }
 
+TEST(Faults, AnOccludedObjectIsPlannedWithItsLastPoseAndReported) {
+  rig->reload();
+  std::atomic<bool> reported{false};
+  GraspInClutterGoal goal;
+  goal.target = "target";
+  rig->publishString("object_1");
+  rig->client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                       [&](const grasp_in_clutter::GraspInClutterFeedbackConstPtr& f) {
+                         for (const auto& name : f->stale_objects)
+                           if (name == "object_1") reported = true;
+                       });
+  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(120.0)));
+  rig->publishString("");
+  EXPECT_TRUE(reported.load());
+  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::SUCCEEDED) << rig->client.getResult()->message;
+}
+
+TEST(Faults, ATimeLimitThatRunsOutEndsTimedOut) {
+  rig->reload();
+  GraspInClutterGoal goal;
+  goal.target = "target";
+  goal.time_limit = ros::Duration(1.5);
+  rig->client.sendGoal(goal);
+  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(30.0)));
+  EXPECT_EQ(rig->client.getState(), State::ABORTED);
+  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::TIMED_OUT);
+  EXPECT_NE(rig->client.getResult()->message.find("1.5 s"), std::string::npos) << rig->client.getResult()->message;
+  EXPECT_TRUE(rig->waitFor([] { return !rig->moving(); }, 0.5));
+}
+
 // No goal is active; commands go straight to the base controller.
 TEST(Faults, BaseControllerLimitsAnyInput) {
   rig->reload();
@@ -208,6 +238,20 @@ TEST(Faults, BaseControllerLimitsAnyInput) {
   // No command for cmd_timeout: zero.
   const ros::WallTime quiet = ros::WallTime::now();
   EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(quiet + ros::WallDuration(0.25)); }, 0.6));
+}
+
+TEST(Faults, ThePlannerGoingAwayMidGoalLeavesTheBaseAtZero) {
+  rig->reload();
+  rig->startGoal(rig->client);
+  // Shut the planner's loader down while it executes: the manager unloads
+  // the nodelet. (rosservice cannot call unload_nodelet here: Debian ships no
+  // Python type for nodelet/NodeletUnload.)
+  ASSERT_EQ(std::system("rosnode kill /planner > /dev/null 2>&1"), 0);
+  const ros::WallTime gone = ros::WallTime::now();
+  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(gone) && !rig->moving(); }, 1.5))
+      << "cmd_vel not zero after the planner went away";
+  ros::WallDuration(0.5).sleep();
+  EXPECT_FALSE(rig->moving());
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "grasp_in_clutter/core/execution_world.h"
 #include "grasp_in_clutter/core/world_model.h"
@@ -34,6 +35,8 @@ class RosExecutionWorld : public ExecutionWorld {
 
   // Set from the action server's thread: ends execute() early.
   void requestStop(bool stop) { stop_requested_ = stop; }
+  // Objects whose pose in the latest world state is stale (last seen pose).
+  std::vector<std::string> staleObjects();
   // The last run ended because the robot's state was lost for longer than the grace.
   bool stateLost() const { return state_lost_; }
   void clearStateLost() { state_lost_ = false; }
