@@ -143,6 +143,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_faults test/ros/faults.test test/ros/test_faults.cpp)
   target_link_libraries(test_faults ${catkin_LIBRARIES})
   add_dependencies(test_faults grasp_in_clutter_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS})
+  add_rostest_gtest(test_no_state test/ros/no_state.test test/ros/test_no_state.cpp)
+  target_link_libraries(test_no_state ${catkin_LIBRARIES})
+  add_dependencies(test_no_state grasp_in_clutter_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS})
   target_compile_definitions(test_core PRIVATE
     GIC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     GIC_EXPERIMENT_BIN="$<TARGET_FILE:experiment>"
