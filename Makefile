@@ -17,9 +17,9 @@ DEBIAN_PACKAGES := \
   ros-geometry-msgs ros-std-msgs ros-visualization-msgs ros-nav-msgs ros-sensor-msgs \
   librostest-dev python3-rostest python3-roslaunch python3-rosmaster python3-rosnode python3-rostopic \
   libdiagnostic-updater-dev libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \
-  python3-matplotlib catkin-lint cmake g++ make
+  python3-matplotlib catkin-lint cmake g++ make clang libclang-rt-14-dev
 
-.PHONY: demo demo-core test deps build tests bench catkin-ws lint clean
+.PHONY: demo demo-core test deps build tests bench fuzz catkin-ws lint clean
 
 # The simulated ROS stack, headless, grasping a target (scripts/demo.sh).
 # SEED, LEVEL (none|low|medium|high) and STRATEGY (OR|NR) choose the run.
@@ -42,6 +42,10 @@ build: deps
 
 tests: build
 	cmake --build $(BUILD) --target tests -j$(JOBS)
+
+# libFuzzer on the scene-file parser (make test runs it for 5 s).
+fuzz: deps
+	bash scripts/fuzz.sh $(or $(SECONDS),60)
 
 bench: build
 	$(BIN)/bench_world

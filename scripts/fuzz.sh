@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses of test/fuzz with clang (address and
+# undefined-behaviour sanitizers) and runs each for SECONDS (default 5) on
+# its corpus. New inputs libFuzzer finds go to a scratch folder, crashes to
+# build/fuzz/; keep a crash's input in the corpus once it is fixed.
+#   bash scripts/fuzz.sh [SECONDS]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+seconds=${1:-5}
+out="$root/build/fuzz"
+mkdir -p "$out"
+core="$root/src/core"
+clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+  -I"$root/include" -I/usr/include/eigen3 -DGIC_SOURCE_DIR=\"$root\" \
+  "$root/test/fuzz/fuzz_scene_file.cpp" "$core/scene_file.cpp" "$core/scene.cpp" \
+  "$core/yaml_fields.cpp" "$core/number_format.cpp" -lyaml-cpp -o "$out/fuzz_scene_file"
+scratch=$(mktemp -d)
+cp "$root"/test/fuzz/corpus_scene/* "$scratch/"
+"$out/fuzz_scene_file" -max_total_time="$seconds" -artifact_prefix="$out/" -print_final_stats=1 "$scratch" 2>&1 | tail -n 3
+rm -rf "$scratch"

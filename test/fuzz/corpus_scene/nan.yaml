@@ -1,0 +1,1 @@
+table: {size_x: .nan}
