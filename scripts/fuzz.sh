@@ -16,5 +16,5 @@ clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-reco
   "$core/yaml_fields.cpp" "$core/number_format.cpp" -lyaml-cpp -o "$out/fuzz_scene_file"
 scratch=$(mktemp -d)
 cp "$root"/test/fuzz/corpus_scene/* "$scratch/"
-"$out/fuzz_scene_file" -max_total_time="$seconds" -artifact_prefix="$out/" -print_final_stats=1 "$scratch" 2>&1 | tail -n 3
+"$out/fuzz_scene_file" -max_total_time="$seconds" -artifact_prefix="$out/" -print_final_stats=1 "$scratch" 2>&1 | tail -n 8
 rm -rf "$scratch"

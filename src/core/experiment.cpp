@@ -1,5 +1,6 @@
 #include "grasp_in_clutter/core/experiment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -150,6 +151,7 @@ std::string summaryTable(const std::vector<RunRecord>& records) {
   struct Cell {
     int runs = 0, successes = 0, grasped = 0;
     Stats replans, cost, elapsed, initial;
+    std::vector<double> costs;  // for the median: the edge term makes the mean explode
     double replan_n = 0, replan_sum = 0, replan_sumsq = 0;
   };
   std::map<std::pair<int, std::string>, Cell> cells;
@@ -165,24 +167,27 @@ std::string summaryTable(const std::vector<RunRecord>& records) {
       ++c.successes;
       c.grasped += r.result.grasped;
       c.cost.add(r.result.execution_cost);
+      c.costs.push_back(r.result.execution_cost);
       c.elapsed.add(r.result.elapsed_s);
     }
   }
   std::ostringstream out;
   out << "| level | planner | runs | success | grasped | re-plans | execution cost (successes) | "
-         "elapsed s (successes) | initial plan s (mean ± sd) | re-plan s (mean ± sd) |\n"
-      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const auto& [key, c] : cells) {
+         "median cost | elapsed s (successes) | initial plan s (mean ± sd) | re-plan s (mean ± sd) |\n"
+      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (auto& [key, c] : cells) {
     char line[512];
+    std::sort(c.costs.begin(), c.costs.end());
+    const double median_cost = c.costs.empty() ? NAN : c.costs[c.costs.size() / 2];
     const double rmean = c.replan_n > 0 ? c.replan_sum / c.replan_n : NAN;
     const double rsd = c.replan_n > 1 ? std::sqrt(std::max(0.0, (c.replan_sumsq - c.replan_sum * c.replan_sum / c.replan_n) / (c.replan_n - 1))) : 0.0;
     std::snprintf(line, sizeof line,
-                  "| %s | %s | %d | %.0f%% | %.0f%% | %s | %s | %s | %.2f ± %.2f | %.3f ± %.3f |\n",
+                  "| %s | %s | %d | %.0f%% | %.0f%% | %s | %s | %.3g | %s | %.2f ± %.2f | %.3f ± %.3f |\n",
                   uncertaintyLevelName(static_cast<UncertaintyLevel>(key.first)), key.second.c_str(),
                   c.runs, 100.0 * c.successes / c.runs,
                   c.successes ? 100.0 * c.grasped / c.successes : 0.0,
                   meanCi(c.replans, "%.1f ± %.1f").c_str(), meanCi(c.cost, "%.3g ± %.2g").c_str(),
-                  meanCi(c.elapsed, "%.1f ± %.1f").c_str(), c.initial.mean(), c.initial.sd(),
+                  median_cost, meanCi(c.elapsed, "%.1f ± %.1f").c_str(), c.initial.mean(), c.initial.sd(),
                   rmean, rsd);
     out << line;
   }
