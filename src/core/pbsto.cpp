@@ -151,6 +151,10 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
     if (best >= 0 && samples_[best].cost < result.plan.cost)  // lines 10-13
       std::swap(result.plan, samples_[best]);
     if (result.iterations >= max_iterations || reachesGoal(result.plan)) break;
+    if (interrupt_ && interrupt_()) {
+      result.interrupted = true;
+      break;
+    }
   }
   result.below_threshold = reachesGoal(result.plan);
   return result;

@@ -21,9 +21,15 @@ std::vector<Control> initialControls(const Pbsto& planner, const WorldState& x) 
 }
 
 // Runs `body`, turning an exception into an error result: the tracker's
-// destructor has already stopped the robot when this returns.
+// destructor has already stopped the robot when this returns. PBSTO polls the
+// run's stop request between its iterations while the body runs.
 template <typename Body>
-RunResult guarded(ExecutionTracker& tracker, Body&& body) {
+RunResult guarded(Pbsto& planner, const RunHooks& hooks, ExecutionTracker& tracker, Body&& body) {
+  struct Interrupt {
+    Pbsto& planner;
+    ~Interrupt() { planner.setInterrupt(nullptr); }
+  } interrupt{planner};
+  planner.setInterrupt(hooks.stop_requested);
   try {
     return body();
   } catch (const std::exception& e) {
@@ -39,7 +45,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
   const double dt = planner.options().pbsto.control_duration;
   const int target = planner.cost().target();
   ExecutionTracker tracker(world, planner.model(), planner.cost(), o, hooks);
-  return guarded(tracker, [&]() -> RunResult {
+  return guarded(planner, hooks, tracker, [&]() -> RunResult {
     std::uint64_t call = 0;
     const WorldState& x = tracker.observe();  // line 1
     tracker.report(Phase::kPlanning, 0.0, 0.0);
@@ -81,7 +87,7 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
   const ReplanOptions& o = planner.options().replan;
   const double dt = planner.options().pbsto.control_duration;
   ExecutionTracker tracker(world, planner.model(), planner.cost(), o, hooks);
-  return guarded(tracker, [&]() -> RunResult {
+  return guarded(planner, hooks, tracker, [&]() -> RunResult {
     tracker.observe();
     for (std::uint64_t call = 0;; ++call) {  // line 1: until grasped
       if (tracker.targetInPregrasp()) return tracker.succeed();

@@ -83,6 +83,20 @@ TEST(Pbsto, SameResultForAnyNumberOfThreads) {
   EXPECT_NE(one.optimize(x0, controls, 4, 12).plan.cost, a.plan.cost);
 }
 
+TEST(Pbsto, AnInterruptEndsTheIterationsEarly) {
+  OffsetScene scene;
+  PlannerOptions o = plannerOptions(2);
+  o.pbsto.cost_threshold = -1.0;  // nothing reaches the goal: all 50 iterations would run
+  Pbsto planner(scene.model, o, 0);
+  int polls = 0;
+  planner.setInterrupt([&] { return ++polls >= 3; });
+  const PbstoResult r = planner.optimize(scene.x0, scene.controls, 50, 1);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.iterations, 3);
+  planner.setInterrupt(nullptr);
+  EXPECT_EQ(planner.optimize(scene.x0, scene.controls, 5, 1).iterations, 5);
+}
+
 TEST(Pbsto, StopsAtTheGoalAndCutsTheSequenceShort) {
   // The target 10 cm ahead of the grasp point: two 0.05 m/s actions reach it,
   // so ten straight actions are cut short once the goal is reached.

@@ -1,6 +1,7 @@
 // Faults against the simulated stack: the e-stop, a second goal, the
 // robot's mocap stream lost for a while or for good, and bad commands to the
 // base controller. Each checks what reaches /cmd_vel and how the goal ends.
+#include <actionlib/client/action_client.h>
 #include <actionlib/client/simple_action_client.h>
 #include <geometry_msgs/Twist.h>
 #include <grasp_in_clutter/GraspInClutterAction.h>
@@ -238,6 +239,42 @@ TEST(Faults, BaseControllerLimitsAnyInput) {
   // No command for cmd_timeout: zero.
   const ros::WallTime quiet = ros::WallTime::now();
   EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(quiet + ros::WallDuration(0.25)); }, 0.6));
+}
+
+// Goals at 10 Hz for 10 s: each preempts the one before; every one ends
+// with a definite state, and the server still serves a goal afterwards.
+TEST(Faults, AGoalStormLeavesEveryGoalWithAnOutcome) {
+  rig->reload();
+  actionlib::ActionClient<GraspInClutterAction> storm("grasp_in_clutter");
+  ASSERT_TRUE(storm.waitForActionServerToStart(ros::Duration(10.0)));
+  std::vector<actionlib::ClientGoalHandle<GraspInClutterAction>> handles;
+  GraspInClutterGoal goal;
+  goal.target = "target";
+  ros::WallRate rate(10.0);
+  for (int i = 0; i < 100; ++i, rate.sleep()) handles.push_back(storm.sendGoal(goal));
+  handles.back().cancel();
+  auto done = [&] {
+    for (auto& h : handles)
+      if (h.getCommState() != actionlib::CommState::DONE) return false;
+    return true;
+  };
+  EXPECT_TRUE(rig->waitFor(done, 20.0)) << "some goals never ended";
+  int preempted = 0;
+  for (auto& h : handles) {
+    const auto state = h.getTerminalState();
+    EXPECT_TRUE(state == actionlib::TerminalState::PREEMPTED || state == actionlib::TerminalState::RECALLED ||
+                state == actionlib::TerminalState::SUCCEEDED)
+        << state.toString();
+    preempted += state == actionlib::TerminalState::PREEMPTED || state == actionlib::TerminalState::RECALLED;
+  }
+  EXPECT_GE(preempted, 99);
+  EXPECT_TRUE(rig->waitFor([] { return !rig->moving(); }, 1.0));
+  // Still responsive: an invalid goal gets its answer at once.
+  GraspInClutterGoal bad;
+  bad.target = "nothing";
+  rig->client.sendGoal(bad);
+  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(5.0)));
+  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::INVALID_GOAL);
 }
 
 TEST(Faults, ThePlannerGoingAwayMidGoalLeavesTheBaseAtZero) {

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -35,6 +36,7 @@ struct PbstoResult {
   int iterations = 0;             // iterations run (the while loop of lines 2-13)
   bool below_threshold = false;   // the plan reaches the goal (reachesGoal)
   bool cut_short = false;         // returned by lines 8-9
+  bool interrupted = false;       // the interrupt stopped it early
   int unstable_rollouts = 0;      // discarded because the physics broke
   std::string last_problem;       // the last such rollout's problem
 };
@@ -66,6 +68,10 @@ class Pbsto {
   bool reachesGoal(const WorldState& final_state, double cost) const;
   bool reachesGoal(const Trajectory& trajectory) const;
 
+  // Polled between iterations: when it returns true, optimize() returns the
+  // best plan so far at once (a preempted goal must not wait for 50 iterations).
+  void setInterrupt(std::function<bool()> interrupt) { interrupt_ = std::move(interrupt); }
+
   const CostModel& cost() const { return cost_; }
   const WorldModel& model() const { return *model_; }
   int threads() const { return pool_.size(); }
@@ -85,6 +91,7 @@ class Pbsto {
   std::vector<Control> mean_;  // the controls the samples of an iteration perturb
   std::vector<char> cut_;                       // per sample: cut short by lines 8-9
   Control control_min_, control_max_;
+  std::function<bool()> interrupt_;
 };
 
 }  // namespace gic
