@@ -8,6 +8,7 @@
 // zero on every way out. Publishes the planned gripper path and markers.
 #include <actionlib/server/simple_action_server.h>
 #include <grasp_in_clutter/GraspInClutterAction.h>
+#include <grasp_in_clutter/LoadScene.h>
 #include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -16,6 +17,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <atomic>
+#include <mutex>
 #include <memory>
 
 #include "grasp_in_clutter/core/replanning.h"
@@ -61,6 +63,9 @@ class PlannerNodelet : public nodelet::Nodelet {
       if (m->data && !estopped_) world_->requestStop(true);
       estopped_ = m->data;
     });
+    world_options_ = loadWorldOptions(world_config);
+    // A new planning scene between goals (the simulator's load_scene has its twin).
+    scene_srv_ = pnh.advertiseService("load_scene", &PlannerNodelet::onLoadScene, this);
     path_pub_ = nh.advertise<nav_msgs::Path>("grasp_in_clutter/planned_path", 1, true);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("grasp_in_clutter/markers", 1, true);
     server_ = std::make_unique<Server>(nh, "grasp_in_clutter",
@@ -71,6 +76,29 @@ class PlannerNodelet : public nodelet::Nodelet {
     server_->start();
     NODELET_INFO("planner: serving grasp_in_clutter with %zu objects in the planning scene",
                  model_->scene().objects.size());
+  }
+
+  bool onLoadScene(grasp_in_clutter::LoadScene::Request& req, grasp_in_clutter::LoadScene::Response& res) {
+    if (server_->isActive()) {
+      res.success = false;
+      res.message = "a goal is active: the planning scene changes only between goals";
+      return true;
+    }
+    try {
+      auto model = WorldModel::build(
+          sceneFromParameters(req.scene_file, static_cast<int>(req.seed),
+                              req.uncertainty.empty() ? "none" : req.uncertainty, true),
+          world_options_, req.scene_file.empty() ? "random scene" : req.scene_file);
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      model_ = model;
+      world_->setModel(model);
+      res.success = true;
+      res.message = "planning scene loaded";
+    } catch (const std::exception& e) {
+      res.success = false;
+      res.message = e.what();
+    }
+    return true;
   }
 
   void finish(uint8_t outcome, const std::string& message, GraspInClutterResult result = {}) {
@@ -88,6 +116,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   }
 
   void execute(const GraspInClutterGoalConstPtr& goal) {
+    std::lock_guard<std::mutex> lock(model_mutex_);
     world_->requestStop(false);
     world_->clearStateLost();
     if (estopped_)
@@ -239,6 +268,9 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::string frame_;
   PlannerOptions options_;
   std::shared_ptr<const WorldModel> model_;
+  WorldOptions world_options_;
+  std::mutex model_mutex_;  // held by a goal, so the scene changes only between goals
+  ros::ServiceServer scene_srv_;
   double state_wait_ = 3.0;
   std::unique_ptr<RosExecutionWorld> world_;
   std::unique_ptr<Server> server_;

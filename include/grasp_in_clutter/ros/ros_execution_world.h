@@ -25,6 +25,12 @@ class RosExecutionWorld : public ExecutionWorld {
                     double command_rate, double state_timeout, double robot_grace,
                     std::string robot_body);
 
+  // The planning model that observations are mapped into (between goals).
+  void setModel(std::shared_ptr<const WorldModel> model) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    model_ = std::move(model);
+  }
+
   // Waits up to `timeout` for a world state; false if none came.
   bool waitForState(double timeout);
 
