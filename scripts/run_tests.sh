@@ -7,7 +7,7 @@
 #   core_is_ros_free   no ros header in the core library (src/core, include/.../core)
 #   catkin_lint        catkin_lint finds no error
 #   catkin_workspace   the package builds with catkin_make in a workspace
-#   fuzz_scene_file    5 s of libFuzzer on the scene-file parser finds no crash
+#   fuzz               5 s of libFuzzer on each harness (scene parser, world state) finds no crash
 set -uo pipefail
 export PATH=/usr/bin:$PATH
 build=${1:-build}
@@ -43,6 +43,6 @@ check() {  # name, command...: runs the command, writes a JUnit file
 check core_is_ros_free bash -c '! grep -rnE "#include [<\"](ros|nodelet|actionlib|tf2_ros|pluginlib)/" src/core include/grasp_in_clutter/core'
 check catkin_lint catkin_lint -W0 .
 check catkin_workspace bash scripts/build_in_catkin_ws.sh
-check fuzz_scene_file bash scripts/fuzz.sh 5
+check fuzz bash scripts/fuzz.sh 5
 
 /usr/bin/python3 scripts/summarize_test_results.py "$results"
