@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Draws the paper's Fig. 4a-d from a results CSV of the experiment tool:
-success rate, mean re-plans, mean execution cost of the successes (log
+success rate, mean re-plans, median execution cost of the successes (log
 scale) and mean elapsed time of the successes, per uncertainty level and
-planner, with 95% confidence intervals of the mean.
+planner, with 95% confidence intervals of the means.
 
     /usr/bin/python3 scripts/plot_results.py docs/results/results.csv docs/results/fig4.png
 """
@@ -29,6 +29,11 @@ def mean_ci(values):
     return mean, 1.96 * sd / math.sqrt(n)
 
 
+def median(values):
+    values = sorted(values)
+    return values[len(values) // 2] if values else float("nan")
+
+
 def main(path, out):
     rows = list(csv.DictReader(open(path)))
     planners = sorted({r["planner"] for r in rows}, reverse=True)  # OR first
@@ -36,7 +41,8 @@ def main(path, out):
     panels = [
         ("(a) success rate [%]", lambda rs: ([100.0 * sum(r["success"] == "1" for r in rs) / len(rs)], False)),
         ("(b) re-plans", lambda rs: ([float(r["replans"]) for r in rs], True)),
-        ("(c) execution cost (successes)", lambda rs: ([float(r["execution_cost"]) for r in rs if r["success"] == "1"], True)),
+        # The median: the edge term (up to e^100 per step) makes the mean meaningless.
+        ("(c) median execution cost (successes)", lambda rs: ([median([float(r["execution_cost"]) for r in rs if r["success"] == "1"])], False)),
         ("(d) elapsed time [s] (successes)", lambda rs: ([float(r["elapsed_s"]) for r in rs if r["success"] == "1"], True)),
     ]
     for axis, (title, values_of) in zip(axes, panels):

@@ -94,8 +94,14 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
       const WorldState x = tracker.current();  // line 2
       tracker.report(call == 0 ? Phase::kPlanning : Phase::kReplanning, 0.0, 0.0);
       if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
-      const PbstoResult plan = tracker.timePlanning(  // lines 3-4
+      PbstoResult plan = tracker.timePlanning(  // lines 3-4
           [&] { return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call); });
+      // Every rollout broke at its first step (the planning physics cannot
+      // start from this state): act on one straight step rather than plan
+      // again from the same state for ever.
+      if (plan.plan.controls.empty())
+        plan.plan.controls.push_back(straightStepToward(planner.model(), x, planner.cost().target(),
+                                                        o.initial_speed, dt));
       for (const Control& u : plan.plan.controls) {  // line 5: open loop
         tracker.report(Phase::kExecuting, plan.plan.cost, 0.0);
         if (auto end = tracker.execute(u, dt)) return tracker.finish(*end, "");

@@ -23,7 +23,9 @@ SimExecutionWorld::SimExecutionWorld(std::shared_ptr<const WorldModel> truth,
 WorldState SimExecutionWorld::observe() {
   WorldState x = world_.state();
   for (size_t i = 0; i < x.objects.size(); ++i) {
-    x.objects[i].position.z() += height_offset_[i];
+    // Only an upright object stands on its base; shifting a tilted or fallen
+    // one could push it into the table, and the planning physics then blows up.
+    if (x.objects[i].tilt() < 0.3) x.objects[i].position.z() += height_offset_[i];
   }
   return x;
 }
