@@ -134,6 +134,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_core grasp_in_clutter_core)
   add_dependencies(test_core experiment)
 
+  catkin_add_gtest(test_conversions test/ros/test_conversions.cpp)
+  target_link_libraries(test_conversions grasp_in_clutter_nodelets ${catkin_LIBRARIES})
+
   # rostests: the nodelets in the simulated stack.
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_stack test/ros/stack.test test/ros/test_stack.cpp)

@@ -119,3 +119,40 @@ TEST(Pbsto, StopsAtTheGoalAndCutsTheSequenceShort) {
 
 }  // namespace
 }  // namespace gic
+
+namespace gic {
+namespace {
+
+// A rollout whose physics breaks (here: a non-finite control at step 2, which
+// World::step refuses) keeps what came before, costs +inf and is unstable,
+// so lines 10-13 never choose it.
+TEST(Pbsto, ABrokenRolloutIsDiscarded) {
+  OffsetScene scene;
+  Pbsto planner(scene.model, plannerOptions(1), 0);
+  World world(scene.model);
+  world.setState(scene.x0);
+  const Snapshot start = world.snapshot();
+  Trajectory t;
+  t.controls = scene.controls;
+  t.controls[2][kRobotX] = std::nan("");
+  EXPECT_FALSE(planner.rollout(world, start, t, false));
+  EXPECT_FALSE(t.stable);
+  EXPECT_TRUE(std::isinf(t.cost));
+  EXPECT_EQ(t.controls.size(), 2u);
+  EXPECT_EQ(t.states.size(), 3u);
+  EXPECT_NE(t.problem.find("not finite"), std::string::npos) << t.problem;
+  // As the initial sequence: the first iteration's samples inherit the NaN
+  // and break too; none is chosen, and the optimiser goes on from the part
+  // of the sequence that worked, so the result is stable and finite.
+  std::vector<Control> broken = scene.controls;
+  broken[2][kRobotX] = std::nan("");
+  const PbstoResult b = planner.optimize(scene.x0, broken, 3, 1);
+  EXPECT_TRUE(b.plan.stable);
+  EXPECT_TRUE(std::isfinite(b.plan.cost));
+  EXPECT_EQ(b.plan.controls.size(), 2u);
+  for (const Control& u : b.plan.controls) EXPECT_TRUE(u.allFinite());
+  EXPECT_GT(b.unstable_rollouts, 0);
+}
+
+}  // namespace
+}  // namespace gic

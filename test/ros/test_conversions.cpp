@@ -1,0 +1,61 @@
+// The ROS layer's world-state conversion: a message that contradicts the
+// planning scene is reported, naming the object, never a crash.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "grasp_in_clutter/core/random_scene.h"
+#include "grasp_in_clutter/ros/conversions.h"
+
+namespace gic::ros_bridge {
+namespace {
+
+std::shared_ptr<const WorldModel> model() {
+  return WorldModel::build(makeRandomScene(0), loadWorldOptions(defaultConfigDir() + "/world.yaml"));
+}
+
+TEST(Conversions, RoundTrip) {
+  const auto m = model();
+  const WorldState x = m->initialState();
+  WorldState back;
+  std::string problem;
+  ASSERT_TRUE(fromMessage(toMessage(x, *m, "table"), *m, back, problem)) << problem;
+  EXPECT_TRUE(back.robot.isApprox(x.robot));
+  EXPECT_TRUE(back.objects[5].position.isApprox(x.objects[5].position));
+}
+
+TEST(Conversions, AMissingObjectIsNamed) {
+  const auto m = model();
+  auto msg = toMessage(m->initialState(), *m, "table");
+  msg.objects.erase(msg.objects.begin() + 3);  // object_3
+  WorldState x;
+  std::string problem;
+  EXPECT_FALSE(fromMessage(msg, *m, x, problem));
+  EXPECT_NE(problem.find("object_3"), std::string::npos) << problem;
+}
+
+TEST(Conversions, AnExtraObjectIsIgnoredAndNonFiniteIsRefused) {
+  const auto m = model();
+  auto msg = toMessage(m->initialState(), *m, "table");
+  msg.objects.push_back(msg.objects.front());
+  msg.objects.back().name = "stranger";
+  WorldState x;
+  std::string problem;
+  EXPECT_TRUE(fromMessage(msg, *m, x, problem)) << problem;
+  msg.objects[7].pose.position.x = std::nan("");
+  EXPECT_FALSE(fromMessage(msg, *m, x, problem));
+  EXPECT_NE(problem.find(m->scene().objects[7].name), std::string::npos) << problem;
+  msg = toMessage(m->initialState(), *m, "table");
+  msg.robot_rotation = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(fromMessage(msg, *m, x, problem));
+  EXPECT_NE(problem.find("robot"), std::string::npos) << problem;
+}
+
+}  // namespace
+}  // namespace gic::ros_bridge
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
