@@ -117,7 +117,7 @@ void ExecutionTracker::report(Phase phase, double predicted_cost, double deviati
   p.predicted_cost = predicted_cost;
   p.state_deviation = deviation;
   p.last_replan_s = result_.replan_s.empty() ? 0.0 : result_.replan_s.back();
-  if (hooks_.on_progress) hooks_.on_progress(p);
+  hooks_.on_progress(p);
 }
 
 }  // namespace gic

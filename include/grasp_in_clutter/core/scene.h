@@ -32,9 +32,6 @@ struct ObjectSpec {
 
   // Radius of the smallest circle around the footprint (for quick tests).
   double boundingRadius() const;
-  // Half of the footprint's width across the gripper's closing direction is
-  // at most this; used to decide whether the target fits between the fingers.
-  double maxHalfWidth() const { return boundingRadius(); }
 };
 
 // The table top is the rectangle |x| <= size_x/2, |y| <= size_y/2 at z = 0.
