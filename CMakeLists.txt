@@ -149,6 +149,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_no_state test/ros/no_state.test test/ros/test_no_state.cpp)
   target_link_libraries(test_no_state ${catkin_LIBRARIES})
   add_dependencies(test_no_state grasp_in_clutter_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS})
+  add_rostest_gtest(test_start_up test/ros/start_up.test test/ros/test_start_up.cpp)
+  target_link_libraries(test_start_up ${catkin_LIBRARIES})
+  add_dependencies(test_start_up grasp_in_clutter_nodelets)
+  target_compile_definitions(test_start_up PRIVATE GIC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(test_core PRIVATE
     GIC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     GIC_EXPERIMENT_BIN="$<TARGET_FILE:experiment>"

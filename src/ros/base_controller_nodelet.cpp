@@ -21,12 +21,15 @@
 #include "grasp_in_clutter/core/base_transform.h"
 #include "grasp_in_clutter/core/velocity_limiter.h"
 #include "grasp_in_clutter/ros/params.h"
+#include "grasp_in_clutter/ros/start_up.h"
 
 namespace gic::ros_bridge {
 
 class BaseControllerNodelet : public nodelet::Nodelet {
  private:
-  void onInit() override {
+  void onInit() override { startOrExplain(getName(), [this] { start(); }); }
+
+  void start() {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     mount_ = mountParam(pnh);

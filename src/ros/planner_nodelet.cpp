@@ -23,6 +23,7 @@
 #include "grasp_in_clutter/core/replanning.h"
 #include "grasp_in_clutter/ros/conversions.h"
 #include "grasp_in_clutter/ros/params.h"
+#include "grasp_in_clutter/ros/start_up.h"
 #include "grasp_in_clutter/ros/ros_execution_world.h"
 
 namespace gic::ros_bridge {
@@ -41,7 +42,9 @@ class PlannerNodelet : public nodelet::Nodelet {
   }
 
  private:
-  void onInit() override {
+  void onInit() override { startOrExplain(getName(), [this] { start(); }); }
+
+  void start() {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     frame_ = param<std::string>(pnh, "table_frame", "table");

@@ -29,6 +29,7 @@
 #include "grasp_in_clutter/core/world.h"
 #include "grasp_in_clutter/ros/conversions.h"
 #include "grasp_in_clutter/ros/params.h"
+#include "grasp_in_clutter/ros/start_up.h"
 
 namespace gic::ros_bridge {
 
@@ -40,7 +41,9 @@ class SimWorldNodelet : public nodelet::Nodelet {
   }
 
  private:
-  void onInit() override {
+  void onInit() override { startOrExplain(getName(), [this] { start(); }); }
+
+  void start() {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     mount_ = mountParam(pnh);
@@ -54,10 +57,8 @@ class SimWorldNodelet : public nodelet::Nodelet {
     world_options_ = loadWorldOptions(param<std::string>(pnh, "world_config", defaultConfigDir() + "/world.yaml"));
     std::string problem;
     if (!load(param<std::string>(pnh, "scene_file", ""), param(pnh, "seed", 0),
-              param<std::string>(pnh, "uncertainty", "none"), problem)) {
-      NODELET_FATAL("sim_world: %s", problem.c_str());
+              param<std::string>(pnh, "uncertainty", "none"), problem))
       throw std::runtime_error(problem);
-    }
     truth_pub_ = nh.advertise<grasp_in_clutter::WorldState>("sim_world/ground_truth", 1);
     opening_pub_ = nh.advertise<std_msgs::Float64>("gripper/opening", 1);
     cmd_sub_ = nh.subscribe("cmd_vel", 1, &SimWorldNodelet::onTwist, this);

@@ -24,6 +24,7 @@
 #include "grasp_in_clutter/core/rng.h"
 #include "grasp_in_clutter/ros/conversions.h"
 #include "grasp_in_clutter/ros/params.h"
+#include "grasp_in_clutter/ros/start_up.h"
 
 namespace gic::ros_bridge {
 
@@ -37,7 +38,9 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
     std::string last_rejection;
   };
 
-  void onInit() override {
+  void onInit() override { startOrExplain(getName(), [this] { start(); }); }
+
+  void start() {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     mount_ = mountParam(pnh);
