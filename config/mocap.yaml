@@ -7,4 +7,5 @@ rigid_bodies: {}          # e.g. {target: cup_7, object_1: box_2}
 timeout: 0.25             # s without an accepted pose: the body is stale
 max_jump: 0.10            # m between consecutive poses (plus 2 m/s x the gap)
 rate: 50                  # Hz of /world_state
+discovery_period: 2.0     # s between looks for rigid bodies config does not name (warned, never used)
 position_noise: 0.0       # m: artificial x, y noise (paper: 0.005, 0.01, 0.015)

@@ -5,6 +5,9 @@
 // base's pose through the fixed gripper-in-base transform; the opening from
 // gripper/opening. Optional artificial position noise as in the paper's
 // real-robot study. tf for the gripper and every object; /diagnostics.
+// A rigid body the driver streams but config does not name is never
+// subscribed to: a periodic look at the master's topics finds it, warns
+// (throttled) and lists it in the diagnostics.
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -15,9 +18,11 @@
 #include <std_msgs/Float64.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 
 #include "grasp_in_clutter/core/base_transform.h"
 #include "grasp_in_clutter/core/pose_tracker.h"
@@ -36,6 +41,7 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
     PoseTracker tracker;
     ros::Subscriber sub;
     std::string last_rejection;
+    ros::WallTime last_warning;
   };
 
   void onInit() override { startOrExplain(getName(), [this] { start(); }); }
@@ -63,6 +69,35 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
     diagnostics_->add("mocap bodies", this, &StateEstimatorNodelet::diagnose);
     timer_ = nh.createTimer(ros::Duration(1.0 / positiveParam(pnh, "rate", 50.0)),
                             &StateEstimatorNodelet::publish, this);
+    // A wall timer: the master is asked even while /clock is paused.
+    discovery_timer_ = nh.createWallTimer(ros::WallDuration(positiveParam(pnh, "discovery_period", 2.0)),
+                                          &StateEstimatorNodelet::findUnknownBodies, this);
+  }
+
+  // Rigid bodies under mocap_node/ that no Body subscribes to.
+  void findUnknownBodies(const ros::WallTimerEvent&) {
+    ros::master::V_TopicInfo topics;
+    if (!ros::master::getTopics(topics)) return;
+    const std::string prefix = getNodeHandle().resolveName("mocap_node") + "/";
+    const std::string suffix = "/pose";
+    std::set<std::string> unknown;
+    for (const ros::master::TopicInfo& t : topics) {
+      const std::string& n = t.name;
+      if (n.size() <= prefix.size() + suffix.size() || n.compare(0, prefix.size(), prefix) != 0 ||
+          n.compare(n.size() - suffix.size(), suffix.size(), suffix) != 0)
+        continue;
+      const std::string body = n.substr(prefix.size(), n.size() - prefix.size() - suffix.size());
+      const bool named = std::any_of(bodies_.begin(), bodies_.end(),
+                                     [&](const std::unique_ptr<Body>& b) { return b->rigid_body == body; });
+      if (!named && body.find('/') == std::string::npos) unknown.insert(body);
+    }
+    std::string list;
+    for (const std::string& b : unknown) list += (list.empty() ? "" : ", ") + b;
+    if (!list.empty())
+      NODELET_WARN_THROTTLE(10.0, "state_estimator: ignoring rigid bodies that config does not name: %s "
+                                  "(name them under rigid_bodies in config/mocap.yaml)", list.c_str());
+    std::lock_guard<std::mutex> lock(mutex_);
+    unknown_bodies_ = list;
   }
 
   void addBody(const std::string& object, const std::string& rigid_body, const PoseTrackerOptions& o) {
@@ -86,8 +121,13 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
         msg.header.stamp.toSec(), ros::Time::now().toSec());
     if (v != Verdict::kAccepted) {
       body.last_rejection = verdictName(v);
-      NODELET_WARN_THROTTLE(1.0, "state_estimator: rigid body '%s': measurement rejected: %s",
-                            body.rigid_body.c_str(), verdictName(v));
+      // Throttled per body, so one noisy body does not hide another.
+      const ros::WallTime now = ros::WallTime::now();
+      if (now - body.last_warning > ros::WallDuration(1.0)) {
+        body.last_warning = now;
+        NODELET_WARN("state_estimator: rigid body '%s': measurement rejected: %s (%d so far)",
+                     body.rigid_body.c_str(), verdictName(v), body.tracker.rejected());
+      }
     }
   }
 
@@ -165,13 +205,18 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
       const bool s = body->tracker.stale(now);
       stale += s;
       status.add(body->rigid_body, s ? "stale for " + std::to_string(body->tracker.unseenFor(now)) + " s" : "tracked");
-      if (!body->last_rejection.empty())
+      if (!body->last_rejection.empty()) {
         status.add(body->rigid_body + " last rejection", body->last_rejection);
+        status.add(body->rigid_body + " rejected", body->tracker.rejected());
+      }
     }
+    if (!unknown_bodies_.empty()) status.add("unknown rigid bodies", unknown_bodies_);
     if (bodies_.front()->tracker.stale(now))
       status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "the robot's rigid body is stale");
     else if (stale)
       status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%d rigid bodies stale", stale);
+    else if (!unknown_bodies_.empty())
+      status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "rigid bodies not named in config: " + unknown_bodies_);
     else
       status.summary(diagnostic_msgs::DiagnosticStatus::OK, "all rigid bodies tracked");
   }
@@ -182,11 +227,13 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
   bool opening_seen_ = false;
   std::shared_ptr<const WorldModel> model_;
   std::vector<std::unique_ptr<Body>> bodies_;  // [0] is the robot's base
+  std::string unknown_bodies_;                // comma-separated, from findUnknownBodies
   std::mutex mutex_;
   Rng noise_{4242};
   ros::Subscriber opening_sub_;
   ros::Publisher state_pub_;
   ros::Timer timer_;
+  ros::WallTimer discovery_timer_;
   tf2_ros::TransformBroadcaster tf_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
 };
