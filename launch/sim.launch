@@ -9,6 +9,7 @@
   <arg name="rviz" default="false"/>
   <arg name="threads" default="0" doc="planner threads, 0 = one per core"/>
   <arg name="manager" default="grasp_in_clutter_manager"/>
+  <arg name="manager_prefix" default="" doc="a launch-prefix for the manager, e.g. gdb -ex run --args"/>
   <arg name="use_sim_time" default="false" doc="the simulator publishes /clock"/>
   <arg name="speedup" default="1.0" doc="with use_sim_time: how many times faster than real time"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -18,7 +19,14 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="uncertainty" value="$(arg uncertainty)"/>
 
-    <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+    <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" launch-prefix="$(arg manager_prefix)">
+      <!-- Each goal and each scene makes MuJoCo buffers of ~0.5-2 MB. glibc's
+           dynamic mmap threshold moves them onto the heap after the first
+           free, where they fragment: the soak's RSS then grew ~2 MB per goal
+           with no leak (heaptrack: 41 KB not freed). A fixed threshold keeps
+           them mmapped and returned on free (README, "Soak"). -->
+      <env name="MALLOC_MMAP_THRESHOLD_" value="262144"/>
+    </node>
 
     <node pkg="nodelet" type="nodelet" name="sim_world" args="load grasp_in_clutter/sim_world $(arg manager)" output="screen">
       <rosparam command="load" file="$(find grasp_in_clutter)/config/robot.yaml"/>

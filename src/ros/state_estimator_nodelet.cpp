@@ -11,6 +11,7 @@
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <grasp_in_clutter/LoadScene.h>
 #include <grasp_in_clutter/WorldState.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -51,17 +52,16 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     mount_ = mountParam(pnh);
     frame_ = param<std::string>(pnh, "table_frame", "table");
-    PoseTrackerOptions tracking;
-    tracking.timeout = positiveParam(pnh, "timeout", 0.25);
-    tracking.max_jump = positiveParam(pnh, "max_jump", 0.10);
+    tracking_.timeout = positiveParam(pnh, "timeout", 0.25);
+    tracking_.max_jump = positiveParam(pnh, "max_jump", 0.10);
     position_noise_ = param(pnh, "position_noise", 0.0);
-    const Scene scene = sceneFromParameters(param<std::string>(pnh, "scene_file", ""), param(pnh, "seed", 0),
-                                            param<std::string>(pnh, "uncertainty", "none"), true);
-    model_ = WorldModel::build(scene, loadWorldOptions(param<std::string>(pnh, "world_config",
-                                                                          defaultConfigDir() + "/world.yaml")));
-    addBody("", param<std::string>(pnh, "robot_body", "ridgeback"), tracking);
-    for (const ObjectSpec& o : scene.objects)
-      addBody(o.name, param<std::string>(pnh, "rigid_bodies/" + o.name, o.name), tracking);
+    robot_body_ = param<std::string>(pnh, "robot_body", "ridgeback");
+    world_options_ = loadWorldOptions(param<std::string>(pnh, "world_config", defaultConfigDir() + "/world.yaml"));
+    useScene(sceneFromParameters(param<std::string>(pnh, "scene_file", ""), param(pnh, "seed", 0),
+                                 param<std::string>(pnh, "uncertainty", "none"), true));
+    // A new scene between goals: its objects' rigid bodies (the planner and
+    // the simulator have the same service).
+    load_srv_ = pnh.advertiseService("load_scene", &StateEstimatorNodelet::onLoadScene, this);
     opening_sub_ = nh.subscribe("gripper/opening", 1, &StateEstimatorNodelet::onOpening, this);
     state_pub_ = nh.advertise<grasp_in_clutter::WorldState>("world_state", 1);
     diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh);
@@ -80,6 +80,7 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
     if (!ros::master::getTopics(topics)) return;
     const std::string prefix = getNodeHandle().resolveName("mocap_node") + "/";
     const std::string suffix = "/pose";
+    std::lock_guard<std::mutex> lock(mutex_);
     std::set<std::string> unknown;
     for (const ros::master::TopicInfo& t : topics) {
       const std::string& n = t.name;
@@ -96,15 +97,42 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
     if (!list.empty())
       NODELET_WARN_THROTTLE(10.0, "state_estimator: ignoring rigid bodies that config does not name: %s "
                                   "(name them under rigid_bodies in config/mocap.yaml)", list.c_str());
-    std::lock_guard<std::mutex> lock(mutex_);
     unknown_bodies_ = list;
   }
 
-  void addBody(const std::string& object, const std::string& rigid_body, const PoseTrackerOptions& o) {
+  // The scene's objects and the robot, each tracked afresh. Callbacks run on
+  // this nodelet's single-threaded queue, and a Subscriber's shutdown drops its
+  // queued callbacks, so no callback sees a Body that is gone.
+  void useScene(const Scene& scene) {
+    auto model = WorldModel::build(scene, world_options_);
+    std::lock_guard<std::mutex> lock(mutex_);
+    model_ = std::move(model);
+    for (auto& body : bodies_) body->sub.shutdown();
+    bodies_.clear();
+    addBody("", robot_body_);
+    for (const ObjectSpec& o : scene.objects)
+      addBody(o.name, param<std::string>(getPrivateNodeHandle(), "rigid_bodies/" + o.name, o.name));
+  }
+
+  bool onLoadScene(grasp_in_clutter::LoadScene::Request& req, grasp_in_clutter::LoadScene::Response& res) {
+    try {
+      const Scene scene = sceneFromParameters(req.scene_file, static_cast<int>(req.seed),
+                                              req.uncertainty.empty() ? "none" : req.uncertainty, true);
+      useScene(scene);
+      res.success = true;
+      res.message = "tracking the robot and " + std::to_string(scene.objects.size()) + " objects";
+    } catch (const std::exception& e) {
+      res.success = false;
+      res.message = e.what();
+    }
+    return true;
+  }
+
+  void addBody(const std::string& object, const std::string& rigid_body) {
     auto body = std::make_unique<Body>();
     body->object = object;
     body->rigid_body = rigid_body;
-    body->tracker = PoseTracker(o);
+    body->tracker = PoseTracker(tracking_);
     Body* raw = body.get();
     body->sub = getNodeHandle().subscribe<geometry_msgs::PoseStamped>(
         "mocap_node/" + rigid_body + "/pose", 5,
@@ -222,7 +250,9 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
   }
 
   GripperInBase mount_;
-  std::string frame_;
+  PoseTrackerOptions tracking_;
+  WorldOptions world_options_;
+  std::string frame_, robot_body_;
   double position_noise_ = 0.0, opening_ = 0.0;
   bool opening_seen_ = false;
   std::shared_ptr<const WorldModel> model_;
@@ -232,6 +262,7 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
   Rng noise_{4242};
   ros::Subscriber opening_sub_;
   ros::Publisher state_pub_;
+  ros::ServiceServer load_srv_;
   ros::Timer timer_;
   ros::WallTimer discovery_timer_;
   tf2_ros::TransformBroadcaster tf_;

@@ -6,7 +6,6 @@
 #include <geometry_msgs/Twist.h>
 #include <grasp_in_clutter/GraspInClutterAction.h>
 #include <grasp_in_clutter/GripperVelocity.h>
-#include <grasp_in_clutter/LoadScene.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
@@ -16,6 +15,8 @@
 #include <cmath>
 #include <deque>
 #include <mutex>
+
+#include "test_support.h"
 
 using grasp_in_clutter::GraspInClutterAction;
 using grasp_in_clutter::GraspInClutterGoal;
@@ -41,14 +42,7 @@ struct Rig {
     occlude_pub = nh.advertise<std_msgs::String>("sim_world/occlude", 10);
     command_pub = nh.advertise<grasp_in_clutter::GripperVelocity>("gripper_velocity", 10);
   }
-  bool waitFor(const std::function<bool()>& condition, double seconds) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
-    while (ros::WallTime::now() < end) {
-      if (condition()) return true;
-      ros::WallDuration(0.01).sleep();
-    }
-    return condition();
-  }
+  bool waitFor(const std::function<bool()>& condition, double seconds) { return gic::test::waitFor(condition, seconds); }
   Twist last() {
     std::lock_guard<std::mutex> lock(mutex);
     return twists.empty() ? Twist{} : twists.back();
@@ -59,14 +53,8 @@ struct Rig {
     const Twist t = last();
     return t.at > since && t.vx == 0.0 && t.vy == 0.0 && t.wz == 0.0;
   }
-  void reload() {
-    grasp_in_clutter::LoadScene srv;
-    srv.request.seed = 3;
-    srv.request.uncertainty = "none";
-    ASSERT_TRUE(ros::service::call("sim_world/load_scene", srv));
-    ASSERT_TRUE(srv.response.success) << srv.response.message;
-    ros::WallDuration(0.6).sleep();  // the estimator takes the teleported base once it went stale
-  }
+  // Scene 3 afresh, once the estimator reports it.
+  void reload() { ASSERT_EQ(scene.load(3, "none"), ""); }
   // Sends a goal and returns once it is executing and the base moves.
   void startGoal(Client& c) {
     executing = false;
@@ -86,6 +74,7 @@ struct Rig {
   }
 
   ros::NodeHandle nh;
+  gic::test::SceneSync scene{nh};
   Client client, second;
   ros::Subscriber twist_sub;
   ros::Publisher estop_pub, occlude_pub, command_pub;

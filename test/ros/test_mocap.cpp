@@ -19,7 +19,11 @@
 #include <optional>
 #include <thread>
 
+#include "test_support.h"
+
 namespace {
+
+using gic::test::waitFor;
 
 // The OptiTrack driver: /mocap_node/<body>/pose for every body, stamped now.
 class MocapStream {
@@ -175,15 +179,6 @@ class Observer {
 
 MocapStream* stream = nullptr;
 Observer* observer = nullptr;
-
-bool waitFor(const std::function<bool()>& condition, double seconds) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::WallTime::now() < end) {
-    if (condition()) return true;
-    ros::WallDuration(0.01).sleep();
-  }
-  return condition();
-}
 
 int rejectedCount(const std::string& body) {
   const std::string n = observer->diagnostic(body + " rejected");

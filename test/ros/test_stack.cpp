@@ -5,7 +5,6 @@
 #include <geometry_msgs/Twist.h>
 #include <grasp_in_clutter/GraspInClutterAction.h>
 #include <grasp_in_clutter/GripperVelocity.h>
-#include <grasp_in_clutter/LoadScene.h>
 #include <grasp_in_clutter/WorldState.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -13,6 +12,8 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
+
+#include "test_support.h"
 
 using grasp_in_clutter::GraspInClutterAction;
 using grasp_in_clutter::GraspInClutterGoal;
@@ -23,11 +24,6 @@ namespace {
 
 struct Stack {
   Stack() : client("grasp_in_clutter", true) {
-    truth_sub = nh.subscribe<grasp_in_clutter::WorldState>("sim_world/ground_truth", 1, [this](const auto& m) {
-      std::lock_guard<std::mutex> lock(mutex);
-      truth = *m;
-      have_truth = true;
-    });
     twist_sub = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 10, [this](const auto& m) {
       std::lock_guard<std::mutex> lock(mutex);
       last_twist = *m;
@@ -35,26 +31,10 @@ struct Stack {
     });
     command_pub = nh.advertise<grasp_in_clutter::GripperVelocity>("gripper_velocity", 1);
   }
-  grasp_in_clutter::WorldState groundTruth() {
-    std::lock_guard<std::mutex> lock(mutex);
-    return truth;
-  }
-  bool waitFor(const std::function<bool()>& condition, double seconds) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
-    while (ros::WallTime::now() < end) {
-      if (condition()) return true;
-      ros::WallDuration(0.01).sleep();
-    }
-    return condition();
-  }
-  void reloadScene() {
-    grasp_in_clutter::LoadScene srv;
-    srv.request.seed = 3;
-    srv.request.uncertainty = "none";
-    ASSERT_TRUE(ros::service::call("sim_world/load_scene", srv));
-    ASSERT_TRUE(srv.response.success) << srv.response.message;
-    ros::WallDuration(0.5).sleep();  // a few fresh world states
-  }
+  grasp_in_clutter::WorldState groundTruth() { return scene.groundTruth(); }
+  bool waitFor(const std::function<bool()>& condition, double seconds) { return gic::test::waitFor(condition, seconds); }
+  // Scene 3 afresh, once the estimator reports it.
+  void reloadScene() { ASSERT_EQ(scene.load(3, "none"), ""); }
   GraspInClutterResult run(uint8_t strategy) {
     GraspInClutterGoal goal;
     goal.target = "target";
@@ -66,12 +46,11 @@ struct Stack {
   }
 
   ros::NodeHandle nh;
+  gic::test::SceneSync scene{nh};
   Client client;
-  ros::Subscriber truth_sub, twist_sub;
+  ros::Subscriber twist_sub;
   ros::Publisher command_pub;
   std::mutex mutex;
-  grasp_in_clutter::WorldState truth;
-  bool have_truth = false;
   geometry_msgs::Twist last_twist;
   ros::WallTime last_twist_time;
 };
@@ -86,7 +65,7 @@ int offTable(const grasp_in_clutter::WorldState& s) {
 
 TEST(Stack, ComesUp) {
   ASSERT_TRUE(stack->client.waitForServer(ros::Duration(60.0)));
-  ASSERT_TRUE(stack->waitFor([] { std::lock_guard<std::mutex> l(stack->mutex); return stack->have_truth; }, 30.0));
+  ASSERT_TRUE(stack->waitFor([] { return stack->scene.inStep(); }, 30.0)) << "the estimator never reported the scene";
 }
 
 TEST(Stack, UnknownTargetIsInvalid) {
