@@ -151,6 +151,7 @@ if(CATKIN_ENABLE_TESTING)
   add_nodelet_rostest(test_no_state test/ros/no_state.test test/ros/test_no_state.cpp)
   add_nodelet_rostest(test_mocap test/ros/mocap.test test/ros/test_mocap.cpp)
   add_nodelet_rostest(test_soak test/ros/soak.test test/ros/test_soak.cpp)
+  add_nodelet_rostest(test_sim_time test/ros/sim_time.test test/ros/test_sim_time.cpp)
   add_nodelet_rostest(test_start_up test/ros/start_up.test test/ros/test_start_up.cpp)
   target_compile_definitions(test_start_up PRIVATE GIC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(test_core PRIVATE
