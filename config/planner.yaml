@@ -25,3 +25,4 @@ replan:                  # Alg. 2 and 3
   time_limit: 900        # s: planning wall time + executed robot time
   close_duration: 2.0    # ours [s]: fingers at 0.05 m/s close 0.12 m onto a 3 cm box in 0.9 s
   close_rate: -0.1       # ours [m/s] of opening
+  close_advance_speed: 0.0   # ours [m/s]: forward along the fingers while closing; 0.02 did not grasp more in the study (README)

@@ -1,5 +1,6 @@
 #include "grasp_in_clutter/core/execution_tracker.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace gic {
@@ -78,7 +79,11 @@ bool ExecutionTracker::targetInPregrasp() const { return model_.inPregrasp(curre
 
 RunResult ExecutionTracker::succeed() {
   report(Phase::kGrasping, 0.0, 0.0);
-  result_.grasped = world_.closeGripper(cost_.target(), options_.close_rate, options_.close_duration);
+  // close_advance_speed > 0: forward along the fingers while they close, to
+  // push the target against the palm (0 in config: it did not grasp more).
+  const double heading = current_.robot[kRobotRotation], v = options_.close_advance_speed;
+  const Control closing(v * std::cos(heading), v * std::sin(heading), 0.0, options_.close_rate);
+  result_.grasped = world_.closeGripper(cost_.target(), closing, options_.close_duration);
   return finish(Outcome::kSucceeded, result_.grasped ? "the target is in the gripper"
                                                      : "the target is in the pre-grasp region "
                                                        "but the closed gripper does not hold it");

@@ -72,6 +72,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   o.replan.close_rate = replan.number("close_rate");
   if (o.replan.close_rate >= 0.0)
     throw InputError(path, replan.fieldPath("close_rate"), "must be negative (closing)");
+  o.replan.close_advance_speed = nonNegative(replan, "close_advance_speed");
   replan.rejectUnknownKeys();
 
   doc.rejectUnknownKeys();

@@ -36,17 +36,16 @@ bool SimExecutionWorld::execute(const Control& u, double duration, std::string& 
   return r.ok;
 }
 
-bool SimExecutionWorld::closeGripper(int object, double rate, double duration) {
+bool SimExecutionWorld::closeGripper(int object, const Control& closing, double duration) {
   // Held: both fingers touch the object in most of the last ten physics
   // steps (the execution noise breaks a squeezed contact for a step now and
   // then, so one instant says little).
   constexpr int kWindow = 10;
-  const Control close(0, 0, 0, rate);
   const int steps = std::max(kWindow, world_.worldModel().stepsFor(duration));
-  if (!world_.stepPhysics(close, steps - kWindow).ok) return false;
+  if (!world_.stepPhysics(closing, steps - kWindow).ok) return false;
   int touching = 0;
   for (int s = 0; s < kWindow; ++s) {
-    if (!world_.stepPhysics(close, 1).ok) return false;
+    if (!world_.stepPhysics(closing, 1).ok) return false;
     touching += world_.fingersTouch(object);
   }
   return touching > kWindow / 2;

@@ -119,9 +119,9 @@ bool RosExecutionWorld::execute(const Control& u, double duration, std::string& 
   return hold(u, duration, problem);
 }
 
-bool RosExecutionWorld::closeGripper(int object, double rate, double duration) {
+bool RosExecutionWorld::closeGripper(int object, const Control& closing, double duration) {
   std::string problem;
-  if (!hold(Control(0, 0, 0, rate), duration, problem)) return false;
+  if (!hold(closing, duration, problem)) return false;
   stop();
   // Held: the fingers stopped on something and the target is still between them.
   const WorldState x = observe();

@@ -95,6 +95,7 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
   EXPECT_EQ(o.replan.few_iterations, 1);
   EXPECT_EQ(o.replan.state_deviation_threshold, 0.5);
   EXPECT_EQ(o.replan.initial_actions, 6);
+  EXPECT_EQ(o.replan.close_advance_speed, 0.0);
   EXPECT_EQ(o.replan.initial_speed, 0.04);
 
   std::ifstream in(path);

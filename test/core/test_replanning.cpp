@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "grasp_in_clutter/core/replanning.h"
 #include "grasp_in_clutter/core/scene_file.h"
 #include "grasp_in_clutter/core/sim_execution_world.h"
@@ -31,7 +33,14 @@ class CountingWorld : public SimExecutionWorld {
     ++executed;
     return SimExecutionWorld::execute(u, duration, problem);
   }
+  bool closeGripper(int object, const Control& closing, double duration) override {
+    before_closing = trueState();
+    last_closing = closing;
+    return SimExecutionWorld::closeGripper(object, closing, duration);
+  }
   int stops = 0, executed = 0, fail_after = -1;
+  WorldState before_closing;
+  Control last_closing = Control::Zero();
 };
 
 struct Rig {
@@ -43,6 +52,27 @@ struct Rig {
   Pbsto planner;
   CountingWorld world;
 };
+
+// The gripper closes while moving forward along its fingers at
+// close_advance_speed, so the target ends against the palm.
+TEST(OnlineReplanning, ClosesWhileAdvancingAlongTheFingers) {
+  PlannerOptions o = plannerOptions();
+  o.replan.close_advance_speed = 0.03;
+  Rig s(twoObjects(), o);
+  const RunResult r = runOnlineReplanning(s.planner, s.world, 1, {});
+  ASSERT_EQ(r.outcome, Outcome::kSucceeded) << r.message;
+  const WorldState& x0 = s.world.before_closing;
+  const double heading = x0.robot[kRobotRotation];
+  EXPECT_NEAR(s.world.last_closing[0], 0.03 * std::cos(heading), 1e-12);
+  EXPECT_NEAR(s.world.last_closing[1], 0.03 * std::sin(heading), 1e-12);
+  EXPECT_EQ(s.world.last_closing[2], 0.0);
+  EXPECT_EQ(s.world.last_closing[3], o.replan.close_rate);
+  const WorldState x1 = s.world.trueState();
+  const double forward = std::cos(heading) * (x1.robot[kRobotX] - x0.robot[kRobotX]) +
+                         std::sin(heading) * (x1.robot[kRobotY] - x0.robot[kRobotY]);
+  EXPECT_NEAR(forward, 0.03 * o.replan.close_duration, 0.01);
+  EXPECT_TRUE(r.grasped) << r.message;
+}
 
 TEST(OnlineReplanning, GraspsTheTargetWithoutUncertainty) {
   Rig s(twoObjects());

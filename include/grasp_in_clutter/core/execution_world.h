@@ -19,8 +19,9 @@ class ExecutionWorld {
   // Applies u for `duration` seconds of robot time. False with a reason if
   // the robot could not (a fault, the physics broke, a stop was requested).
   virtual bool execute(const Control& u, double duration, std::string& problem) = 0;
-  // Closes the gripper; true when it then holds the object.
-  virtual bool closeGripper(int object, double rate, double duration) = 0;
+  // Applies `closing` (a negative opening rate, and the robot's motion while
+  // the fingers close) for `duration`; true when the gripper then holds the object.
+  virtual bool closeGripper(int object, const Control& closing, double duration) = 0;
   // Commands zero velocity (every exit path of an executor calls it).
   virtual void stop() = 0;
 };

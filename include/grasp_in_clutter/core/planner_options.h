@@ -43,6 +43,7 @@ struct ReplanOptions {
   double time_limit = 900.0;         // s of planning wall time + executed robot time
   double close_duration = 2.0;       // ours: closing the gripper at the end [s]
   double close_rate = -0.1;          // ours: opening rate while closing [m/s]
+  double close_advance_speed = 0.0;  // ours: forward along the fingers while closing [m/s]
 };
 
 struct PlannerOptions {

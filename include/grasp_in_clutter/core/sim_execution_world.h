@@ -23,7 +23,7 @@ class SimExecutionWorld : public ExecutionWorld {
 
   WorldState observe() override;
   bool execute(const Control& u, double duration, std::string& problem) override;
-  bool closeGripper(int object, double rate, double duration) override;
+  bool closeGripper(int object, const Control& closing, double duration) override;
   void stop() override {}
 
   World& world() { return world_; }

@@ -36,7 +36,7 @@ class RosExecutionWorld : public ExecutionWorld {
 
   WorldState observe() override;  // throws std::runtime_error if the state is lost
   bool execute(const Control& u, double duration, std::string& problem) override;
-  bool closeGripper(int object, double rate, double duration) override;
+  bool closeGripper(int object, const Control& closing, double duration) override;
   void stop() override;
 
   // Set from the action server's thread: ends execute() early.
