@@ -53,10 +53,11 @@ class PlannerNodelet : public nodelet::Nodelet {
     const std::string scene_file = param<std::string>(pnh, "scene_file", "");
     // A bad file stops the nodelet here, with the file and the field named.
     options_ = loadPlannerOptions(planner_config);
+    world_options_ = loadWorldOptions(world_config);
     options_.pbsto.threads = param(pnh, "threads", options_.pbsto.threads);
     model_ = WorldModel::build(sceneFromParameters(scene_file, param(pnh, "seed", 0),
                                                    param<std::string>(pnh, "uncertainty", "none"), true),
-                               loadWorldOptions(world_config), scene_file.empty() ? "random scene" : scene_file);
+                               world_options_, scene_file.empty() ? "random scene" : scene_file);
     state_wait_ = positiveParam(pnh, "state_wait", 3.0);
     world_ = std::make_unique<RosExecutionWorld>(nh, model_, positiveParam(pnh, "command_rate", 20.0),
                                                  positiveParam(pnh, "state_timeout", 0.5),
@@ -66,7 +67,6 @@ class PlannerNodelet : public nodelet::Nodelet {
       if (m->data && !estopped_) world_->requestStop(true);
       estopped_ = m->data;
     });
-    world_options_ = loadWorldOptions(world_config);
     // A new planning scene between goals (the simulator's load_scene has its twin).
     scene_srv_ = pnh.advertiseService("load_scene", &PlannerNodelet::onLoadScene, this);
     path_pub_ = nh.advertise<nav_msgs::Path>("grasp_in_clutter/planned_path", 1, true);
@@ -90,7 +90,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     try {
       auto model = WorldModel::build(
           sceneFromParameters(req.scene_file, static_cast<int>(req.seed),
-                              req.uncertainty.empty() ? "none" : req.uncertainty, true),
+                              uncertaintyOf(req), true),
           world_options_, req.scene_file.empty() ? "random scene" : req.scene_file);
       std::lock_guard<std::mutex> lock(model_mutex_);
       model_ = model;

@@ -109,7 +109,7 @@ class SimWorldNodelet : public nodelet::Nodelet {
   bool onLoadScene(grasp_in_clutter::LoadScene::Request& req, grasp_in_clutter::LoadScene::Response& res) {
     std::string problem;
     res.success = load(req.scene_file, static_cast<int>(req.seed),
-                       req.uncertainty.empty() ? "none" : req.uncertainty, problem);
+                       uncertaintyOf(req), problem);
     res.message = res.success ? "scene loaded" : problem;
     return true;
   }

@@ -37,7 +37,6 @@ namespace gic::ros_bridge {
 class StateEstimatorNodelet : public nodelet::Nodelet {
  private:
   struct Body {
-    std::string object;  // scene object name, or "" for the robot's base
     std::string rigid_body;
     PoseTracker tracker;
     ros::Subscriber sub;
@@ -109,15 +108,15 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
     model_ = std::move(model);
     for (auto& body : bodies_) body->sub.shutdown();
     bodies_.clear();
-    addBody("", robot_body_);
+    addBody(robot_body_);  // bodies_[0]
     for (const ObjectSpec& o : scene.objects)
-      addBody(o.name, param<std::string>(getPrivateNodeHandle(), "rigid_bodies/" + o.name, o.name));
+      addBody(param<std::string>(getPrivateNodeHandle(), "rigid_bodies/" + o.name, o.name));
   }
 
   bool onLoadScene(grasp_in_clutter::LoadScene::Request& req, grasp_in_clutter::LoadScene::Response& res) {
     try {
       const Scene scene = sceneFromParameters(req.scene_file, static_cast<int>(req.seed),
-                                              req.uncertainty.empty() ? "none" : req.uncertainty, true);
+                                              uncertaintyOf(req), true);
       useScene(scene);
       res.success = true;
       res.message = "tracking the robot and " + std::to_string(scene.objects.size()) + " objects";
@@ -128,9 +127,8 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
     return true;
   }
 
-  void addBody(const std::string& object, const std::string& rigid_body) {
+  void addBody(const std::string& rigid_body) {
     auto body = std::make_unique<Body>();
-    body->object = object;
     body->rigid_body = rigid_body;
     body->tracker = PoseTracker(tracking_);
     Body* raw = body.get();

@@ -12,7 +12,6 @@
 
 #include <atomic>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <map>
 #include <mutex>

@@ -62,9 +62,8 @@ class SceneSync {
   }
   // Loads one scene into the simulator, the estimator and the planner (each
   // has load_scene) and waits until the estimator tracks it. Empty: all well.
-  std::string load(int seed, const std::string& uncertainty, bool estimator_and_planner = true) {
+  std::string load(int seed, const std::string& uncertainty) {
     for (const std::string service : {"sim_world/load_scene", "state_estimator/load_scene", "planner/load_scene"}) {
-      if (!estimator_and_planner && service != "sim_world/load_scene") continue;
       grasp_in_clutter::LoadScene srv;
       srv.request.seed = seed;
       srv.request.uncertainty = uncertainty;

@@ -1,6 +1,7 @@
 // Between the ROS messages and the core's types. The only place that knows both.
 #pragma once
 
+#include <grasp_in_clutter/LoadScene.h>
 #include <grasp_in_clutter/WorldState.h>
 
 #include <string>
@@ -25,5 +26,10 @@ bool fromMessage(const grasp_in_clutter::WorldState& msg, const WorldModel& mode
 // scene `seed` (the planning world at `uncertainty` when `planning`).
 Scene sceneFromParameters(const std::string& scene_file, int seed, const std::string& uncertainty,
                           bool planning);
+
+// A load_scene request's uncertainty level; empty means "none".
+inline std::string uncertaintyOf(const grasp_in_clutter::LoadScene::Request& req) {
+  return req.uncertainty.empty() ? "none" : req.uncertainty;
+}
 
 }  // namespace gic::ros_bridge
