@@ -57,6 +57,7 @@ add_library(grasp_in_clutter_core
   src/core/pose_tracker.cpp
   src/core/random_scene.cpp
   src/core/replanning.cpp
+  src/core/run_trace.cpp
   src/core/scene.cpp
   src/core/scene_file.cpp
   src/core/sim_execution_world.cpp

@@ -63,6 +63,15 @@ double CostModel::acceleration(const Control& u_previous, const Control& u) {
   return (u - u_previous).squaredNorm();
 }
 
+double CostModel::planningTerminal(const WorldState& x_0, const WorldState& x_final) const {
+  double cost = terminal(x_final);
+  if (weights_.w_clear > 0.0) cost += weights_.w_clear * model_.clutterBetweenFingers(x_final, target_);
+  if (weights_.w_target > 0.0)
+    cost += weights_.w_target *
+            (x_final.objects[target_].position.head<2>() - x_0.objects[target_].position.head<2>()).squaredNorm();
+  return cost;
+}
+
 double CostModel::step(const Control& u_previous, const Control& u, const WorldState& x_t,
                        const WorldState& x_next) const {
   return weights_.w_a * acceleration(u_previous, u) + weights_.w_d * disturbance(x_t, x_next) +

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "grasp_in_clutter/core/errors.h"
 #include "grasp_in_clutter/core/number_format.h"
 #include "grasp_in_clutter/core/random_scene.h"
+#include "grasp_in_clutter/core/run_trace.h"
 #include "grasp_in_clutter/core/sim_execution_world.h"
 
 namespace gic {
@@ -18,7 +20,8 @@ std::string RunSpec::key() const {
 }
 
 RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world_options,
-                        const PlannerOptions& planner_options, const RunHooks& hooks) {
+                        const PlannerOptions& planner_options, const RunHooks& hooks,
+                        const std::string& trace_dir) {
   const Scene truth = makeRandomScene(spec.scene_seed);
   const Scene planning = makePlanningScene(truth, spec.level, spec.scene_seed);
   const auto true_model = WorldModel::build(truth, world_options, "execution world");
@@ -29,13 +32,29 @@ RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world_options,
 
   RunRecord record;
   record.spec = spec;
-  record.result = runStrategy(spec.strategy, planner, execution, spec.scene_seed * 104729 + 3, hooks);
+  std::optional<RunTrace> trace;
+  if (!trace_dir.empty()) {
+    trace.emplace(truth, planning, planner_options.cost.safe_zone_margin, *planning_model);
+    trace->start(execution.trueState());
+  }
+  record.result = runStrategy(spec.strategy, planner, execution, spec.scene_seed * 104729 + 3,
+                              trace ? trace->record(hooks) : hooks);
   // The paper's success: the run stopped with the target in the pre-grasp
   // region and nothing dropped. The executor decides it on the observed
   // state before closing the gripper, which here is the true one; closing
   // may then move the target, so the end state is no judge of it.
-  record.success = record.result.outcome == Outcome::kSucceeded &&
+  record.success = (record.result.outcome == Outcome::kSucceeded ||
+                    record.result.outcome == Outcome::kNotHeld) &&
                    true_model->objectsOffTable(execution.trueState()).empty();
+  if (trace) {
+    const std::string header = "\"scene_seed\": " + std::to_string(spec.scene_seed) + ", \"level\": \"" +
+                               uncertaintyLevelName(spec.level) + "\", \"planner\": \"" +
+                               strategyName(spec.strategy) + "\", \"success\": " +
+                               (record.success ? "true" : "false");
+    trace->write(trace_dir + "/" + std::to_string(spec.scene_seed) + "_" + uncertaintyLevelName(spec.level) +
+                     "_" + strategyName(spec.strategy) + ".json",
+                 header, record.result, execution.trueState());
+  }
   for (double s : record.result.replan_s) {
     record.replan_s_sum += s;
     record.replan_s_sumsq += s * s;
@@ -46,8 +65,17 @@ RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world_options,
 std::string csvHeader() {
   return "scene_seed,level,planner,success,outcome,grasped,replans,execution_cost,elapsed_s,"
          "initial_plan_s,mean_replan_s,dropped,executed_actions,replan_s_sum,replan_s_sumsq,"
-         "unstable_rollouts";
+         "unstable_rollouts,planning_charged_s,rollout_actions";
 }
+
+namespace {
+// The header before planning_charged_s and rollout_actions (studies of
+// commit 5cdb0f8 and earlier); such rows read with those two as 0.
+std::string legacyCsvHeader() {
+  const std::string h = csvHeader();
+  return h.substr(0, h.find(",planning_charged_s"));
+}
+}  // namespace
 
 std::string csvRow(const RunRecord& r) {
   std::ostringstream out;
@@ -60,7 +88,7 @@ std::string csvRow(const RunRecord& r) {
       << formatExact(x.elapsed_s) << "," << formatExact(x.initial_plan_s) << ","
       << formatExact(mean_replan) << "," << dropped << "," << x.executed_actions << ","
       << formatExact(r.replan_s_sum) << "," << formatExact(r.replan_s_sumsq) << ","
-      << x.unstable_rollouts;
+      << x.unstable_rollouts << "," << formatExact(x.planning_charged_s) << "," << x.rollout_actions;
   return out.str();
 }
 
@@ -76,7 +104,7 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 Outcome parseOutcome(const std::string& name) {
-  for (Outcome o : {Outcome::kSucceeded, Outcome::kObjectDropped, Outcome::kTimedOut,
+  for (Outcome o : {Outcome::kSucceeded, Outcome::kNotHeld, Outcome::kObjectDropped, Outcome::kTimedOut,
                     Outcome::kStopped, Outcome::kError})
     if (name == outcomeName(o)) return o;
   throw std::invalid_argument("unknown outcome '" + name + "'");
@@ -89,10 +117,11 @@ std::vector<RunRecord> readCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) return records;
   std::string line;
-  const size_t columns = split(csvHeader()).size();
+  size_t columns = split(csvHeader()).size();
   for (int number = 1; std::getline(in, line); ++number) {
     if (number == 1) {
-      if (line != csvHeader())
+      if (line == legacyCsvHeader()) columns = split(line).size();
+      else if (line != csvHeader())
         throw InputError(path, "line 1", "not a results file of this version (header differs)");
       continue;
     }
@@ -119,6 +148,10 @@ std::vector<RunRecord> readCsv(const std::string& path) {
       r.replan_s_sum = std::stod(f[13]);
       r.replan_s_sumsq = std::stod(f[14]);
       r.result.unstable_rollouts = std::stoi(f[15]);
+      if (f.size() > 17) {
+        r.result.planning_charged_s = std::stod(f[16]);
+        r.result.rollout_actions = std::stoi(f[17]);
+      }
       records.push_back(r);
     } catch (const std::exception& e) {
       throw InputError(path, "line " + std::to_string(number), e.what());

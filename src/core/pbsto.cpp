@@ -1,6 +1,7 @@
 #include "grasp_in_clutter/core/pbsto.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "grasp_in_clutter/core/rng.h"
 
@@ -54,6 +55,7 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
   trajectory.states.resize(n + 1);
   world.readState(trajectory.states[0]);
   trajectory.stable = true;
+  trajectory.safe = true;
   trajectory.problem.clear();
   double running = 0.0;
   Control previous = Control::Zero();  // u_t = 0 for t < 0
@@ -70,9 +72,16 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
       return false;
     }
     world.readState(trajectory.states[t + 1]);
+    if (options_.feasibility.reject_unsafe && predictsFailure(trajectory.states[t + 1])) {
+      trajectory.controls.resize(t + 1);  // kept to be drawn; never chosen
+      trajectory.states.resize(t + 2);
+      trajectory.safe = false;
+      trajectory.cost = std::numeric_limits<double>::infinity();
+      return false;
+    }
     running += cost_.step(previous, u, trajectory.states[t], trajectory.states[t + 1]);
     previous = u;
-    const double total = running + cost_.terminal(trajectory.states[t + 1]);
+    const double total = running + cost_.planningTerminal(trajectory.states[0], trajectory.states[t + 1]);
     if (cut_at_threshold && t + 1 >= options_.pbsto.min_steps && t + 1 < n &&
         reachesGoal(trajectory.states[t + 1], total)) {
       trajectory.controls.resize(t + 1);  // lines 8-9
@@ -82,12 +91,48 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
     }
     if (t == n - 1) trajectory.cost = total;
   }
-  if (n == 0) trajectory.cost = cost_.terminal(trajectory.states[0]);
+  if (n == 0) trajectory.cost = cost_.planningTerminal(trajectory.states[0], trajectory.states[0]);
   return false;
 }
 
 bool Pbsto::reachesGoal(const WorldState& final_state, double cost) const {
-  return cost <= options_.pbsto.cost_threshold && model_->inPregrasp(final_state, cost_.target());
+  return cost <= options_.pbsto.cost_threshold && graspReady(final_state);
+}
+
+bool Pbsto::weightedMean(int K) {
+  const size_t n = mean_.size();
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (int k = 0; k < K; ++k) {
+    const Trajectory& t = samples_[k];
+    if (!std::isfinite(t.cost) || t.controls.size() != n) continue;
+    low = std::min(low, t.cost);
+    high = std::max(high, t.cost);
+  }
+  if (!std::isfinite(low)) return false;
+  const double spread = high - low;
+  weighted_.controls.assign(n, Control::Zero());
+  double total = 0.0;
+  for (int k = 0; k < K; ++k) {
+    const Trajectory& t = samples_[k];
+    if (!std::isfinite(t.cost) || t.controls.size() != n) continue;
+    const double w = spread > 0.0 ? std::exp(-options_.pbsto.weight_sharpness * (t.cost - low) / spread) : 1.0;
+    for (size_t i = 0; i < n; ++i) weighted_.controls[i] += w * t.controls[i];
+    total += w;
+  }
+  for (Control& u : weighted_.controls) u /= total;
+  return true;
+}
+
+bool Pbsto::predictsFailure(const WorldState& state) const {
+  for (int i = 0; i < model_->objectCount(); ++i)
+    if (model_->objectOffTable(state, i)) return true;
+  return model_->objectToppled(state, cost_.target());
+}
+
+bool Pbsto::graspReady(const WorldState& state) const {
+  const int target = cost_.target();
+  return model_->inPregrasp(state, target) &&
+         (!options_.goal.clear_between_fingers || model_->onlyObjectBetweenFingers(state, target));
 }
 
 bool Pbsto::reachesGoal(const Trajectory& trajectory) const {
@@ -126,6 +171,17 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
         cut_[task] = rollout(*worlds_[worker], start, samples_[task], true);
       }
     });
+    // The work of the batch, counted the same on any machine (the study's
+    // time budget charges it; ReplanOptions::charge_per_rollout_action).
+    auto count = [&result](const Trajectory& t) {
+      ++result.rollouts;
+      result.rollout_actions += static_cast<int>(t.states.size()) - 1;
+    };
+    for (int task = 0; task < batch; ++task) {
+      if (iteration == 0 && task == offset) count(result.plan);
+      else if (iteration == 0 && task == offset + 1) count(alternative_);
+      else count(samples_[task]);
+    }
     if (iteration == 0) {
       if (!result.plan.stable) ++result.unstable_rollouts, result.last_problem = result.plan.problem;
       if (has_alternative && alternative_.stable && alternative_.cost < result.plan.cost)
@@ -144,9 +200,27 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
       if (cut_[k]) {  // lines 8-9: the first sample to reach the threshold
         std::swap(result.plan, samples_[k]);
         result.cut_short = result.below_threshold = true;
+        result.safe = true;
         return result;
       }
       if (best < 0 || samples_[k].cost < samples_[best].cost) best = k;
+    }
+    // Ours (pbsto.update: weighted): also roll out the cost-weighted mean of
+    // the samples (STOMP's exp(-h (C - C_min) / (C_max - C_min)) weights) and
+    // let it compete with the best one; the noise averages out of it.
+    if (best >= 0 && options_.pbsto.update == PbstoUpdate::kWeightedMean && weightedMean(K)) {
+      pool_.parallelFor(1, [&](int, int worker) {
+        weighted_cut_ = rollout(*worlds_[worker], start, weighted_, true);
+      });
+      ++result.rollouts;
+      result.rollout_actions += static_cast<int>(weighted_.states.size()) - 1;
+      if (weighted_cut_) {  // lines 8-9 for the mean
+        std::swap(result.plan, weighted_);
+        result.cut_short = result.below_threshold = true;
+        result.safe = true;
+        return result;
+      }
+      if (weighted_.stable && weighted_.cost < samples_[best].cost) std::swap(samples_[best], weighted_);
     }
     if (best >= 0 && samples_[best].cost < result.plan.cost)  // lines 10-13
       std::swap(result.plan, samples_[best]);
@@ -157,6 +231,7 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
     }
   }
   result.below_threshold = reachesGoal(result.plan);
+  result.safe = result.plan.stable && result.plan.safe;
   return result;
 }
 

@@ -40,10 +40,29 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   o.cost.w_a = nonNegative(cost, "w_a");
   o.cost.w_d = nonNegative(cost, "w_d");
   o.cost.safe_zone_margin = nonNegative(cost, "safe_zone_margin");
+  o.cost.w_clear = nonNegative(cost, "w_clear");
+  o.cost.w_target = nonNegative(cost, "w_target");
   cost.rejectUnknownKeys();
+
+  const YamlFields goal = doc.map("goal");
+  o.goal.clear_between_fingers = goal.flag("clear_between_fingers", o.goal.clear_between_fingers);
+  goal.rejectUnknownKeys();
+
+  const YamlFields feasibility = doc.map("feasibility");
+  o.feasibility.reject_unsafe = feasibility.flag("reject_unsafe", o.feasibility.reject_unsafe);
+  o.feasibility.backoff_distance = nonNegative(feasibility, "backoff_distance");
+  o.feasibility.backoff_iterations = atLeast(feasibility, "backoff_iterations", 0);
+  feasibility.rejectUnknownKeys();
 
   const YamlFields pbsto = doc.map("pbsto");
   o.pbsto.samples = atLeast(pbsto, "samples", 1);
+  const std::string update = pbsto.has("update") ? pbsto.text("update") : "best";
+  if (update == "best") o.pbsto.update = PbstoUpdate::kBestOfK;
+  else if (update == "weighted") o.pbsto.update = PbstoUpdate::kWeightedMean;
+  else throw InputError(path, pbsto.fieldPath("update"), "must be best or weighted, not '" + update + "'");
+  o.pbsto.weight_sharpness = pbsto.number("weight_sharpness", o.pbsto.weight_sharpness);
+  if (!(o.pbsto.weight_sharpness > 0.0))
+    throw InputError(path, pbsto.fieldPath("weight_sharpness"), "must be positive");
   o.pbsto.sampling_stddev = nonNegative(pbsto, "sampling_stddev");
   const YAML::Node scale = pbsto.sequence("noise_scale");
   if (scale.size() != 4)
@@ -73,6 +92,8 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   if (o.replan.close_rate >= 0.0)
     throw InputError(path, replan.fieldPath("close_rate"), "must be negative (closing)");
   o.replan.close_advance_speed = nonNegative(replan, "close_advance_speed");
+  o.replan.charge_per_rollout_action = nonNegative(replan, "charge_per_rollout_action");
+  o.replan.grasp_attempts = atLeast(replan, "grasp_attempts", 1);
   replan.rejectUnknownKeys();
 
   doc.rejectUnknownKeys();

@@ -1,6 +1,8 @@
 #include "grasp_in_clutter/core/replanning.h"
 
+#include <cmath>
 #include <exception>
+#include <optional>
 
 #include "grasp_in_clutter/core/execution_tracker.h"
 #include "grasp_in_clutter/core/state_deviation.h"
@@ -18,6 +20,20 @@ std::vector<Control> initialControls(const Pbsto& planner, const WorldState& x) 
   const ReplanOptions& o = planner.options().replan;
   return straightLineControls(planner.model(), x, planner.cost().target(), o.initial_actions,
                               o.initial_speed, planner.options().pbsto.control_duration);
+}
+
+// No candidate of the last PBSTO call was safe (feasibility.reject_unsafe):
+// rather than execute the least bad one, move the gripper straight back along
+// its heading, as a careful operator would, and let the caller plan afresh.
+std::optional<Outcome> backOff(const Pbsto& planner, ExecutionTracker& tracker) {
+  const double dt = planner.options().pbsto.control_duration;
+  const double speed = planner.options().feasibility.backoff_distance / dt;
+  const double heading = tracker.current().robot[kRobotRotation];
+  return tracker.execute(Control(-speed * std::cos(heading), -speed * std::sin(heading), 0.0, 0.0), dt);
+}
+
+bool mustBackOff(const Pbsto& planner, const PbstoResult& plan) {
+  return planner.options().feasibility.reject_unsafe && !plan.safe;
 }
 
 // Runs `body`, turning an exception into an error result: the tracker's
@@ -44,7 +60,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
   const ReplanOptions& o = planner.options().replan;
   const double dt = planner.options().pbsto.control_duration;
   const int target = planner.cost().target();
-  ExecutionTracker tracker(world, planner.model(), planner.cost(), o, hooks);
+  ExecutionTracker tracker(world, planner, hooks);
   return guarded(planner, hooks, tracker, [&]() -> RunResult {
     std::uint64_t call = 0;
     const WorldState& x = tracker.observe();  // line 1
@@ -54,8 +70,25 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
         [&] { return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call++); });
     Trajectory& p = plan.plan;
 
+    bool afresh = false;  // ours: back off, then plan from a fresh straight line
     while (true) {  // line 3: until grasped
-      if (tracker.targetInPregrasp()) return tracker.succeed();
+      if (tracker.targetInPregrasp()) {
+        if (auto done = tracker.grasp()) return *done;
+        afresh = true;  // not held: the gripper is open again
+      }
+      if (afresh || mustBackOff(planner, plan)) {  // ours: not held, or no safe candidate
+        afresh = false;
+        if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
+        if (tracker.targetInPregrasp()) continue;
+        tracker.report(Phase::kReplanning, p.cost, 0.0);
+        if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
+        const WorldState& now = tracker.current();
+        plan = tracker.timePlanning([&] {
+          return planner.optimize(now, initialControls(planner, now),
+                                  planner.options().feasibility.backoff_iterations, seed + call++);
+        });
+        continue;
+      }
       if (p.controls.empty())  // cannot happen after a re-plan; keeps the loop safe
         p.controls.push_back(straightStepToward(planner.model(), tracker.current(), target,
                                                 o.initial_speed, dt));
@@ -64,10 +97,10 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       p.controls.erase(p.controls.begin());  // line 5
       if (p.states.size() > 1) p.states.erase(p.states.begin());  // line 6
       const WorldState& now = tracker.current();  // line 7
-      if (tracker.targetInPregrasp()) return tracker.succeed();
+      if (tracker.targetInPregrasp()) continue;  // grasped at the top of the loop
 
       const double deviation = stateDeviation(p.states.front(), now);
-      const bool predicted_grasp = planner.model().inPregrasp(p.states.back(), target);
+      const bool predicted_grasp = planner.graspReady(p.states.back());
       const bool replan = !predicted_grasp || deviation > o.state_deviation_threshold ||  // lines 8-10
                           static_cast<int>(p.controls.size()) < planner.options().pbsto.min_steps;
       if (!replan) continue;  // line 14: n <- n - 1 (the erase above)
@@ -86,16 +119,25 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
                              const RunHooks& hooks) {
   const ReplanOptions& o = planner.options().replan;
   const double dt = planner.options().pbsto.control_duration;
-  ExecutionTracker tracker(world, planner.model(), planner.cost(), o, hooks);
+  ExecutionTracker tracker(world, planner, hooks);
   return guarded(planner, hooks, tracker, [&]() -> RunResult {
     tracker.observe();
     for (std::uint64_t call = 0;; ++call) {  // line 1: until grasped
-      if (tracker.targetInPregrasp()) return tracker.succeed();
+      if (tracker.targetInPregrasp()) {
+        if (auto done = tracker.grasp()) return *done;
+        // not held: the gripper is open again; back off and plan afresh
+        if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
+        continue;
+      }
       const WorldState x = tracker.current();  // line 2
       tracker.report(call == 0 ? Phase::kPlanning : Phase::kReplanning, 0.0, 0.0);
       if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
       PbstoResult plan = tracker.timePlanning(  // lines 3-4
           [&] { return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call); });
+      if (mustBackOff(planner, plan)) {  // ours: no safe candidate; the next plan starts afresh
+        if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
+        continue;
+      }
       // Every rollout broke at its first step (the planning physics cannot
       // start from this state): act on one straight step rather than plan
       // again from the same state for ever.

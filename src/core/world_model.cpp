@@ -105,6 +105,52 @@ bool WorldModel::inPregrasp(const WorldState& state, int object) const {
          pose.tilt() <= r.pregrasp_max_tilt && !objectOffTable(state, object);
 }
 
+bool WorldModel::onlyObjectBetweenFingers(const WorldState& state, int object) const {
+  // The space the closing fingers sweep, as a box footprint on the table.
+  const double theta = state.robot[kRobotRotation];
+  const double middle = 0.5 * (gripper_.palm_front + gripper_.fingertips);
+  ObjectSpec swept;
+  swept.shape = Shape::kBox;
+  swept.extent_x = gripper_.fingertips - gripper_.palm_front;
+  swept.extent_y = std::max(1e-6, state.robot[kGripperOpening]);
+  swept.pose = {state.robot[kRobotX] + middle * std::cos(theta),
+                state.robot[kRobotY] + middle * std::sin(theta), theta};
+  for (int i = 0; i < objectCount(); ++i) {
+    if (i == object || objectOffTable(state, i)) continue;
+    ObjectSpec other = scene_.objects[i];
+    const ObjectPose& pose = state.objects[i];
+    other.pose = {pose.position.x(), pose.position.y(), pose.yaw()};
+    if (footprintsOverlap(swept, other)) return false;
+  }
+  return true;
+}
+
+double WorldModel::clutterBetweenFingers(const WorldState& state, int object) const {
+  const double theta = state.robot[kRobotRotation], c = std::cos(theta), s = std::sin(theta);
+  const double half_opening = 0.5 * std::max(0.0, state.robot[kGripperOpening]);
+  double sum = 0.0;
+  for (int i = 0; i < objectCount(); ++i) {
+    if (i == object) continue;
+    const ObjectSpec& spec = scene_.objects[i];
+    const ObjectPose& pose = state.objects[i];
+    const double dx = pose.position.x() - state.robot[kRobotX], dy = pose.position.y() - state.robot[kRobotY];
+    const double along = c * dx + s * dy, across = -s * dx + c * dy;
+    double half_along = spec.radius, half_across = spec.radius;
+    if (spec.shape == Shape::kBox) {
+      const double yaw = pose.yaw() - theta;
+      const double ca = std::abs(std::cos(yaw)), sa = std::abs(std::sin(yaw));
+      half_along = 0.5 * (spec.extent_x * ca + spec.extent_y * sa);
+      half_across = 0.5 * (spec.extent_x * sa + spec.extent_y * ca);
+    }
+    const double depth_across = std::min(half_across + half_opening - std::abs(across), 2.0 * half_opening);
+    const double depth_along = std::min(along + half_along - gripper_.palm_front,
+                                        gripper_.fingertips - (along - half_along));
+    const double depth = std::min(depth_across, depth_along);
+    if (depth > 0.0) sum += depth * depth;
+  }
+  return sum;
+}
+
 bool WorldModel::objectOffTable(const WorldState& state, int object) const {
   const Eigen::Vector3d& p = state.objects[object].position;
   return std::abs(p.x()) > 0.5 * scene_.table.size_x || std::abs(p.y()) > 0.5 * scene_.table.size_y ||

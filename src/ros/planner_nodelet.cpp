@@ -53,6 +53,8 @@ class PlannerNodelet : public nodelet::Nodelet {
     const std::string scene_file = param<std::string>(pnh, "scene_file", "");
     // A bad file stops the nodelet here, with the file and the field named.
     options_ = loadPlannerOptions(planner_config);
+    // On the robot, planning costs the goal's time budget what it takes.
+    options_.replan.charge_per_rollout_action = 0.0;
     world_options_ = loadWorldOptions(world_config);
     options_.pbsto.threads = param(pnh, "threads", options_.pbsto.threads);
     model_ = WorldModel::build(sceneFromParameters(scene_file, param(pnh, "seed", 0),
@@ -128,7 +130,11 @@ class PlannerNodelet : public nodelet::Nodelet {
     if (target < 0)
       return finish(GraspInClutterResult::INVALID_GOAL,
                     goal->target.empty() ? "the goal names no target"
-                                         : "unknown target '" + goal->target + "': no such object in the planning scene");
+                                         : "unknown target '" + forLog(goal->target) + "': no such object in the planning scene");
+    if (goal->time_limit < ros::Duration(0))
+      return finish(GraspInClutterResult::INVALID_GOAL,
+                    "time_limit is negative (" + std::to_string(goal->time_limit.toSec()) +
+                        " s): give a positive duration, or 0 for the configured default");
     if (goal->strategy > grasp_in_clutter::GraspInClutterGoal::NAIVE_REPLANNING)
       return finish(GraspInClutterResult::INVALID_GOAL, "unknown strategy " + std::to_string(goal->strategy));
     if (!world_->waitForState(state_wait_))
@@ -157,7 +163,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         f.stale_objects = world_->staleObjects();
         server_->publishFeedback(f);
       };
-      hooks.on_plan = [this, target](const std::vector<WorldState>& states) { publishPlan(states, target); };
+      hooks.on_plan = [this, target](const Trajectory& plan) { publishPlan(plan.states, target); };
       const Strategy strategy = goal->strategy == grasp_in_clutter::GraspInClutterGoal::NAIVE_REPLANNING
                                     ? Strategy::kNaiveReplanning
                                     : Strategy::kOnlineReplanning;
@@ -177,6 +183,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         return finish(GraspInClutterResult::NO_STATE, r.message, result);
       switch (r.outcome) {
         case Outcome::kSucceeded: return finish(GraspInClutterResult::SUCCEEDED, r.message, result);
+        case Outcome::kNotHeld: return finish(GraspInClutterResult::NOT_HELD, r.message, result);
         case Outcome::kObjectDropped: return finish(GraspInClutterResult::OBJECT_DROPPED, r.message, result);
         case Outcome::kTimedOut: return finish(GraspInClutterResult::TIMED_OUT, r.message, result);
         case Outcome::kStopped: return finish(GraspInClutterResult::PREEMPTED, "the goal was preempted or cancelled", result);

@@ -121,11 +121,16 @@ bool RosExecutionWorld::execute(const Control& u, double duration, std::string& 
 
 bool RosExecutionWorld::closeGripper(int object, const Control& closing, double duration) {
   std::string problem;
+  const double opening_before = observe().robot[kGripperOpening];
   if (!hold(closing, duration, problem)) return false;
   stop();
-  // Held: the fingers stopped on something and the target is still between them.
+  // Held: the fingers closed by at least 1 cm, stopped on something (not
+  // shut) and the target is still between them. A gripper that did not move
+  // holds nothing, whatever is between its fingers.
   const WorldState x = observe();
-  return x.robot[kGripperOpening] > 0.01 && model_->inPregrasp(x, object);
+  constexpr double kLeast = 0.01;  // [m]
+  return opening_before - x.robot[kGripperOpening] > kLeast && x.robot[kGripperOpening] > kLeast &&
+         model_->inPregrasp(x, object);
 }
 
 void RosExecutionWorld::stop() { publish(Control::Zero()); }

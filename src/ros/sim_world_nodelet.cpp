@@ -14,6 +14,7 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Float64.h>
+#include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 
 #include <set>
@@ -71,6 +72,12 @@ class SimWorldNodelet : public nodelet::Nodelet {
       else if (m->data[0] == '-') occluded_.erase(m->data.substr(1));
       else occluded_.insert(m->data);
     });
+    // Fault injection: "sim_world/jam_gripper" true makes the gripper ignore
+    // its commands (a jammed or unpowered Robotiq), false frees it.
+    jam_sub_ = nh.subscribe<std_msgs::Bool>("sim_world/jam_gripper", 10, [this](const std_msgs::Bool::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      gripper_jammed_ = m->data;
+    });
     load_srv_ = nh.advertiseService("sim_world/load_scene", &SimWorldNodelet::onLoadScene, this);
     mocap_period_ = 1.0 / positiveParam(pnh, "mocap_rate", 120.0);
     if (!sim_time_)
@@ -127,7 +134,7 @@ class SimWorldNodelet : public nodelet::Nodelet {
   void onGripper(const std_msgs::Float64& msg) {
     if (!std::isfinite(msg.data)) return;
     std::lock_guard<std::mutex> lock(mutex_);
-    opening_target_ = msg.data;
+    if (!gripper_jammed_) opening_target_ = msg.data;
   }
 
   // One physics step every timestep / speedup of wall time. In sim time the
@@ -216,7 +223,8 @@ class SimWorldNodelet : public nodelet::Nodelet {
   Rng noise_rng_{12345};
   std::map<std::string, ros::Publisher> pose_pubs_;
   ros::Publisher truth_pub_, opening_pub_;
-  ros::Subscriber cmd_sub_, gripper_sub_, occlude_sub_;
+  ros::Subscriber cmd_sub_, gripper_sub_, occlude_sub_, jam_sub_;
+  bool gripper_jammed_ = false;
   std::set<std::string> occluded_;
   ros::ServiceServer load_srv_;
   ros::WallTimer mocap_timer_;

@@ -92,7 +92,7 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
       if (!named && body.find('/') == std::string::npos) unknown.insert(body);
     }
     std::string list;
-    for (const std::string& b : unknown) list += (list.empty() ? "" : ", ") + b;
+    for (const std::string& b : unknown) list += (list.empty() ? "" : ", ") + forLog(b);
     if (!list.empty())
       NODELET_WARN_THROTTLE(10.0, "state_estimator: ignoring rigid bodies that config does not name: %s "
                                   "(name them under rigid_bodies in config/mocap.yaml)", list.c_str());

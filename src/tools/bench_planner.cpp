@@ -7,6 +7,12 @@
 //   rollout_overhead    rollout_ms / (steps * mj_step_us / 1000)
 //   replan_p50_s, replan_p95_s, initial_plan_p50_s
 //                       over OR runs on --runs scenes at high uncertainty
+//   rollouts_per_replan median trajectories rolled out by one re-plan
+//   seconds_per_rollout_action
+//                       iteration_ms / (K * actions): the wall time one
+//                       simulated action costs on the pool; the study charges
+//                       planning to its budget at this rate
+//                       (replan.charge_per_rollout_action)
 //
 //   bench_planner [--json] [--runs N] [--threads T] [--repeats R]
 #include <algorithm>
@@ -94,13 +100,15 @@ int main(int argc, char** argv) {
   }
 
   // Whole OR runs for the planning times the paper reports.
-  std::vector<double> replans, initial;
+  std::vector<double> replans, initial, replan_rollouts;
   for (int s = 0; s < runs; ++s) {
     const gic::RunRecord record = gic::runExperiment(
         {static_cast<std::uint64_t>(s), gic::UncertaintyLevel::kHigh, gic::Strategy::kOnlineReplanning},
         world, options);
     initial.push_back(record.result.initial_plan_s);
     replans.insert(replans.end(), record.result.replan_s.begin(), record.result.replan_s.end());
+    replan_rollouts.insert(replan_rollouts.end(), record.result.replan_rollouts.begin(),
+                           record.result.replan_rollouts.end());
   }
 
   const double mj = quantile(step_us, 0.5), roll = quantile(rollout_ms, 0.5),
@@ -110,10 +118,12 @@ int main(int argc, char** argv) {
       "{\"threads\": %d, \"K\": %d, \"steps_per_rollout\": %d, \"mj_step_us\": %.1f, "
       "\"rollout_ms\": %.2f, \"iteration_ms\": %.2f, \"parallel_efficiency\": %.3f, "
       "\"rollout_overhead\": %.3f, \"replans_measured\": %zu, \"replan_p50_s\": %.4f, "
-      "\"replan_p95_s\": %.4f, \"initial_plan_p50_s\": %.3f, \"or_runs\": %d}\n",
+      "\"replan_p95_s\": %.4f, \"initial_plan_p50_s\": %.3f, \"or_runs\": %d, "
+      "\"rollouts_per_replan\": %.0f, \"seconds_per_rollout_action\": %.6f}\n",
       planner.threads(), K, steps, mj, roll, iter, K * roll / (planner.threads() * iter),
       roll / (steps * mj / 1000.0), replans.size(), quantile(replans, 0.5), quantile(replans, 0.95),
-      quantile(initial, 0.5), runs);
+      quantile(initial, 0.5), runs, quantile(replan_rollouts, 0.5),
+      iter / 1000.0 / (K * static_cast<double>(controls.size())));
   (void)json;  // the output is always JSON; the flag is accepted for scripts
   return 0;
 }

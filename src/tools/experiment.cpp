@@ -2,7 +2,7 @@
 //
 //   experiment --scenes 100 --seed 0 --levels none,low,medium,high --planners OR,NR
 //              --out results.csv [--shard i/N] [--threads T] [--time-limit S]
-//              [--world-config F] [--planner-config F] [--summary-only]
+//              [--world-config F] [--planner-config F] [--summary-only] [--trace DIR]
 //
 // Runs are enumerated scene by scene (for each scene, each level, each
 // planner); --shard i/N (0 <= i < N) takes every N-th run starting at i.
@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -38,12 +39,14 @@ struct Arguments {
   std::string world_config = gic::defaultConfigDir() + "/world.yaml";
   std::string planner_config = gic::defaultConfigDir() + "/planner.yaml";
   bool summary_only = false;
+  std::string trace_dir;  // one JSON trace per run (scripts/plot_run.py draws it)
 };
 
 constexpr const char* kUsage =
     "usage: experiment --scenes N --seed S --levels none,low,medium,high --planners OR,NR\n"
     "                  --out results.csv [--shard i/N] [--threads T] [--time-limit SECONDS]\n"
-    "                  [--world-config FILE] [--planner-config FILE] [--summary-only]\n";
+    "                  [--world-config FILE] [--planner-config FILE] [--summary-only]\n"
+    "                  [--trace DIR]\n";
 
 [[noreturn]] void usageError(const std::string& why) {
   std::fprintf(stderr, "experiment: %s\n%s", why.c_str(), kUsage);
@@ -86,6 +89,7 @@ Arguments parse(int argc, char** argv) {
     else if (flag == "--levels") levels = value;
     else if (flag == "--planners") planners = value;
     else if (flag == "--out") a.out = value;
+    else if (flag == "--trace") a.trace_dir = value;
     else if (flag == "--threads") a.threads = parseInteger(flag, value, 0);
     else if (flag == "--world-config") a.world_config = value;
     else if (flag == "--planner-config") a.planner_config = value;
@@ -138,6 +142,7 @@ int main(int argc, char** argv) {
     if (args.threads >= 0) planner.pbsto.threads = args.threads;
     if (args.time_limit > 0) planner.replan.time_limit = args.time_limit;
 
+    if (!args.trace_dir.empty()) std::filesystem::create_directories(args.trace_dir);
     std::set<std::string> done;
     for (const auto& r : gic::readCsv(args.out)) done.insert(r.spec.key());
     std::vector<gic::RunSpec> todo;
@@ -157,7 +162,7 @@ int main(int argc, char** argv) {
       const bool terminal = isatty(STDERR_FILENO);
       const auto start = std::chrono::steady_clock::now();
       for (size_t i = 0; i < todo.size(); ++i) {
-        const gic::RunRecord record = gic::runExperiment(todo[i], world, planner);
+        const gic::RunRecord record = gic::runExperiment(todo[i], world, planner, {}, args.trace_dir);
         out << gic::csvRow(record) << "\n" << std::flush;
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const std::string last = todo[i].key() + " " + gic::outcomeName(record.result.outcome);

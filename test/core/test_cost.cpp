@@ -30,6 +30,32 @@ TEST_F(CostTest, GoalIsZeroWithTheTargetAtTheGraspPoint) {
   EXPECT_NEAR(cost.terminal(x_), 0.0, 1e-16);
 }
 
+// Our two planning terms, each off at weight 0 (the paper's cost) and
+// counted as documented when on.
+TEST_F(CostTest, PlanningTerminalAddsClutterAndTargetDrift) {
+  WorldState moved = x_;
+  moved.objects[0].position.x() += 0.1;  // the target pushed 10 cm along x
+  CostWeights w = weights_;
+  w.w_clear = w.w_target = 0.0;
+  const CostModel paper(*model_, w, 0);
+  EXPECT_EQ(paper.planningTerminal(x_, moved), paper.terminal(moved));
+
+  w.w_target = 10000.0;
+  const CostModel drift(*model_, w, 0);
+  EXPECT_NEAR(drift.planningTerminal(x_, moved) - drift.terminal(moved), 10000.0 * 0.01, 1e-9);
+  EXPECT_EQ(drift.planningTerminal(x_, x_), drift.terminal(x_));
+
+  w.w_target = 0.0;
+  w.w_clear = 100000.0;
+  const CostModel clear(*model_, w, 0);
+  EXPECT_EQ(clear.planningTerminal(x_, x_), clear.terminal(x_));  // object_1 is outside the fingers
+  WorldState crowded = x_;
+  crowded.objects[1].position.head<2>() << 0.045, 0.0;  // a 4 cm box inside the left finger's sweep
+  // It reaches 0.02 + 0.06 - 0.045 = 0.035 m across, less than along: 0.035^2.
+  EXPECT_NEAR(model_->clutterBetweenFingers(crowded, 0), 0.035 * 0.035, 1e-12);
+  EXPECT_NEAR(clear.planningTerminal(crowded, crowded) - clear.terminal(crowded), 100000.0 * 0.035 * 0.035, 1e-9);
+}
+
 TEST_F(CostTest, GoalCountsDistanceAndAngle) {
   const CostModel cost(*model_, weights_, 0);
   WorldState x = x_;

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "grasp_in_clutter/core/pbsto.h"
 #include "grasp_in_clutter/core/random_scene.h"
 #include "grasp_in_clutter/core/straight_line.h"
@@ -152,6 +154,106 @@ TEST(Pbsto, ABrokenRolloutIsDiscarded) {
   EXPECT_EQ(b.plan.controls.size(), 2u);
   for (const Control& u : b.plan.controls) EXPECT_TRUE(u.allFinite());
   EXPECT_GT(b.unstable_rollouts, 0);
+}
+
+}  // namespace
+}  // namespace gic
+
+namespace gic {
+namespace {
+
+// goal.clear_between_fingers: off, the paper's pre-grasp region is the goal;
+// on, a neighbour between the fingers makes the same state no goal.
+TEST(Pbsto, ClearBetweenFingersSwitchDecidesTheGoal) {
+  Scene s;
+  s.objects = {test::box("target", 0.0, 0.0, 0.0, 0.03), test::box("object_1", 0.045, 0.0)};
+  const auto model = WorldModel::build(s, test::worldOptions());
+  WorldState state = model->initialState();
+  state.robot << 0.0, -model->gripper().grasp_point, M_PI / 2, 0.12;
+  PlannerOptions o = plannerOptions(1);
+  o.goal.clear_between_fingers = false;
+  EXPECT_TRUE(Pbsto(model, o, 0).graspReady(state));
+  o.goal.clear_between_fingers = true;
+  EXPECT_FALSE(Pbsto(model, o, 0).graspReady(state));
+  state.objects[1].position.x() = 0.09;  // moved out of the fingers
+  EXPECT_TRUE(Pbsto(model, o, 0).graspReady(state));
+}
+
+}  // namespace
+}  // namespace gic
+
+namespace gic {
+namespace {
+
+// The gripper faces the near (-y) edge with a box between its fingers 5 cm
+// from the edge; the controls push it off. feasibility.reject_unsafe decides
+// whether such a candidate can be the plan.
+struct BoxAtTheEdge {
+  BoxAtTheEdge() {
+    Scene s;
+    s.objects = {test::cylinder("target", 0.0, 0.15), test::box("object_1", 0.0, -0.25)};
+    model = WorldModel::build(s, test::worldOptions());
+    x0 = model->initialState();
+    x0.robot << 0.0, -0.19, -M_PI / 2, 0.12;  // grasp point on the box
+    push.assign(4, Control(0.0, -0.08, 0.0, 0.0));
+  }
+  bool dropsSomething(const Trajectory& t) const {
+    for (const WorldState& x : t.states)
+      if (!model->objectsOffTable(x).empty()) return true;
+    return false;
+  }
+  std::shared_ptr<const WorldModel> model;
+  WorldState x0;
+  std::vector<Control> push;
+};
+
+TEST(Feasibility, APlanThatDropsAnObjectIsNeverChosen) {
+  BoxAtTheEdge scene;
+  PlannerOptions o = plannerOptions(2);
+  o.feasibility.reject_unsafe = false;
+  const PbstoResult off = Pbsto(scene.model, o, 0).optimize(scene.x0, scene.push, 0, 3);
+  ASSERT_TRUE(scene.dropsSomething(off.plan));  // the setup does push it off
+  EXPECT_TRUE(std::isfinite(off.plan.cost));
+  EXPECT_TRUE(off.safe);
+
+  o.feasibility.reject_unsafe = true;
+  Pbsto planner(scene.model, o, 0);
+  const PbstoResult on = planner.optimize(scene.x0, scene.push, 0, 3);
+  EXPECT_FALSE(on.safe);
+  EXPECT_FALSE(on.plan.safe);
+  EXPECT_TRUE(std::isinf(on.plan.cost));
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    const PbstoResult r = planner.optimize(scene.x0, scene.push, 10, seed);
+    if (r.safe) EXPECT_FALSE(scene.dropsSomething(r.plan)) << seed;
+  }
+}
+
+}  // namespace
+}  // namespace gic
+
+namespace gic {
+namespace {
+
+// pbsto.update: the same samples (same seed); the weighted mean competes
+// with the best of them, so its one-iteration plan is never worse, is better
+// for some seed, and costs one rollout more.
+TEST(Pbsto, WeightedUpdateNeverWorseThanBestOfK) {
+  OffsetScene scene;
+  PlannerOptions o = plannerOptions(2);
+  o.pbsto.update = PbstoUpdate::kBestOfK;
+  Pbsto best(scene.model, o, 0);
+  o.pbsto.update = PbstoUpdate::kWeightedMean;
+  Pbsto weighted(scene.model, o, 0);
+  int better = 0;
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    const PbstoResult b = best.optimize(scene.x0, scene.controls, 1, seed);
+    const PbstoResult w = weighted.optimize(scene.x0, scene.controls, 1, seed);
+    if (b.cut_short || w.cut_short) continue;
+    EXPECT_LE(w.plan.cost, b.plan.cost) << seed;
+    EXPECT_EQ(w.rollouts, b.rollouts + 1) << seed;
+    better += w.plan.cost < b.plan.cost;
+  }
+  EXPECT_GT(better, 0);
 }
 
 }  // namespace

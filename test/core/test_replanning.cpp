@@ -148,12 +148,26 @@ TEST(Executors, ReportADroppedObject) {
   PlannerOptions o = plannerOptions();
   o.replan.many_iterations = 0;
   o.replan.initial_speed = 0.1;
-  Rig s(scene, o);
-  const RunResult r = runNaiveReplanning(s.planner, s.world, 1);
-  EXPECT_EQ(r.outcome, Outcome::kObjectDropped) << r.message;
-  EXPECT_EQ(r.dropped, std::vector<std::string>{"target"});
-  EXPECT_NE(r.message.find("target"), std::string::npos);
-  EXPECT_GE(s.world.stops, 1);
+  o.feasibility.reject_unsafe = false;  // the paper's PBSTO executes what it planned
+  {
+    Rig s(scene, o);
+    const RunResult r = runNaiveReplanning(s.planner, s.world, 1);
+    EXPECT_EQ(r.outcome, Outcome::kObjectDropped) << r.message;
+    EXPECT_EQ(r.dropped, std::vector<std::string>{"target"});
+    EXPECT_NE(r.message.find("target"), std::string::npos);
+    EXPECT_GE(s.world.stops, 1);
+  }
+  // With the lever on, the plan that drops the target is never executed:
+  // the robot backs off instead, and the run times out with nothing dropped.
+  o.feasibility.reject_unsafe = true;
+  o.replan.time_limit = 10.0;
+  for (Strategy strategy : {Strategy::kNaiveReplanning, Strategy::kOnlineReplanning}) {
+    Rig s(scene, o);
+    const RunResult r = runStrategy(strategy, s.planner, s.world, 1);
+    EXPECT_NE(r.outcome, Outcome::kObjectDropped) << strategyName(strategy) << ": " << r.message;
+    EXPECT_TRUE(r.dropped.empty()) << strategyName(strategy);
+    EXPECT_GE(r.executed_actions, 1) << strategyName(strategy);  // it backed off
+  }
 }
 
 }  // namespace

@@ -97,6 +97,23 @@ TEST(Predicates, PregraspRegionIsAroundTheGraspPoint) {
   EXPECT_TRUE(model->objectToppled(s, 0));
 }
 
+// Gripper facing +y, grasp point on a 3 cm box target at the origin, 12 cm
+// open: the fingers sweep |x| <= 0.06, y from -0.04 (palm front) to 0.04 (tips).
+TEST(Predicates, OnlyTheTargetBetweenTheFingers) {
+  auto check = [](double x, double y) {
+    Scene s;
+    s.objects = {test::box("target", 0.0, 0.0, 0.0, 0.03), test::box("object_1", x, y)};
+    const auto model = WorldModel::build(s, test::worldOptions());
+    WorldState state = model->initialState();
+    state.robot << 0.0, -model->gripper().grasp_point, M_PI / 2, 0.12;
+    return model->onlyObjectBetweenFingers(state, 0);
+  };
+  EXPECT_FALSE(check(0.045, 0.0));   // beside the target, inside the left finger
+  EXPECT_TRUE(check(0.09, 0.0));     // outside the fingers (0.07 to 0.11)
+  EXPECT_FALSE(check(0.0, 0.05));    // in front, reaching in past the tips
+  EXPECT_TRUE(check(0.0, 0.07));     // in front, clear of the tips
+}
+
 TEST(Predicates, OffTableAndToppled) {
   const auto model = buildTwoObjects();
   WorldState s = model->initialState();

@@ -40,6 +40,7 @@ struct Rig {
     });
     estop_pub = nh.advertise<std_msgs::Bool>("e_stop", 1, true);
     occlude_pub = nh.advertise<std_msgs::String>("sim_world/occlude", 10);
+    jam_pub = nh.advertise<std_msgs::Bool>("sim_world/jam_gripper", 1, true);
     command_pub = nh.advertise<grasp_in_clutter::GripperVelocity>("gripper_velocity", 10);
   }
   bool waitFor(const std::function<bool()>& condition, double seconds) { return gic::test::waitFor(condition, seconds); }
@@ -77,7 +78,7 @@ struct Rig {
   gic::test::SceneSync scene{nh};
   Client client, second;
   ros::Subscriber twist_sub;
-  ros::Publisher estop_pub, occlude_pub, command_pub;
+  ros::Publisher estop_pub, occlude_pub, command_pub, jam_pub;
   std::mutex mutex;
   std::deque<Twist> twists;
   std::atomic<bool> executing{false};
@@ -186,6 +187,35 @@ TEST(Faults, ATimeLimitThatRunsOutEndsTimedOut) {
   EXPECT_EQ(rig->client.getState(), State::ABORTED);
   EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::TIMED_OUT);
   EXPECT_NE(rig->client.getResult()->message.find("1.5 s"), std::string::npos) << rig->client.getResult()->message;
+  EXPECT_TRUE(rig->waitFor([] { return !rig->moving(); }, 0.5));
+}
+
+// The gripper jammed open: the target reaches the pre-grasp region, closing
+// moves no finger, the planner re-opens, backs off and tries once more
+// (replan.grasp_attempts 2), then the goal ends NOT_HELD with the robot stopped.
+TEST(Faults, AGraspThatHoldsNothingEndsNotHeld) {
+  rig->reload();
+  std_msgs::Bool jam;
+  jam.data = true;
+  rig->jam_pub.publish(jam);
+  std::atomic<int> graspings{0};
+  std::string last_phase;
+  GraspInClutterGoal goal;
+  goal.target = "target";
+  rig->client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                       [&](const grasp_in_clutter::GraspInClutterFeedbackConstPtr& f) {
+                         if (f->phase == "GRASPING" && last_phase != "GRASPING") ++graspings;
+                         last_phase = f->phase;
+                       });
+  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(150.0)));
+  jam.data = false;
+  rig->jam_pub.publish(jam);
+  EXPECT_EQ(rig->client.getState(), State::ABORTED);
+  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::NOT_HELD) << rig->client.getResult()->message;
+  EXPECT_FALSE(rig->client.getResult()->grasped);
+  EXPECT_NE(rig->client.getResult()->message.find("does not hold"), std::string::npos)
+      << rig->client.getResult()->message;
+  EXPECT_EQ(graspings.load(), 2);
   EXPECT_TRUE(rig->waitFor([] { return !rig->moving(); }, 0.5));
 }
 

@@ -12,9 +12,11 @@ using Client = actionlib::SimpleActionClient<GraspInClutterAction>;
 
 namespace {
 
-GraspInClutterResult send(Client& client, const std::string& target, double* seconds = nullptr) {
+GraspInClutterResult send(Client& client, const std::string& target, double* seconds = nullptr,
+                          ros::Duration time_limit = ros::Duration(0)) {
   GraspInClutterGoal goal;
   goal.target = target;
+  goal.time_limit = time_limit;
   const ros::WallTime start = ros::WallTime::now();
   client.sendGoal(goal);
   EXPECT_TRUE(client.waitForResult(ros::Duration(20.0)));
@@ -43,6 +45,27 @@ TEST(NoState, EmptyAndUnknownTargetsAreInvalid) {
   r = send(client, "object_99");
   EXPECT_EQ(r.outcome, GraspInClutterResult::INVALID_GOAL);
   EXPECT_NE(r.message.find("object_99"), std::string::npos) << r.message;
+}
+
+// A negative time limit is refused at once (0 means the configured default).
+TEST(NoState, ANegativeTimeLimitIsInvalid) {
+  Client client("grasp_in_clutter", true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(30.0)));
+  double seconds = 0;
+  const GraspInClutterResult r = send(client, "target", &seconds, ros::Duration(-5.0));
+  EXPECT_EQ(r.outcome, GraspInClutterResult::INVALID_GOAL);
+  EXPECT_NE(r.message.find("time_limit"), std::string::npos) << r.message;
+  EXPECT_LT(seconds, 0.9);  // before the 1 s wait for a world state
+}
+
+// A 10 kB target name is cut to a readable length in the result (and the log).
+TEST(NoState, AHugeTargetNameIsCutInTheMessage) {
+  Client client("grasp_in_clutter", true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(30.0)));
+  const GraspInClutterResult r = send(client, std::string(10000, 'x'));
+  EXPECT_EQ(r.outcome, GraspInClutterResult::INVALID_GOAL);
+  EXPECT_LT(r.message.size(), 300u) << r.message.size();
+  EXPECT_NE(r.message.find("10000 characters"), std::string::npos) << r.message.substr(0, 300);
 }
 
 }  // namespace

@@ -32,8 +32,8 @@ constexpr double kMaxGrowthMb = 6.0;  // over the second half of the goals
 
 const char* outcomeName(uint8_t o) {
   static const char* names[] = {"SUCCEEDED", "TIMED_OUT", "OBJECT_DROPPED", "INVALID_GOAL",
-                                "NO_STATE", "PREEMPTED", "PLANNER_ERROR", "E_STOPPED"};
-  return o < 8 ? names[o] : "?";
+                                "NO_STATE", "PREEMPTED", "PLANNER_ERROR", "E_STOPPED", "NOT_HELD"};
+  return o < 9 ? names[o] : "?";
 }
 
 int offTable(const grasp_in_clutter::WorldState& s) {
@@ -75,7 +75,7 @@ TEST(Soak, GoalsInARowOnOneStack) {
     const ros::WallTime ended = ros::WallTime::now();
     const GraspInClutterResult r = *client.getResult();
     EXPECT_TRUE(r.outcome == GraspInClutterResult::SUCCEEDED || r.outcome == GraspInClutterResult::TIMED_OUT ||
-                r.outcome == GraspInClutterResult::OBJECT_DROPPED)
+                r.outcome == GraspInClutterResult::OBJECT_DROPPED || r.outcome == GraspInClutterResult::NOT_HELD)
         << "goal " << i << " ended " << outcomeName(r.outcome) << ": " << r.message;
     succeeded += r.outcome == GraspInClutterResult::SUCCEEDED;
     // Stopped, and nothing falls off once stopped (a fall takes < 0.5 s).

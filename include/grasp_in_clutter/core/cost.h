@@ -38,6 +38,13 @@ class CostModel {
   double step(const Control& u_previous, const Control& u, const WorldState& x_t,
               const WorldState& x_next) const;
   double terminal(const WorldState& x_final) const { return weights_.w_g * goal(x_final); }
+  // What PBSTO minimises at the end of a rollout from x_0: terminal(x_n)
+  // plus two terms of ours (both 0 in the paper's cost, and not part of the
+  // execution cost a study reports):
+  //   w_clear * how far other objects reach between the fingers at x_n
+  //     (WorldModel::clutterBetweenFingers): closing should squeeze only the target;
+  //   w_target * |p_T(x_n) - p_T(x_0)|^2: the target pushed away from where it was.
+  double planningTerminal(const WorldState& x_0, const WorldState& x_final) const;
 
   bool inSafeZone(const Eigen::Vector3d& position) const;
   const CostWeights& weights() const { return weights_; }

@@ -19,8 +19,7 @@ namespace gic {
 
 class ExecutionTracker {
  public:
-  ExecutionTracker(ExecutionWorld& world, const WorldModel& planning_model, const CostModel& cost,
-                   const ReplanOptions& options, const RunHooks& hooks);
+  ExecutionTracker(ExecutionWorld& world, const Pbsto& planner, const RunHooks& hooks);
   // Commands zero velocity: whatever way a run ends, the robot stops.
   ~ExecutionTracker() { world_.stop(); }
 
@@ -33,10 +32,11 @@ class ExecutionTracker {
   PbstoResult timePlanning(F&& plan) {
     const auto start = std::chrono::steady_clock::now();
     PbstoResult result = plan();
-    recordPlanning(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    recordPlanning(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                   result);
     result_.unstable_rollouts += result.unstable_rollouts;
     if (!result.last_problem.empty()) result_.last_unstable_problem = result.last_problem;
-    if (hooks_.on_plan) hooks_.on_plan(result.plan.states);
+    if (hooks_.on_plan) hooks_.on_plan(result.plan);
     return result;
   }
 
@@ -46,19 +46,23 @@ class ExecutionTracker {
   // Before planning or acting: time limit and stop request.
   std::optional<Outcome> checkBudget();
 
+  // The run's goal on the observed state (Pbsto::graspReady).
   bool targetInPregrasp() const;
-  // Closes the gripper and fills the result as a success.
-  RunResult succeed();
+  // Closes the gripper. Held: the run ends kSucceeded. Not held: with
+  // replan.grasp_attempts left, re-opens the gripper and returns nothing (the
+  // executor backs off and plans again); otherwise the run ends kNotHeld.
+  std::optional<RunResult> grasp();
   RunResult finish(Outcome outcome, std::string message);
 
   void report(Phase phase, double predicted_cost, double deviation);
   RunResult& result() { return result_; }
 
  private:
-  void recordPlanning(double seconds);
+  void recordPlanning(double wall_seconds, const PbstoResult& plan);
   double elapsed() const;
 
   ExecutionWorld& world_;
+  const Pbsto& planner_;
   const WorldModel& model_;
   const CostModel& cost_;
   ReplanOptions options_;
@@ -66,9 +70,10 @@ class ExecutionTracker {
   RunResult result_;
   WorldState current_;
   Control previous_control_ = Control::Zero();
-  double planning_s_ = 0.0;  // all planning, initial included
+  double planning_s_ = 0.0;  // all planning charged to the budget, initial included
   double robot_s_ = 0.0;
   bool planned_once_ = false;
+  int grasp_attempts_ = 0;
 };
 
 }  // namespace gic

@@ -34,9 +34,10 @@ struct RunRecord {
 
 // The planning world of scene_seed at the level is drawn with seed scene_seed;
 // the execution noise and PBSTO's noise are seeded from it too, so a run is
-// reproducible (up to the wall-clock times).
+// reproducible (up to the wall-clock times). A non-empty trace_dir gets the
+// run's trace (RunTrace) as <trace_dir>/<scene>_<level>_<planner>.json.
 RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world, const PlannerOptions& planner,
-                        const RunHooks& hooks = {});
+                        const RunHooks& hooks = {}, const std::string& trace_dir = "");
 
 // CSV: one header, one row per run.
 std::string csvHeader();

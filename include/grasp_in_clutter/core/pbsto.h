@@ -29,15 +29,21 @@ struct Trajectory {
   double cost = std::numeric_limits<double>::infinity();  // Eq. (2)
   bool stable = true;             // false: the physics went wrong; never chosen
   std::string problem;            // what went wrong, when !stable
+  // With feasibility.reject_unsafe: false when it predicts an object off the
+  // table or the target toppled (cost +infinity; never chosen).
+  bool safe = true;
 };
 
 struct PbstoResult {
   Trajectory plan;
   int iterations = 0;             // iterations run (the while loop of lines 2-13)
   bool below_threshold = false;   // the plan reaches the goal (reachesGoal)
+  bool safe = true;               // the plan is stable and safe (no candidate was, if false)
   bool cut_short = false;         // returned by lines 8-9
   bool interrupted = false;       // the interrupt stopped it early
   int unstable_rollouts = 0;      // discarded because the physics broke
+  int rollouts = 0;               // trajectories rolled out (line 1's and the samples)
+  int rollout_actions = 0;        // actions simulated over all rollouts: the work done
   std::string last_problem;       // the last such rollout's problem
 };
 
@@ -66,6 +72,11 @@ class Pbsto {
   // and the running terms add up on the way), so success also needs the
   // target in the pre-grasp region of the predicted state.
   bool reachesGoal(const WorldState& final_state, double cost) const;
+  // The target is ready to be grasped in `state`: in the pre-grasp region and,
+  // with goal.clear_between_fingers, alone between the fingers.
+  bool graspReady(const WorldState& state) const;
+  // A predicted state the task forbids: an object off the table, the target toppled.
+  bool predictsFailure(const WorldState& state) const;
   bool reachesGoal(const Trajectory& trajectory) const;
 
   // Polled between iterations: when it returns true, optimize() returns the
@@ -88,7 +99,13 @@ class Pbsto {
   std::vector<std::unique_ptr<World>> worlds_;  // one per worker
   std::vector<Trajectory> samples_;             // K
   Trajectory alternative_;
+  // pbsto.update: weighted. The cost-weighted mean of the K samples into
+  // weighted_.controls; false when no sample has a finite cost.
+  bool weightedMean(int K);
+
   std::vector<Control> mean_;  // the controls the samples of an iteration perturb
+  Trajectory weighted_;        // their cost-weighted mean (pbsto.update: weighted)
+  bool weighted_cut_ = false;
   std::vector<char> cut_;                       // per sample: cut short by lines 8-9
   Control control_min_, control_max_;
   std::function<bool()> interrupt_;

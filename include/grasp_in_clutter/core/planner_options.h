@@ -17,10 +17,24 @@ struct CostWeights {
   double w_d = 800.0;    // disturbance
   // Ours: the safe zone is the table shrunk by this margin on every side [m].
   double safe_zone_margin = 0.05;
+  // Ours: weight of the other objects between the fingers at x_n [1/m^2]
+  // (CostModel::terminal); 0 is the paper's cost.
+  double w_clear = 0.0;
+  // Ours: weight of the target's squared displacement over a rollout [1/m^2]
+  // (CostModel::planningTerminal); 0 is the paper's cost.
+  double w_target = 0.0;
+};
+
+// How an iteration of Alg. 1 picks its new candidate (lines 10-13).
+enum class PbstoUpdate {
+  kBestOfK,       // the paper: the cheapest of the K samples
+  kWeightedMean,  // ours: also the cost-weighted mean of the samples, if cheaper (STOMP, MPPI)
 };
 
 struct PbstoOptions {
   int samples = 8;                // K
+  PbstoUpdate update = PbstoUpdate::kBestOfK;
+  double weight_sharpness = 10.0;  // h in exp(-h (C - C_min) / (C_max - C_min)) (STOMP's)
   // nu = 0.008 is PBSTO's "sampling variance"; unlike the scene noise we take
   // it as a variance (std 0.0894 m/s or rad/s): measured, it beats 0.008 as a
   // standard deviation (README, "Choices").
@@ -44,10 +58,40 @@ struct ReplanOptions {
   double close_duration = 2.0;       // ours: closing the gripper at the end [s]
   double close_rate = -0.1;          // ours: opening rate while closing [m/s]
   double close_advance_speed = 0.0;  // ours: forward along the fingers while closing [m/s]
+  // Ours: closings before a run ends kNotHeld; between two, the gripper
+  // re-opens, backs off (feasibility.backoff_distance) and plans again.
+  int grasp_attempts = 1;
+  // Ours: what a PBSTO call costs the time budget. 0: its wall time (the
+  // robot). > 0: this many seconds per simulated rollout action, so that a
+  // study's outcomes do not depend on how busy the machine is (the value is
+  // bench_planner's wall time per rollout action on this machine).
+  double charge_per_rollout_action = 0.0;
+};
+
+// Ours: what counts as "the target in the gripper" for Alg. 1 lines 2 and 8,
+// Alg. 2 line 8 and the end of a run. The paper's is the pre-grasp region.
+struct GoalOptions {
+  // Also no other object between the fingers: closing on a neighbour beside
+  // the target held nothing in the traces of the study (README, "Diagnosis").
+  bool clear_between_fingers = false;
+};
+
+// Ours: a plan must not predict what the task forbids.
+struct FeasibilityOptions {
+  // A rollout that predicts an object off the table or the target toppled
+  // costs +infinity (is never chosen) and stops there.
+  bool reject_unsafe = false;
+  // When no candidate is safe: move back along the gripper's heading by
+  // this much over one action [m], then plan from a fresh straight line
+  // with this many PBSTO iterations.
+  double backoff_distance = 0.05;
+  int backoff_iterations = 10;
 };
 
 struct PlannerOptions {
   CostWeights cost;
+  GoalOptions goal;
+  FeasibilityOptions feasibility;
   PbstoOptions pbsto;
   ReplanOptions replan;
 };

@@ -2,6 +2,7 @@
 // it goes on.
 #pragma once
 
+#include <Eigen/Core>
 #include <functional>
 #include <string>
 #include <vector>
@@ -9,7 +10,8 @@
 namespace gic {
 
 enum class Outcome {
-  kSucceeded,      // target in the pre-grasp region, nothing dropped
+  kSucceeded,      // target in the pre-grasp region, nothing dropped, and held once closed
+  kNotHeld,        // target in the pre-grasp region, nothing dropped, but not held once closed
   kObjectDropped,  // an object left the table: failure
   kTimedOut,       // planning wall time + executed robot time over the limit
   kStopped,        // the caller asked to stop (preempt, cancel, shutdown)
@@ -26,8 +28,14 @@ struct RunResult {
   int executed_actions = 0;
   double execution_cost = 0;   // Eq. (2) over the executed (observed) trajectory
   double initial_plan_s = 0;   // wall time of the first PBSTO call
-  double elapsed_s = 0;        // after the first move: re-planning wall time + robot time
+  // After the first move: re-planning charged to the budget + robot time
+  // (ReplanOptions::charge_per_rollout_action says how planning is charged).
+  double elapsed_s = 0;
+  double initial_plan_charged_s = 0;     // the first PBSTO call as the budget counts it
+  double planning_charged_s = 0;         // all PBSTO calls as the budget counts them
+  int rollout_actions = 0;               // actions simulated by all PBSTO calls
   std::vector<double> replan_s;          // wall time of each re-plan
+  std::vector<int> replan_rollouts;      // trajectories rolled out by each re-plan
   std::vector<std::string> dropped;      // objects off the table
   int unstable_rollouts = 0;             // planning rollouts discarded (physics broke)
   std::string last_unstable_problem;
@@ -48,11 +56,14 @@ struct Progress {
 // Hooks an executor calls: progress for feedback, stop_requested polled
 // before every action and every PBSTO call.
 struct WorldState;
+struct Trajectory;
 struct RunHooks {
   std::function<void(const Progress&)> on_progress;
   std::function<bool()> stop_requested;
-  // After every PBSTO call: the states the new plan predicts (for rviz).
-  std::function<void(const std::vector<WorldState>&)> on_plan;
+  // After every PBSTO call: the new plan and the states it predicts (rviz, traces).
+  std::function<void(const Trajectory&)> on_plan;
+  // After every executed action: the control and the state observed after it.
+  std::function<void(const Eigen::Vector4d& control, const WorldState& observed)> on_step;
 };
 
 }  // namespace gic

@@ -50,6 +50,13 @@ class WorldModel {
   // Task predicates on a state (paper, "Simulation Results" for success).
   // The object's centre inside the gripper's pre-grasp region, upright.
   bool inPregrasp(const WorldState& state, int object) const;
+  // No object but `object` has its footprint between the fingers (palm front
+  // to fingertips, across the opening): closing would squeeze only it.
+  bool onlyObjectBetweenFingers(const WorldState& state, int object) const;
+  // How far the other objects reach into that space: the sum over them of
+  // the squared depth [m^2] by which each one's extent, as the gripper sees
+  // it (a box's projection on the gripper's axes), overlaps it. 0 when clear.
+  double clutterBetweenFingers(const WorldState& state, int object) const;
   bool objectOffTable(const WorldState& state, int object) const;
   bool objectToppled(const WorldState& state, int object) const;
   // Names of the objects off the table, in scene order.

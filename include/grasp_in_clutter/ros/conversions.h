@@ -27,6 +27,14 @@ bool fromMessage(const grasp_in_clutter::WorldState& msg, const WorldModel& mode
 Scene sceneFromParameters(const std::string& scene_file, int seed, const std::string& uncertainty,
                           bool planning);
 
+// A name from outside (a goal, a topic) as it goes into a log line or a
+// message: whole up to 64 characters, else its start and its length.
+inline std::string forLog(const std::string& name) {
+  constexpr size_t kMax = 64;
+  if (name.size() <= kMax) return name;
+  return name.substr(0, kMax) + "... (" + std::to_string(name.size()) + " characters)";
+}
+
 // A load_scene request's uncertainty level; empty means "none".
 inline std::string uncertaintyOf(const grasp_in_clutter::LoadScene::Request& req) {
   return req.uncertainty.empty() ? "none" : req.uncertainty;
