@@ -17,7 +17,7 @@ DEBIAN_PACKAGES := \
   ros-geometry-msgs ros-std-msgs ros-visualization-msgs ros-nav-msgs ros-sensor-msgs \
   librostest-dev python3-rostest python3-roslaunch python3-rosmaster python3-rosnode python3-rostopic \
   libdiagnostic-updater-dev libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \
-  python3-matplotlib catkin-lint cmake g++ make clang libclang-rt-14-dev
+  python3-matplotlib catkin-lint cmake g++ make clang libclang-rt-14-dev rosbash
 
 .PHONY: demo demo-core test deps build tests bench fuzz catkin-ws lint clean
 

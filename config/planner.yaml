@@ -16,12 +16,18 @@ feasibility:             # ours: plans that predict what the task forbids
   reject_unsafe: true    # a rollout predicting an object off the table or the target toppled is never chosen
   backoff_distance: 0.05 # m: when no candidate is safe, back off this far along the heading in one action,
   backoff_iterations: 10 #    then plan with this many iterations from a fresh straight line
+robust:                  # ours: robust rollouts (README, "Levers")
+  worlds: 0              # planning worlds drawn around the estimate with the level's noise; 0 = off
+  candidates: 2          # the cheapest candidates of each iteration re-scored in them
+  aggregate: mean        # mean or worst over the nominal and the drawn worlds
 pbsto:                   # Alg. 1
   samples: 8             # K
   update: weighted       # lines 10-13: best (the paper: best of K) or weighted (ours: the cost-weighted mean competes too)
   weight_sharpness: 10   # ours: h of the weighted mean, exp(-h (C - C_min) / (C_max - C_min))
   sampling_stddev: 0.0894 # sqrt(nu), nu = 0.008 read as a VARIANCE (README: 85% vs 70% success at high)
   noise_scale: [1.0, 1.0, 1.0, 0.0]  # ours: per (x, y, rotation, gripper); the gripper stays open
+  fine_samples: 0        # ours: of the K samples, this many perturb with sampling_stddev * fine_scale (0 = the paper)
+  fine_scale: 0.1        # ours
   cost_threshold: 500    # ours: C_thresh; success also needs the target in the pre-grasp region (src/core/pbsto.cpp)
   min_steps: 2           # n_min
   control_duration: 1.0  # Delta_t [s]
@@ -37,4 +43,4 @@ replan:                  # Alg. 2 and 3
   close_rate: -0.1       # ours [m/s] of opening
   close_advance_speed: 0.0   # ours [m/s]: forward along the fingers while closing; 0.02 did not grasp more in the study (README)
   grasp_attempts: 2      # ours: closings before NOT_HELD; between them: re-open, back off, plan again
-  charge_per_rollout_action: 0.0036  # ours [s]: planning charged to time_limit per simulated rollout action (bench_planner seconds_per_rollout_action), not by wall time: a study gives the same outcomes on a busy machine. The planner nodelet always charges wall time.
+  charge_per_rollout_action: 0.0024  # ours [s]: planning charged to time_limit per simulated rollout action (bench_planner seconds_per_rollout_action), not by wall time: a study gives the same outcomes on a busy machine. The planner nodelet always charges wall time.

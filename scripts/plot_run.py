@@ -2,7 +2,9 @@
 """Draws one run's trace (experiment --trace DIR) as a strip of top-down
 snapshots, like Fig. 3 of Agboh & Dogar (2018).
 
-    plot_run.py TRACE.json OUT.png [--frames N] [--title TEXT]
+    plot_run.py TRACE.json [TRACE.json ...] OUT.png [--frames N]
+
+One row per trace (e.g. NR above OR on the same scene).
 
 Each panel: the table and its safe zone (dashed), the objects (the target in
 red, a dropped one crossed out), the gripper with its fingers, the grasp
@@ -91,21 +93,13 @@ def panel(ax, trace, state, path, plan, title):
     ax.set_title(title, fontsize=8)
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("trace")
-    parser.add_argument("out")
-    parser.add_argument("--frames", type=int, default=5, help="snapshots before the final one")
-    parser.add_argument("--title", default=None)
-    args = parser.parse_args()
-    with open(args.trace) as f:
-        trace = json.load(f)
+def draw_row(axes, trace, frames_wanted):
     reach = trace["gripper"]["grasp_point"]
     states = [trace["initial_state"]] + [s["observed"] for s in trace["steps"]]
     plans = trace["plans"]
     n = len(states) - 1
-    frames = sorted({round(i * n / max(1, args.frames - 1)) for i in range(args.frames)}) if n else [0]
-    fig, axes = plt.subplots(1, len(frames) + 1, figsize=(2.6 * (len(frames) + 1), 3.0))
+    frames = sorted({round(i * n / max(1, frames_wanted - 1)) for i in range(frames_wanted)}) if n else [0]
+    frames = (frames + [frames[-1]] * frames_wanted)[:frames_wanted]
     for ax, t in zip(axes, frames):
         # the plan in force after t actions: the last one made at or before t
         plan = None
@@ -117,11 +111,27 @@ def main():
     path = [grasp_point(s["robot"], reach) for s in states]
     panel(axes[-1], trace, trace["final_state"], path, None,
           "%s, %s" % (trace["outcome"], "held" if trace["grasped"] else "not held"))
-    title = args.title or "scene %d, %s uncertainty, %s: %d re-plans" % (
-        trace["scene_seed"], trace["level"], trace["planner"], trace["replans"])
-    fig.suptitle(title, fontsize=10)
+    axes[0].set_ylabel("scene %d, %s, %s:\n%d re-plans" % (
+        trace["scene_seed"], trace["level"], trace["planner"], trace["replans"]), fontsize=8)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("paths", nargs="+", help="TRACE.json ... OUT.png")
+    parser.add_argument("--frames", type=int, default=5, help="snapshots before the final one")
+    args = parser.parse_args()
+    if len(args.paths) < 2:
+        parser.error("give at least one trace and the output file")
+    traces = []
+    for path in args.paths[:-1]:
+        with open(path) as f:
+            traces.append(json.load(f))
+    cols = args.frames + 1
+    fig, axes = plt.subplots(len(traces), cols, figsize=(2.6 * cols, 3.0 * len(traces)), squeeze=False)
+    for row, trace in zip(axes, traces):
+        draw_row(row, trace, args.frames)
     fig.tight_layout()
-    fig.savefig(args.out, dpi=130)
+    fig.savefig(args.paths[-1], dpi=110)
 
 
 if __name__ == "__main__":

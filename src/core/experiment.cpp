@@ -27,6 +27,13 @@ RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world_options,
   const auto true_model = WorldModel::build(truth, world_options, "execution world");
   const auto planning_model = WorldModel::build(planning, world_options, "planning world");
   Pbsto planner(planning_model, planner_options, planning_model->targetIndex());
+  if (planner_options.robust.worlds > 0) {
+    std::vector<std::shared_ptr<const WorldModel>> drawn;
+    for (const Scene& s : makeRobustPlanningScenes(planning, spec.level, planner_options.robust.worlds,
+                                                   spec.scene_seed))
+      drawn.push_back(WorldModel::build(s, world_options, "robust planning world"));
+    planner.setRobustModels(std::move(drawn));
+  }
   SimExecutionWorld execution(true_model, planning, executionVelocityNoise(spec.level),
                               spec.scene_seed * 7919 + 1);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "grasp_in_clutter/core/rng.h"
 
@@ -39,7 +40,9 @@ Pbsto::Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOpti
 void Pbsto::addNoise(const std::vector<Control>& mean, std::uint64_t seed, int iteration,
                      int sample, std::vector<Control>& out) const {
   Rng rng(mix(seed ^ mix(static_cast<std::uint64_t>(iteration) << 20 ^ sample)));
-  const Control stddev = options_.pbsto.sampling_stddev * options_.pbsto.noise_scale;
+  const bool fine = sample >= options_.pbsto.samples - options_.pbsto.fine_samples;
+  const Control stddev = options_.pbsto.sampling_stddev * (fine ? options_.pbsto.fine_scale : 1.0) *
+                         options_.pbsto.noise_scale;
   out.resize(mean.size());
   for (size_t t = 0; t < mean.size(); ++t)
     for (int j = 0; j < 4; ++j)
@@ -97,6 +100,60 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
 
 bool Pbsto::reachesGoal(const WorldState& final_state, double cost) const {
   return cost <= options_.pbsto.cost_threshold && graspReady(final_state);
+}
+
+void Pbsto::setRobustModels(std::vector<std::shared_ptr<const WorldModel>> models) {
+  if (static_cast<int>(models.size()) > options_.robust.worlds) models.resize(options_.robust.worlds);
+  robust_models_ = std::move(models);
+  robust_worlds_.clear();
+  robust_height_offset_.clear();
+  for (const auto& m : robust_models_) {
+    if (m->objectCount() != model_->objectCount())
+      throw std::invalid_argument("a robust planning world has other objects than the planning world");
+    robust_worlds_.emplace_back();
+    for (int w = 0; w < pool_.size(); ++w) robust_worlds_.back().push_back(std::make_unique<World>(m));
+    std::vector<double> offset;
+    for (int i = 0; i < m->objectCount(); ++i)
+      offset.push_back(0.5 * (m->scene().objects[i].height - model_->scene().objects[i].height));
+    robust_height_offset_.push_back(offset);
+  }
+  robust_starts_.resize(robust_models_.size());
+  robust_trials_.resize(robust_models_.size() * options_.robust.candidates + robust_models_.size() * 2);
+}
+
+void Pbsto::scoreRobustly(const WorldState& x0, const std::vector<Trajectory*>& candidates,
+                          PbstoResult& result) {
+  const int M = robustWorlds(), C = static_cast<int>(candidates.size());
+  if (M == 0 || C == 0) return;
+  if (static_cast<int>(robust_trials_.size()) < M * C) robust_trials_.resize(M * C);
+  // The same observed poses in each drawn world, every upright object
+  // standing on the table with its own height.
+  for (int m = 0; m < M; ++m) {
+    WorldState x = x0;
+    for (size_t i = 0; i < x.objects.size(); ++i)
+      if (x.objects[i].tilt() < 0.3) x.objects[i].position.z() += robust_height_offset_[m][i];
+    robust_worlds_[m][0]->setState(x);
+    robust_starts_[m] = robust_worlds_[m][0]->snapshot();
+  }
+  pool_.parallelFor(M * C, [&](int task, int worker) {
+    const int c = task / M, m = task % M;
+    Trajectory& trial = robust_trials_[task];
+    trial.controls = candidates[c]->controls;
+    rollout(*robust_worlds_[m][worker], robust_starts_[m], trial, false);
+  });
+  for (int c = 0; c < C; ++c) {
+    Trajectory& t = *candidates[c];
+    double sum = t.cost, worst = t.cost;
+    for (int m = 0; m < M; ++m) {
+      const Trajectory& trial = robust_trials_[c * M + m];
+      ++result.rollouts;
+      result.rollout_actions += static_cast<int>(trial.states.size()) - 1;
+      const double cost = trial.stable && trial.safe ? trial.cost : std::numeric_limits<double>::infinity();
+      sum += cost;
+      worst = std::max(worst, cost);
+    }
+    t.cost = options_.robust.worst_case ? worst : sum / (M + 1);
+  }
 }
 
 bool Pbsto::weightedMean(int K) {
@@ -182,29 +239,49 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
       else if (iteration == 0 && task == offset + 1) count(alternative_);
       else count(samples_[task]);
     }
+    const bool robust = !robust_models_.empty();
     if (iteration == 0) {
       if (!result.plan.stable) ++result.unstable_rollouts, result.last_problem = result.plan.problem;
+      if (robust) {
+        std::vector<Trajectory*> line1{&result.plan};
+        if (has_alternative) line1.push_back(&alternative_);
+        scoreRobustly(x0, line1, result);
+      }
       if (has_alternative && alternative_.stable && alternative_.cost < result.plan.cost)
         std::swap(result.plan, alternative_);
     }
     if (iteration >= max_iterations || reachesGoal(result.plan)) break;  // line 2
     result.iterations = iteration + 1;
 
+    // Lines 8-9: a sample that reached the goal is returned at once; with
+    // robust rollouts, only if it stays safe in every drawn world.
+    auto returnIfGoal = [&](const std::vector<Trajectory*>& reached) {
+      if (robust && !reached.empty()) scoreRobustly(x0, reached, result);
+      for (Trajectory* t : reached)
+        if (std::isfinite(t->cost)) {
+          std::swap(result.plan, *t);
+          result.cut_short = result.below_threshold = true;
+          result.safe = true;
+          return true;
+        }
+      return false;
+    };
     int best = -1;
+    std::vector<Trajectory*> reached;
     for (int k = 0; k < K; ++k) {
       if (!samples_[k].stable) {
         ++result.unstable_rollouts;
         result.last_problem = samples_[k].problem;
         continue;
       }
-      if (cut_[k]) {  // lines 8-9: the first sample to reach the threshold
-        std::swap(result.plan, samples_[k]);
-        result.cut_short = result.below_threshold = true;
-        result.safe = true;
-        return result;
+      if (cut_[k]) {
+        reached.push_back(&samples_[k]);
+        if (!robust) break;  // the first one, as the paper
+        continue;
       }
       if (best < 0 || samples_[k].cost < samples_[best].cost) best = k;
     }
+    if (returnIfGoal(reached)) return result;
     // Ours (pbsto.update: weighted): also roll out the cost-weighted mean of
     // the samples (STOMP's exp(-h (C - C_min) / (C_max - C_min)) weights) and
     // let it compete with the best one; the noise averages out of it.
@@ -214,13 +291,24 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
       });
       ++result.rollouts;
       result.rollout_actions += static_cast<int>(weighted_.states.size()) - 1;
-      if (weighted_cut_) {  // lines 8-9 for the mean
-        std::swap(result.plan, weighted_);
-        result.cut_short = result.below_threshold = true;
-        result.safe = true;
-        return result;
-      }
-      if (weighted_.stable && weighted_.cost < samples_[best].cost) std::swap(samples_[best], weighted_);
+      if (weighted_cut_ && returnIfGoal({&weighted_})) return result;
+      if (weighted_.stable && !weighted_cut_ && weighted_.cost < samples_[best].cost)
+        std::swap(samples_[best], weighted_);
+    }
+    // Ours (robust rollouts): the cheapest few, re-scored; the best of them.
+    if (robust && best >= 0) {
+      std::vector<Trajectory*> cheapest;
+      for (int k = 0; k < K; ++k)
+        if (samples_[k].stable && !cut_[k] && std::isfinite(samples_[k].cost)) cheapest.push_back(&samples_[k]);
+      std::sort(cheapest.begin(), cheapest.end(),
+                [](const Trajectory* a, const Trajectory* b) { return a->cost < b->cost; });
+      if (static_cast<int>(cheapest.size()) > options_.robust.candidates) cheapest.resize(options_.robust.candidates);
+      scoreRobustly(x0, cheapest, result);
+      best = -1;
+      for (int k = 0; k < K; ++k)
+        if (std::find(cheapest.begin(), cheapest.end(), &samples_[k]) != cheapest.end() &&
+            (best < 0 || samples_[k].cost < samples_[best].cost))
+          best = k;
     }
     if (best >= 0 && samples_[best].cost < result.plan.cost)  // lines 10-13
       std::swap(result.plan, samples_[best]);

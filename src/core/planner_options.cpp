@@ -54,6 +54,15 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   o.feasibility.backoff_iterations = atLeast(feasibility, "backoff_iterations", 0);
   feasibility.rejectUnknownKeys();
 
+  const YamlFields robust = doc.map("robust");
+  o.robust.worlds = atLeast(robust, "worlds", 0);
+  o.robust.candidates = atLeast(robust, "candidates", 1);
+  const std::string aggregate = robust.text("aggregate");
+  if (aggregate != "mean" && aggregate != "worst")
+    throw InputError(path, robust.fieldPath("aggregate"), "must be mean or worst, not '" + aggregate + "'");
+  o.robust.worst_case = aggregate == "worst";
+  robust.rejectUnknownKeys();
+
   const YamlFields pbsto = doc.map("pbsto");
   o.pbsto.samples = atLeast(pbsto, "samples", 1);
   const std::string update = pbsto.has("update") ? pbsto.text("update") : "best";
@@ -64,6 +73,10 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   if (!(o.pbsto.weight_sharpness > 0.0))
     throw InputError(path, pbsto.fieldPath("weight_sharpness"), "must be positive");
   o.pbsto.sampling_stddev = nonNegative(pbsto, "sampling_stddev");
+  o.pbsto.fine_samples = atLeast(pbsto, "fine_samples", 0);
+  if (o.pbsto.fine_samples > o.pbsto.samples)
+    throw InputError(path, pbsto.fieldPath("fine_samples"), "must not be more than samples");
+  o.pbsto.fine_scale = nonNegative(pbsto, "fine_scale");
   const YAML::Node scale = pbsto.sequence("noise_scale");
   if (scale.size() != 4)
     throw InputError(path, pbsto.fieldPath("noise_scale"), "must list 4 numbers (x, y, rotation, gripper)");

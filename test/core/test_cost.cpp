@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "grasp_in_clutter/core/cost.h"
 #include "test_helpers.h"
@@ -131,6 +133,37 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "pbsto.samples", "at least 1"});
   std::ofstream(bad) << std::string(text).replace(text.find("w_d: 800"), 8, "w_d: lots");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "cost.w_d", "number"});
+}
+
+// config/planner_paper.yaml is config/planner.yaml with our levers off:
+// every other line the same, and the levers off when read.
+TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
+  const std::string dir = std::string(GIC_SOURCE_DIR) + "/config/";
+  const PlannerOptions paper = loadPlannerOptions(dir + "planner_paper.yaml");
+  EXPECT_EQ(paper.cost.w_clear, 0.0);
+  EXPECT_EQ(paper.cost.w_target, 0.0);
+  EXPECT_FALSE(paper.goal.clear_between_fingers);
+  EXPECT_FALSE(paper.feasibility.reject_unsafe);
+  EXPECT_EQ(paper.robust.worlds, 0);
+  EXPECT_EQ(paper.pbsto.update, PbstoUpdate::kBestOfK);
+  EXPECT_EQ(paper.replan.grasp_attempts, 1);
+  EXPECT_EQ(paper.pbsto.fine_samples, 0);
+  const char* levers[] = {"w_clear:", "w_target:", "clear_between_fingers:", "reject_unsafe:",
+                          "worlds:", "update:", "grasp_attempts:", "fine_samples:"};
+  auto lines = [](const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::string> out;
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty() && line[0] != '#') out.push_back(line);
+    return out;
+  };
+  const auto ours = lines(dir + "planner.yaml"), theirs = lines(dir + "planner_paper.yaml");
+  ASSERT_EQ(ours.size(), theirs.size());
+  for (size_t i = 0; i < ours.size(); ++i) {
+    bool lever = false;
+    for (const char* key : levers) lever |= ours[i].find(key) != std::string::npos;
+    if (!lever) EXPECT_EQ(ours[i], theirs[i]);
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "grasp_in_clutter/core/pbsto.h"
 #include "grasp_in_clutter/core/random_scene.h"
 #include "grasp_in_clutter/core/straight_line.h"
+#include "grasp_in_clutter/core/uncertainty.h"
 #include "test_helpers.h"
 
 namespace gic {
@@ -254,6 +255,80 @@ TEST(Pbsto, WeightedUpdateNeverWorseThanBestOfK) {
     better += w.plan.cost < b.plan.cost;
   }
   EXPECT_GT(better, 0);
+}
+
+}  // namespace
+}  // namespace gic
+
+namespace gic {
+namespace {
+
+// Robust rollouts in three drawn worlds of paper scene 2 at high uncertainty:
+// the plan is the same bit for bit on 1, 2 and 3 threads; it does more work
+// than the nominal planner and, with worlds 0, exactly the nominal work.
+TEST(RobustRollouts, SamePlanOnAnyNumberOfThreadsAndOffAtZeroWorlds) {
+  const Scene truth = makeRandomScene(2);
+  const Scene planning = makePlanningScene(truth, UncertaintyLevel::kHigh, 2);
+  const auto model = WorldModel::build(planning, test::worldOptions());
+  std::vector<std::shared_ptr<const WorldModel>> drawn;
+  for (const Scene& s : makeRobustPlanningScenes(planning, UncertaintyLevel::kHigh, 3, 2))
+    drawn.push_back(WorldModel::build(s, test::worldOptions()));
+  ASSERT_EQ(drawn.size(), 3u);
+  EXPECT_TRUE(makeRobustPlanningScenes(planning, UncertaintyLevel::kNone, 3, 2).empty());
+
+  const WorldState x0 = model->initialState();
+  const std::vector<Control> controls(6, Control(0.02, 0.04, 0.0, 0.0));
+  auto plan = [&](int threads, int worlds) {
+    PlannerOptions o = plannerOptions(threads);
+    o.robust.worlds = worlds;
+    Pbsto planner(model, o, 0);
+    planner.setRobustModels(drawn);
+    EXPECT_EQ(planner.robustWorlds(), worlds);
+    return planner.optimize(x0, controls, 4, 11);
+  };
+  const PbstoResult a = plan(1, 3), b = plan(2, 3), c = plan(3, 3);
+  ASSERT_GT(a.iterations, 0);
+  ASSERT_EQ(a.plan.controls.size(), b.plan.controls.size());
+  ASSERT_EQ(a.plan.controls.size(), c.plan.controls.size());
+  for (size_t t = 0; t < a.plan.controls.size(); ++t) {
+    EXPECT_EQ(a.plan.controls[t], b.plan.controls[t]) << t;
+    EXPECT_EQ(a.plan.controls[t], c.plan.controls[t]) << t;
+  }
+  EXPECT_EQ(a.plan.cost, b.plan.cost);
+  EXPECT_EQ(a.plan.cost, c.plan.cost);
+  EXPECT_EQ(a.rollouts, c.rollouts);
+
+  PlannerOptions o = plannerOptions(2);
+  o.robust.worlds = 0;
+  Pbsto nominal(model, o, 0);
+  const PbstoResult n = nominal.optimize(x0, controls, 4, 11);
+  EXPECT_GT(a.rollouts, n.rollouts);
+  const PbstoResult off = plan(2, 0);  // drawn models given, but 0 worlds asked for
+  EXPECT_EQ(off.rollouts, n.rollouts);
+  EXPECT_EQ(off.plan.cost, n.plan.cost);
+}
+
+}  // namespace
+}  // namespace gic
+
+namespace gic {
+namespace {
+
+// pbsto.fine_samples: samples past K - fine_samples use sampling_stddev *
+// fine_scale. With every sample fine at scale 0 they all equal the nominal,
+// so nothing improves; with none fine, the iteration finds a better plan.
+TEST(Pbsto, FineSamplesUseTheSmallerNoise) {
+  OffsetScene scene;
+  PlannerOptions o = plannerOptions(2);
+  o.pbsto.update = PbstoUpdate::kBestOfK;
+  o.pbsto.fine_scale = 0.0;
+  o.pbsto.fine_samples = o.pbsto.samples;
+  const PbstoResult still = Pbsto(scene.model, o, 0).optimize(scene.x0, scene.controls, 3, 1);
+  EXPECT_EQ(still.plan.controls, scene.controls);
+  o.pbsto.fine_samples = 0;
+  const PbstoResult moved = Pbsto(scene.model, o, 0).optimize(scene.x0, scene.controls, 3, 1);
+  EXPECT_NE(moved.plan.controls, scene.controls);
+  EXPECT_LT(moved.plan.cost, still.plan.cost);
 }
 
 }  // namespace

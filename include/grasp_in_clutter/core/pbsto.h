@@ -79,6 +79,13 @@ class Pbsto {
   bool predictsFailure(const WorldState& state) const;
   bool reachesGoal(const Trajectory& trajectory) const;
 
+  // Robust rollouts (options().robust): the planning worlds to re-score
+  // candidates in, built from the planning scene with the level's noise
+  // (makeRobustPlanningScenes). Fewer than robust.worlds are used as given;
+  // none switches robust scoring off whatever the options say.
+  void setRobustModels(std::vector<std::shared_ptr<const WorldModel>> models);
+  int robustWorlds() const { return static_cast<int>(robust_models_.size()); }
+
   // Polled between iterations: when it returns true, optimize() returns the
   // best plan so far at once (a preempted goal must not wait for 50 iterations).
   void setInterrupt(std::function<bool()> interrupt) { interrupt_ = std::move(interrupt); }
@@ -99,12 +106,24 @@ class Pbsto {
   std::vector<std::unique_ptr<World>> worlds_;  // one per worker
   std::vector<Trajectory> samples_;             // K
   Trajectory alternative_;
+  // Robust scoring: sets candidates[i]->cost to the mean (or worst) cost over
+  // the nominal and the robust worlds, +infinity if unsafe or broken in any.
+  void scoreRobustly(const WorldState& x0, const std::vector<Trajectory*>& candidates,
+                     PbstoResult& result);
+
   // pbsto.update: weighted. The cost-weighted mean of the K samples into
   // weighted_.controls; false when no sample has a finite cost.
   bool weightedMean(int K);
 
   std::vector<Control> mean_;  // the controls the samples of an iteration perturb
   Trajectory weighted_;        // their cost-weighted mean (pbsto.update: weighted)
+  // Robust rollouts: per drawn model, one World per worker, its start and
+  // the height shift that stands each object on the table; trial buffers.
+  std::vector<std::shared_ptr<const WorldModel>> robust_models_;
+  std::vector<std::vector<std::unique_ptr<World>>> robust_worlds_;
+  std::vector<std::vector<double>> robust_height_offset_;
+  std::vector<Snapshot> robust_starts_;
+  std::vector<Trajectory> robust_trials_;
   bool weighted_cut_ = false;
   std::vector<char> cut_;                       // per sample: cut short by lines 8-9
   Control control_min_, control_max_;

@@ -39,6 +39,11 @@ struct PbstoOptions {
   // it as a variance (std 0.0894 m/s or rad/s): measured, it beats 0.008 as a
   // standard deviation (README, "Choices").
   double sampling_stddev = 0.0894;
+  // Ours: the last `fine_samples` of the K samples perturb with
+  // sampling_stddev * fine_scale, so that each iteration also tries small
+  // corrections (a careful push near the edge) beside the bold ones. 0: the paper.
+  int fine_samples = 0;
+  double fine_scale = 0.1;
   // Ours: nu is scaled per component (x, y, rotation, gripper rate). The
   // gripper is not explored: it stays open on the way and closes at the end.
   Eigen::Vector4d noise_scale = Eigen::Vector4d(1.0, 1.0, 1.0, 0.0);
@@ -88,10 +93,22 @@ struct FeasibilityOptions {
   int backoff_iterations = 10;
 };
 
+// Ours: robust rollouts. The best few candidates of each iteration are also
+// rolled out in `worlds` planning worlds drawn around the estimate with the
+// uncertainty level's own noise (shape, mass, friction); a candidate's cost
+// is the mean (or the worst) over those and the nominal world, and +infinity
+// if it is unsafe or breaks in any. 0 worlds: off (the paper).
+struct RobustOptions {
+  int worlds = 0;
+  int candidates = 2;        // re-scored per iteration, the cheapest first
+  bool worst_case = false;   // false: the mean
+};
+
 struct PlannerOptions {
   CostWeights cost;
   GoalOptions goal;
   FeasibilityOptions feasibility;
+  RobustOptions robust;
   PbstoOptions pbsto;
   ReplanOptions replan;
 };

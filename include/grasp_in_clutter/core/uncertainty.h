@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "grasp_in_clutter/core/scene.h"
 
@@ -46,6 +47,12 @@ struct PlanningNoise {
 // returns the scene unchanged. Deterministic in (scene, level, seed).
 Scene makePlanningScene(const Scene& execution_scene, UncertaintyLevel level,
                         std::uint64_t seed, const PlanningNoise& noise = {});
+
+// Ours (robust rollouts): `count` more planning scenes drawn around the
+// planning scene (the estimate) with the level's own noise, seeded from
+// `seed`. None at no uncertainty: every draw would be the estimate itself.
+std::vector<Scene> makeRobustPlanningScenes(const Scene& planning_scene, UncertaintyLevel level, int count,
+                                            std::uint64_t seed);
 
 // Eq. (3): the standard deviation beta of the noise added to every linear
 // (m/s) and angular (rad/s) velocity of the robot and the objects at every
