@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Draws the paper's Fig. 4a-d from a results CSV of the experiment tool:
-success rate, mean re-plans, median execution cost of the successes (log
+success rate, the share of runs whose closed gripper held the target (ours), mean re-plans, median execution cost of the successes (log
 scale) and mean elapsed time of the successes, per uncertainty level and
 planner, with 95% confidence intervals of the means.
 
@@ -37,9 +37,11 @@ def median(values):
 def main(path, out):
     rows = list(csv.DictReader(open(path)))
     planners = sorted({r["planner"] for r in rows}, reverse=True)  # OR first
-    fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
+    fig, axes = plt.subplots(1, 5, figsize=(20, 3.6))
     panels = [
         ("(a) success rate [%]", lambda rs: ([100.0 * sum(r["success"] == "1" for r in rs) / len(rs)], False)),
+        # Ours beside the paper's success: the closed gripper held the target.
+        ("(a') grasped: held when closed [% of runs]", lambda rs: ([100.0 * sum(r["grasped"] == "1" for r in rs) / len(rs)], False)),
         ("(b) re-plans", lambda rs: ([float(r["replans"]) for r in rs], True)),
         # The median: the edge term (up to e^100 per step) makes the mean meaningless.
         ("(c) median execution cost (successes)", lambda rs: ([median([float(r["execution_cost"]) for r in rs if r["success"] == "1"])], False)),
