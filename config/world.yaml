@@ -10,6 +10,7 @@ physics:
   contact_timeconst: 0.05   # s; at 2 x timestep (the least MuJoCo allows) resting cylinders creep
   multiccd: true        # several contacts per convex pair: cylinders stand still
   table_friction: 0.1   # objects have contact priority: their own friction applies
+  max_object_speed: 1.5 # m/s: faster is a contact glitch (fingers squeezing an object eject it at 1.6-3 m/s; pushes stay below 1 m/s), reported as a physics problem
 regions:
   pregrasp_half_length: 0.02   # m, along the fingers, around the grasp_point site (a target nearer the tips slips out when closing)
   pregrasp_half_width: 0.02    # m, across the fingers

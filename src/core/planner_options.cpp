@@ -52,6 +52,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   o.feasibility.reject_unsafe = feasibility.flag("reject_unsafe", o.feasibility.reject_unsafe);
   o.feasibility.backoff_distance = nonNegative(feasibility, "backoff_distance");
   o.feasibility.backoff_iterations = atLeast(feasibility, "backoff_iterations", 0);
+  o.feasibility.stuck_replans = atLeast(feasibility, "stuck_replans", 0);
   feasibility.rejectUnknownKeys();
 
   const YamlFields robust = doc.map("robust");

@@ -71,6 +71,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
     Trajectory& p = plan.plan;
 
     bool afresh = false;  // ours: back off, then plan from a fresh straight line
+    int stuck = 0;        // re-plans in a row whose plan does not reach the goal
     while (true) {  // line 3: until grasped
       if (tracker.targetInPregrasp()) {
         if (auto done = tracker.grasp()) return *done;
@@ -111,6 +112,13 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       plan = tracker.timePlanning([&] {  // line 12, with a fresh straight line beside the warm start
         return planner.optimize(now, warm, o.few_iterations, seed + call++, initialControls(planner, now));
       });
+      // Ours: stuck (feasibility.stuck_replans): back off and plan afresh.
+      stuck = planner.graspReady(p.states.back()) ? 0 : stuck + 1;
+      const int patience = planner.options().feasibility.stuck_replans;
+      if (patience > 0 && stuck >= patience) {
+        stuck = 0;
+        afresh = true;
+      }
     }
   });
 }

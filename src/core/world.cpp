@@ -140,6 +140,15 @@ std::optional<std::string> World::findProblem() const {
   for (int j = 0; j < 5; ++j)
     if (!std::isfinite(data_->qpos[model_->robotQpos(j)]))
       return "a robot joint value is not finite";
+  const double max_speed = model_->options().physics.max_object_speed;
+  if (max_speed > 0.0)
+    for (int i = 0; i < model_->objectCount(); ++i) {
+      const mjtNum* v = data_->qvel + model_->objectAddress(i).dof;  // free joint: linear first
+      const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (speed > max_speed)
+        return "'" + model_->scene().objects[i].name + "' moved at " + std::to_string(speed) +
+               " m/s at t = " + std::to_string(data_->time) + " s: a contact glitch (physics.max_object_speed)";
+    }
   return std::nullopt;
 }
 

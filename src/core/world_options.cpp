@@ -36,6 +36,8 @@ WorldOptions loadWorldOptions(const std::string& path) {
     throw InputError(path, "physics.contact_timeconst", "must be at least twice physics.timestep");
   p.table_friction = physics.number("table_friction");
   requireRange(physics, "table_friction", p.table_friction, 0.0, 10.0);
+  p.max_object_speed = physics.number("max_object_speed", p.max_object_speed);
+  requireRange(physics, "max_object_speed", p.max_object_speed, 0.0, 1000.0);
   physics.rejectUnknownKeys();
 
   const YamlFields regions = doc.map("regions");

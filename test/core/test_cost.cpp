@@ -148,8 +148,9 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_EQ(paper.pbsto.update, PbstoUpdate::kBestOfK);
   EXPECT_EQ(paper.replan.grasp_attempts, 1);
   EXPECT_EQ(paper.pbsto.fine_samples, 0);
+  EXPECT_EQ(paper.feasibility.stuck_replans, 0);
   const char* levers[] = {"w_clear:", "w_target:", "clear_between_fingers:", "reject_unsafe:",
-                          "worlds:", "update:", "grasp_attempts:", "fine_samples:"};
+                          "worlds:", "update:", "grasp_attempts:", "fine_samples:", "stuck_replans:"};
   auto lines = [](const std::string& path) {
     std::ifstream in(path);
     std::vector<std::string> out;

@@ -170,5 +170,30 @@ TEST(Executors, ReportADroppedObject) {
   }
 }
 
+// feasibility.stuck_replans: re-plans that never reach the goal (here the
+// speed is too low for six actions to get there, and no samples are drawn)
+// make OR back off along its heading once `patience` of them ran in a row;
+// with 0 it never backs off.
+TEST(OnlineReplanning, BacksOffWhenStuckOnlyWhenAsked) {
+  for (int patience : {0, 3}) {
+    PlannerOptions o = plannerOptions();
+    o.replan.initial_speed = 0.002;
+    o.replan.many_iterations = o.replan.few_iterations = 0;
+    o.replan.time_limit = 12.0;
+    o.feasibility.stuck_replans = patience;
+    Rig s(twoObjects(), o);
+    int backoffs = 0;
+    RunHooks hooks;
+    hooks.on_step = [&](const Control& u, const WorldState&) {
+      // facing +y: a back-off is -backoff_distance / 1 s along y
+      backoffs += std::abs(u[kRobotY] + o.feasibility.backoff_distance) < 1e-9;
+    };
+    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+    EXPECT_EQ(r.outcome, Outcome::kTimedOut) << r.message;
+    if (patience == 0) EXPECT_EQ(backoffs, 0);
+    else EXPECT_GE(backoffs, 1);
+  }
+}
+
 }  // namespace
 }  // namespace gic

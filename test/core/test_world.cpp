@@ -69,6 +69,26 @@ TEST(World, VelocityNoiseIsSeededAndOffAtZero) {
   EXPECT_EQ(run(0.0, 5).objects[3].position, run(0.0, 6).objects[3].position);
 }
 
+// physics.max_object_speed: an object thrown at 5 m/s (what a contact glitch
+// does) makes the step report a problem naming it; 0 switches the check off.
+TEST(World, AnObjectThrownFasterThanAnyPushIsAProblem) {
+  for (double limit : {2.0, 0.0}) {
+    Scene s;
+    s.objects = {test::cylinder("target", 0.0, 0.0), test::box("object_1", 0.15, 0.15)};
+    WorldOptions o = test::worldOptions();
+    o.physics.max_object_speed = limit;
+    World world(WorldModel::build(s, o));
+    world.data()->qvel[world.worldModel().objectAddress(1).dof] = 5.0;
+    const StepResult r = world.stepPhysics(Control::Zero(), 1);
+    if (limit > 0.0) {
+      EXPECT_FALSE(r.ok);
+      EXPECT_NE(r.problem.find("object_1"), std::string::npos) << r.problem;
+    } else {
+      EXPECT_TRUE(r.ok) << r.problem;
+    }
+  }
+}
+
 TEST(Predicates, PregraspRegionIsAroundTheGraspPoint) {
   const auto model = buildTwoObjects();
   WorldState s = model->initialState();

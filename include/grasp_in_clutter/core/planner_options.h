@@ -91,6 +91,10 @@ struct FeasibilityOptions {
   // with this many PBSTO iterations.
   double backoff_distance = 0.05;
   int backoff_iterations = 10;
+  // Ours, OR: after this many re-plans in a row whose plan does not reach
+  // the goal, back off and plan afresh the same way (clutter caught between
+  // the fingers pushes the target ahead of them for ever otherwise). 0: off.
+  int stuck_replans = 0;
 };
 
 // Ours: robust rollouts. The best few candidates of each iteration are also

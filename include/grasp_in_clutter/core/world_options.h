@@ -21,6 +21,12 @@ struct PhysicsOptions {
   // both, so an object's own friction is what it slides with; between two
   // objects MuJoCo uses the larger of the two.
   double table_friction = 0.1;
+  // Ours: an object faster than this [m/s] means the contact solver threw
+  // it (MuJoCo 2.2's box contacts now and then eject a box at metres per
+  // second); a step that does it reports a problem, so a planning rollout is
+  // discarded and the execution world stops with an error. The robot moves
+  // at most 0.7 m/s, so no push comes near. 0: no check.
+  double max_object_speed = 0.0;
 };
 
 struct TaskRegionOptions {
