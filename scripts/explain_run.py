@@ -57,6 +57,10 @@ def explain(trace):
             return "an object left the table while the gripper closed: %s" % ", ".join(names[i] for i in dropped)
         i = dropped[0]
         t = len(steps) - 1
+        jump = math.hypot(states[-1]["objects"][i][0] - states[-2]["objects"][i][0],
+                          states[-1]["objects"][i][1] - states[-2]["objects"][i][1])
+        if jump > 0.3:  # no push moves an object that far in one action (robot <= 0.7 m/s)
+            return "%s thrown %.2f m in one action: a contact glitch, not a push" % (names[i], jump)
         plan = None
         for p in plans:
             if p["at_action"] <= t:
@@ -72,6 +76,8 @@ def explain(trace):
     if outcome == "timed_out":
         return "timed out after %d re-plans; the target pushed %.0f cm from its start, ending %.0f cm from the edge" % (
             trace["replans"], 100 * pushed, 100 * edge_distance(last["objects"][0], table))
+    if outcome == "error":
+        return "error (see the CSV's message): the physics or the planner failed"
     if outcome in ("succeeded", "not_held"):
         if trace["grasped"]:
             return "grasped and held (target pushed %.0f cm)" % (100 * pushed)

@@ -1,17 +1,14 @@
 #include "grasp_in_clutter/core/number_format.h"
 
-#include <cstdio>
-#include <cstdlib>
+#include <charconv>
 
 namespace gic {
 
+// C++17's shortest round-trip conversion (GCC 11 and later have it for double).
 std::string formatExact(double value) {
   char buffer[32];
-  for (int digits = 15; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+  return std::string(buffer, end);
 }
 
 }  // namespace gic
