@@ -55,6 +55,10 @@ class PlannerNodelet : public nodelet::Nodelet {
     options_ = loadPlannerOptions(planner_config);
     // On the robot, planning costs the goal's time budget what it takes.
     options_.replan.charge_per_rollout_action = 0.0;
+    // Robust rollouts need the level's noise, which the robot does not know.
+    if (options_.robust.worlds > 0)
+      NODELET_WARN("planner: robust.worlds = %d is not used by the planner nodelet (the study only)",
+                   options_.robust.worlds);
     world_options_ = loadWorldOptions(world_config);
     options_.pbsto.threads = param(pnh, "threads", options_.pbsto.threads);
     model_ = WorldModel::build(sceneFromParameters(scene_file, param(pnh, "seed", 0),

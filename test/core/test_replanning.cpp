@@ -36,9 +36,12 @@ class CountingWorld : public SimExecutionWorld {
   bool closeGripper(int object, const Control& closing, double duration) override {
     before_closing = trueState();
     last_closing = closing;
-    return SimExecutionWorld::closeGripper(object, closing, duration);
+    ++closings;
+    const bool held = SimExecutionWorld::closeGripper(object, closing, duration);
+    return held && !never_holds;
   }
-  int stops = 0, executed = 0, fail_after = -1;
+  int stops = 0, executed = 0, fail_after = -1, closings = 0;
+  bool never_holds = false;  // a gripper that holds nothing (jammed, slippery)
   WorldState before_closing;
   Control last_closing = Control::Zero();
 };
@@ -72,6 +75,24 @@ TEST(OnlineReplanning, ClosesWhileAdvancingAlongTheFingers) {
                          std::sin(heading) * (x1.robot[kRobotY] - x0.robot[kRobotY]);
   EXPECT_NEAR(forward, 0.03 * o.replan.close_duration, 0.01);
   EXPECT_TRUE(r.grasped) << r.message;
+}
+
+// replan.grasp_attempts: a gripper that never holds ends kNotHeld after that
+// many closings, re-opening between them; both executors; the robot stopped.
+TEST(Executors, NotHeldAfterTheGraspAttempts) {
+  for (Strategy strategy : {Strategy::kOnlineReplanning, Strategy::kNaiveReplanning})
+    for (int attempts : {1, 2}) {
+      PlannerOptions o = plannerOptions();
+      o.replan.grasp_attempts = attempts;
+      Rig s(twoObjects(), o);
+      s.world.never_holds = true;
+      const RunResult r = runStrategy(strategy, s.planner, s.world, 1);
+      EXPECT_EQ(r.outcome, Outcome::kNotHeld) << strategyName(strategy) << " " << attempts << ": " << r.message;
+      EXPECT_EQ(s.world.closings, attempts) << strategyName(strategy);
+      EXPECT_FALSE(r.grasped);
+      EXPECT_NE(r.message.find("does not hold"), std::string::npos) << r.message;
+      EXPECT_GE(s.world.stops, 1);
+    }
 }
 
 TEST(OnlineReplanning, GraspsTheTargetWithoutUncertainty) {
