@@ -43,33 +43,41 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS})
 
 # ---------------------------------------------------------------------------
-# The ROS-free core: scene, MuJoCo world, (later) cost, PBSTO, OR, NR.
+# The ROS-free core, one folder per concept; includes run one way:
+# common <- scene <- physics <- planning <- study (base: common only). Checked
+# by the core_layers_one_way check of `make test`.
 # It must not include ROS headers: the core_is_ros_free check of `make test`.
 add_library(grasp_in_clutter_core
-  src/core/base_transform.cpp
-  src/core/cost.cpp
-  src/core/execution_tracker.cpp
-  src/core/experiment.cpp
-  src/core/mjcf.cpp
-  src/core/number_format.cpp
-  src/core/pbsto.cpp
-  src/core/planner_options.cpp
-  src/core/pose_tracker.cpp
-  src/core/random_scene.cpp
-  src/core/replanning.cpp
-  src/core/run_trace.cpp
-  src/core/scene.cpp
-  src/core/scene_file.cpp
-  src/core/sim_execution_world.cpp
-  src/core/state_deviation.cpp
-  src/core/straight_line.cpp
-  src/core/thread_pool.cpp
-  src/core/velocity_limiter.cpp
-  src/core/uncertainty.cpp
-  src/core/world.cpp
-  src/core/world_model.cpp
-  src/core/world_options.cpp
-  src/core/yaml_fields.cpp
+  # common/: errors, random numbers, number text, strict YAML
+  src/core/common/number_format.cpp
+  src/core/common/yaml_fields.cpp
+  # scene/: scenes, scene files, random scenes, uncertainty
+  src/core/scene/random_scene.cpp
+  src/core/scene/scene.cpp
+  src/core/scene/scene_file.cpp
+  src/core/scene/uncertainty.cpp
+  # physics/: the MuJoCo model, world and state
+  src/core/physics/mjcf.cpp
+  src/core/physics/world.cpp
+  src/core/physics/world_model.cpp
+  src/core/physics/world_options.cpp
+  # planning/: Eq. (2), PBSTO, OR and NR
+  src/core/planning/cost.cpp
+  src/core/planning/execution_tracker.cpp
+  src/core/planning/pbsto.cpp
+  src/core/planning/planner_options.cpp
+  src/core/planning/replanning.cpp
+  src/core/planning/state_deviation.cpp
+  src/core/planning/straight_line.cpp
+  src/core/planning/thread_pool.cpp
+  # study/: the simulation study
+  src/core/study/experiment.cpp
+  src/core/study/run_trace.cpp
+  src/core/study/sim_execution_world.cpp
+  # base/: the base controller's maths and the mocap pose tracker
+  src/core/base/base_transform.cpp
+  src/core/base/pose_tracker.cpp
+  src/core/base/velocity_limiter.cpp
 )
 target_include_directories(grasp_in_clutter_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -118,21 +126,22 @@ catkin_install_python(PROGRAMS scripts/send_goal.py DESTINATION ${CATKIN_PACKAGE
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core
-    test/core/test_scene.cpp
-    test/core/test_scene_file.cpp
-    test/core/test_random_scene.cpp
-    test/core/test_uncertainty.cpp
-    test/core/test_world.cpp
-    test/core/test_physics.cpp
-    test/core/test_cost.cpp
-    test/core/test_pbsto.cpp
-    test/core/test_replanning.cpp
-    test/core/test_experiment.cpp
-    test/core/test_base_control.cpp
-    test/core/test_pose_tracker.cpp
+    test/core/scene/test_scene.cpp
+    test/core/scene/test_scene_file.cpp
+    test/core/scene/test_random_scene.cpp
+    test/core/scene/test_uncertainty.cpp
+    test/core/physics/test_world.cpp
+    test/core/physics/test_physics.cpp
+    test/core/planning/test_cost.cpp
+    test/core/planning/test_pbsto.cpp
+    test/core/planning/test_replanning.cpp
+    test/core/study/test_experiment.cpp
+    test/core/base/test_base_control.cpp
+    test/core/base/test_pose_tracker.cpp
     test/core/test_main.cpp
   )
   target_link_libraries(test_core grasp_in_clutter_core)
+  target_include_directories(test_core PRIVATE test/core)
   add_dependencies(test_core experiment)
 
   catkin_add_gtest(test_conversions test/ros/test_conversions.cpp)

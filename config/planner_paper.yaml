@@ -31,14 +31,14 @@ pbsto:                   # Alg. 1
   noise_scale: [1.0, 1.0, 1.0, 0.0]  # ours: per (x, y, rotation, gripper); the gripper stays open
   fine_samples: 0        # ours: of the K samples, this many perturb with sampling_stddev * fine_scale (0 = the paper)
   fine_scale: 0.1        # ours
-  cost_threshold: 500    # ours: C_thresh; success also needs the target in the pre-grasp region (src/core/pbsto.cpp)
+  cost_threshold: 500    # ours: C_thresh; success also needs the target in the pre-grasp region (src/core/planning/pbsto.cpp)
   min_steps: 2           # n_min
   control_duration: 1.0  # Delta_t [s]
   threads: 0             # 0 = one per core; results do not depend on it
 replan:                  # Alg. 2 and 3
   many_iterations: 50
   few_iterations: 1
-  state_deviation_threshold: 0.5  # SD_thresh (see src/core/state_deviation.cpp for the norm)
+  state_deviation_threshold: 0.5  # SD_thresh (see src/core/planning/state_deviation.cpp for the norm)
   initial_actions: 6
   initial_speed: 0.04    # m/s
   time_limit: 900        # s: planning wall time + executed robot time

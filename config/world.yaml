@@ -1,9 +1,9 @@
-# The MuJoCo world and the task's predicates (include/grasp_in_clutter/core/world_options.h).
-# None of these values is in the paper; each is a choice, tested in test/core/test_world.cpp.
+# The MuJoCo world and the task's predicates (include/grasp_in_clutter/core/physics/world_options.h).
+# None of these values is in the paper; each is a choice, tested in test/core/physics/test_world.cpp.
 physics:
   # 20 ms (50 steps per 1 s action): half the planner's rollout cost of 10 ms, and
   # still objects at rest drift < 1 mm in 10 s and the 60 s random-control run
-  # shows no warning or NaN (test/core/test_physics.cpp), with contact_timeconst 0.05.
+  # shows no warning or NaN (test/core/physics/test_physics.cpp), with contact_timeconst 0.05.
   timestep: 0.02
   solver_iterations: 20
   solver_tolerance: 1.0e-8

@@ -17,7 +17,7 @@
      0.1 kg fingers the soft contacts let them sink centimetres into a
      squeezed object.
 
-     Sites read by the code (src/core/world_model.cpp):
+     Sites read by the code (src/core/physics/world_model.cpp):
        palm_front   centre of the palm's front face, the base of the fingers
        grasp_point  the fixed point of the goal cost, halfway along the fingers
        fingertips   the tips' line, for the reach of the gripper

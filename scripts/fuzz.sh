@@ -13,11 +13,11 @@ mkdir -p "$out"
 core="$root/src/core"
 clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
   -I"$root/include" -I/usr/include/eigen3 -DGIC_SOURCE_DIR=\"$root\" \
-  "$root/test/fuzz/fuzz_scene_file.cpp" "$core/scene_file.cpp" "$core/scene.cpp" \
-  "$core/yaml_fields.cpp" "$core/number_format.cpp" -lyaml-cpp -o "$out/fuzz_scene_file"
+  "$root/test/fuzz/fuzz_scene_file.cpp" "$core/scene/scene_file.cpp" "$core/scene/scene.cpp" \
+  "$core/common/yaml_fields.cpp" "$core/common/number_format.cpp" -lyaml-cpp -o "$out/fuzz_scene_file"
 clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
   -I"$root/include" -I/usr/include/eigen3 -DGIC_SOURCE_DIR=\"$root\" \
-  "$root/test/fuzz/fuzz_world_state.cpp" "$core"/*.cpp -lmujoco -lyaml-cpp -lpthread -o "$out/fuzz_world_state"
+  "$root/test/fuzz/fuzz_world_state.cpp" "$core"/*/*.cpp -lmujoco -lyaml-cpp -lpthread -o "$out/fuzz_world_state"
 run() {  # harness, corpus folder
   local scratch
   scratch=$(mktemp -d)

@@ -18,8 +18,8 @@
 #include <cmath>
 #include <mutex>
 
-#include "grasp_in_clutter/core/base_transform.h"
-#include "grasp_in_clutter/core/velocity_limiter.h"
+#include "grasp_in_clutter/core/base/base_transform.h"
+#include "grasp_in_clutter/core/base/velocity_limiter.h"
 #include "grasp_in_clutter/ros/params.h"
 #include "grasp_in_clutter/ros/start_up.h"
 

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "grasp_in_clutter/core/random_scene.h"
-#include "grasp_in_clutter/core/scene_file.h"
-#include "grasp_in_clutter/core/uncertainty.h"
+#include "grasp_in_clutter/core/scene/random_scene.h"
+#include "grasp_in_clutter/core/scene/scene_file.h"
+#include "grasp_in_clutter/core/scene/uncertainty.h"
 
 namespace gic::ros_bridge {
 

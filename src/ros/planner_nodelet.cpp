@@ -20,7 +20,7 @@
 #include <mutex>
 #include <memory>
 
-#include "grasp_in_clutter/core/replanning.h"
+#include "grasp_in_clutter/core/planning/replanning.h"
 #include "grasp_in_clutter/ros/conversions.h"
 #include "grasp_in_clutter/ros/params.h"
 #include "grasp_in_clutter/ros/start_up.h"

@@ -25,9 +25,9 @@
 #include <mutex>
 #include <thread>
 
-#include "grasp_in_clutter/core/base_transform.h"
-#include "grasp_in_clutter/core/uncertainty.h"
-#include "grasp_in_clutter/core/world.h"
+#include "grasp_in_clutter/core/base/base_transform.h"
+#include "grasp_in_clutter/core/scene/uncertainty.h"
+#include "grasp_in_clutter/core/physics/world.h"
 #include "grasp_in_clutter/ros/conversions.h"
 #include "grasp_in_clutter/ros/params.h"
 #include "grasp_in_clutter/ros/start_up.h"

@@ -25,9 +25,9 @@
 #include <mutex>
 #include <set>
 
-#include "grasp_in_clutter/core/base_transform.h"
-#include "grasp_in_clutter/core/pose_tracker.h"
-#include "grasp_in_clutter/core/rng.h"
+#include "grasp_in_clutter/core/base/base_transform.h"
+#include "grasp_in_clutter/core/base/pose_tracker.h"
+#include "grasp_in_clutter/core/common/rng.h"
 #include "grasp_in_clutter/ros/conversions.h"
 #include "grasp_in_clutter/ros/params.h"
 #include "grasp_in_clutter/ros/start_up.h"

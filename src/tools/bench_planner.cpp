@@ -22,10 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "grasp_in_clutter/core/experiment.h"
-#include "grasp_in_clutter/core/pbsto.h"
-#include "grasp_in_clutter/core/random_scene.h"
-#include "grasp_in_clutter/core/straight_line.h"
+#include "grasp_in_clutter/core/study/experiment.h"
+#include "grasp_in_clutter/core/planning/pbsto.h"
+#include "grasp_in_clutter/core/scene/random_scene.h"
+#include "grasp_in_clutter/core/planning/straight_line.h"
 
 namespace {
 

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "grasp_in_clutter/core/random_scene.h"
-#include "grasp_in_clutter/core/straight_line.h"
-#include "grasp_in_clutter/core/uncertainty.h"
-#include "grasp_in_clutter/core/world.h"
+#include "grasp_in_clutter/core/scene/random_scene.h"
+#include "grasp_in_clutter/core/planning/straight_line.h"
+#include "grasp_in_clutter/core/scene/uncertainty.h"
+#include "grasp_in_clutter/core/physics/world.h"
 
 namespace {
 

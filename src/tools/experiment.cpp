@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "grasp_in_clutter/core/experiment.h"
+#include "grasp_in_clutter/core/study/experiment.h"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <ctime>
 #include <string>
 
-#include "grasp_in_clutter/core/experiment.h"
+#include "grasp_in_clutter/core/study/experiment.h"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "grasp_in_clutter/core/random_scene.h"
-#include "grasp_in_clutter/core/scene_file.h"
-#include "grasp_in_clutter/core/uncertainty.h"
+#include "grasp_in_clutter/core/scene/random_scene.h"
+#include "grasp_in_clutter/core/scene/scene_file.h"
+#include "grasp_in_clutter/core/scene/uncertainty.h"
 
 int main(int argc, char** argv) {
   std::uint64_t seed = 0;

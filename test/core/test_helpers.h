@@ -7,9 +7,9 @@
 #include <functional>
 #include <string>
 
-#include "grasp_in_clutter/core/errors.h"
-#include "grasp_in_clutter/core/scene.h"
-#include "grasp_in_clutter/core/world_options.h"
+#include "grasp_in_clutter/core/common/errors.h"
+#include "grasp_in_clutter/core/scene/scene.h"
+#include "grasp_in_clutter/core/physics/world_options.h"
 
 namespace gic::test {
 

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "grasp_in_clutter/core/errors.h"
-#include "grasp_in_clutter/core/scene_file.h"
+#include "grasp_in_clutter/core/common/errors.h"
+#include "grasp_in_clutter/core/scene/scene_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -9,8 +9,8 @@
 #include <cstring>
 #include <memory>
 
-#include "grasp_in_clutter/core/random_scene.h"
-#include "grasp_in_clutter/core/world.h"
+#include "grasp_in_clutter/core/scene/random_scene.h"
+#include "grasp_in_clutter/core/physics/world.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "grasp_in_clutter/core/random_scene.h"
+#include "grasp_in_clutter/core/scene/random_scene.h"
 #include "grasp_in_clutter/ros/conversions.h"
 
 namespace gic::ros_bridge {

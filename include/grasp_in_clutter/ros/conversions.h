@@ -6,9 +6,9 @@
 
 #include <string>
 
-#include "grasp_in_clutter/core/scene.h"
-#include "grasp_in_clutter/core/world_model.h"
-#include "grasp_in_clutter/core/world_state.h"
+#include "grasp_in_clutter/core/scene/scene.h"
+#include "grasp_in_clutter/core/physics/world_model.h"
+#include "grasp_in_clutter/core/physics/world_state.h"
 
 namespace gic::ros_bridge {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "grasp_in_clutter/core/base_transform.h"
+#include "grasp_in_clutter/core/base/base_transform.h"
 
 namespace gic::ros_bridge {
 

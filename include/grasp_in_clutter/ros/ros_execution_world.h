@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "grasp_in_clutter/core/execution_world.h"
-#include "grasp_in_clutter/core/world_model.h"
+#include "grasp_in_clutter/core/planning/execution_world.h"
+#include "grasp_in_clutter/core/physics/world_model.h"
 
 namespace gic::ros_bridge {
 

@@ -1,0 +1,78 @@
+// One simulation of a WorldModel: an mjData, the state x_t read and written,
+// and the transition x_{t+1} = f(x_t, u_t) of the paper's Eq. (1) as step().
+// Cheap to create once, never created in a planning loop: each planner worker
+// owns one World and restores a Snapshot at the start of every rollout.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grasp_in_clutter/core/common/rng.h"
+#include "grasp_in_clutter/core/physics/world_model.h"
+#include "grasp_in_clutter/core/physics/world_state.h"
+
+namespace gic {
+
+// Everything mj_step reads, so that a restored world continues bit for bit.
+struct Snapshot {
+  std::vector<mjtNum> qpos, qvel, act, ctrl, qacc_warmstart;
+  mjtNum time = 0.0;
+};
+
+struct StepResult {
+  bool ok = true;
+  std::string problem;  // set when !ok: what went wrong, naming the body
+};
+
+class World {
+ public:
+  explicit World(std::shared_ptr<const WorldModel> model);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const WorldModel& worldModel() const { return *model_; }
+  const mjModel* model() const { return model_->model(); }
+  mjData* data() { return data_; }
+  const mjData* data() const { return data_; }
+  double time() const { return data_->time; }
+
+  // Back to the scene's initial state, at rest.
+  void reset();
+  WorldState state() const;
+  // The same into an existing state, without allocating once it has the size.
+  void readState(WorldState& out) const;
+  // Poses as given, all velocities zero.
+  void setState(const WorldState& state);
+  Snapshot snapshot() const;
+  void restore(const Snapshot& snapshot);
+
+  // Eq. (3): from now on add N(0, beta^2) to the robot's x, y, rotation
+  // velocities and to all six velocities of every object after each physics
+  // step. beta = 0 switches the noise off.
+  void setVelocityNoise(double beta, std::uint64_t seed);
+
+  // Applies u for `duration` seconds (the paper's Delta_t). Stops early and
+  // reports a problem if MuJoCo warns (instability) or a value turns NaN.
+  StepResult step(const Control& u, double duration);
+  // The same for a number of physics steps.
+  StepResult stepPhysics(const Control& u, int steps);
+
+  // True when both fingers touch the object (used after closing the gripper).
+  bool fingersTouch(int object) const;
+
+ private:
+  void setControl(const Control& u);
+  void addVelocityNoise();
+  std::optional<std::string> findProblem() const;
+
+  std::shared_ptr<const WorldModel> model_;
+  mjData* data_ = nullptr;
+  double noise_beta_ = 0.0;
+  Rng noise_rng_{0};
+};
+
+}  // namespace gic

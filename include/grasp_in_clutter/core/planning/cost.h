@@ -1,0 +1,60 @@
+// The cost of Eq. (2) (paper, "Physics-based trajectory optimization"):
+//   w_g c_g(x_n) + sum_t (w_a c_a + w_d c_d + w_e c_e).
+#pragma once
+
+#include "grasp_in_clutter/core/planning/planner_options.h"
+#include "grasp_in_clutter/core/physics/world_model.h"
+#include "grasp_in_clutter/core/physics/world_state.h"
+
+namespace gic {
+
+class CostModel {
+ public:
+  CostModel(const WorldModel& model, const CostWeights& weights, int target);
+
+  // c_g = d_T^2 + w_phi phi_T^2. d_T: from the gripper's fixed point (the
+  // grasp_point site, halfway along the fingers) to the target's centre.
+  // phi_T: between the gripper's forward axis and the line from the palm
+  // centre to the target (ours: measured from the palm so that it stays
+  // defined as d_T goes to zero).
+  double goalDistance(const WorldState& x) const;
+  double goalAngle(const WorldState& x) const;
+  double goal(const WorldState& x) const;
+
+  // c_d: sum over the objects other than the target of the squared
+  // displacement of their centres between x_t and x_{t+1} [m^2].
+  double disturbance(const WorldState& x_t, const WorldState& x_next) const;
+
+  // c_e: for every object (the target too) outside the safe zone at t+1,
+  // exp(k d_E) - 1 with d_E its push between t and t+1 [m]. Ours: the paper's
+  // exp(k d_E) minus one, so that an object resting near the edge costs
+  // nothing; only pushing it there does.
+  double edge(const WorldState& x_t, const WorldState& x_next) const;
+
+  // c_a = |u_t - u_{t-1}|^2 (u_{-1} = 0).
+  static double acceleration(const Control& u_previous, const Control& u);
+
+  // The weighted running term of step t, and the weighted terminal term.
+  double step(const Control& u_previous, const Control& u, const WorldState& x_t,
+              const WorldState& x_next) const;
+  double terminal(const WorldState& x_final) const { return weights_.w_g * goal(x_final); }
+  // What PBSTO minimises at the end of a rollout from x_0: terminal(x_n)
+  // plus two terms of ours (both 0 in the paper's cost, and not part of the
+  // execution cost a study reports):
+  //   w_clear * how far other objects reach between the fingers at x_n
+  //     (WorldModel::clutterBetweenFingers): closing should squeeze only the target;
+  //   w_target * |p_T(x_n) - p_T(x_0)|^2: the target pushed away from where it was.
+  double planningTerminal(const WorldState& x_0, const WorldState& x_final) const;
+
+  bool inSafeZone(const Eigen::Vector3d& position) const;
+  const CostWeights& weights() const { return weights_; }
+  int target() const { return target_; }
+
+ private:
+  const WorldModel& model_;
+  CostWeights weights_;
+  int target_;
+  double safe_half_x_, safe_half_y_;
+};
+
+}  // namespace gic

@@ -1,0 +1,79 @@
+// The bookkeeping OR and NR share: executing one action and accounting its
+// Eq. (2) cost on the observed states, the time budget (planning wall time
+// plus executed robot time), the checks for dropped objects and success,
+// closing the gripper, and the zero-velocity stop on every way out.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+#include "grasp_in_clutter/core/planning/cost.h"
+#include "grasp_in_clutter/core/planning/execution_world.h"
+#include "grasp_in_clutter/core/planning/pbsto.h"
+#include "grasp_in_clutter/core/planning/planner_options.h"
+#include "grasp_in_clutter/core/planning/run_result.h"
+#include "grasp_in_clutter/core/physics/world_model.h"
+
+namespace gic {
+
+class ExecutionTracker {
+ public:
+  ExecutionTracker(ExecutionWorld& world, const Pbsto& planner, const RunHooks& hooks);
+  // Commands zero velocity: whatever way a run ends, the robot stops.
+  ~ExecutionTracker() { world_.stop(); }
+
+  const WorldState& observe();  // x_current, also kept as current()
+  const WorldState& current() const { return current_; }
+
+  // Times a planning call: counts it against the budget; the first call is
+  // the initial plan, the others re-plans.
+  template <typename F>
+  PbstoResult timePlanning(F&& plan) {
+    const auto start = std::chrono::steady_clock::now();
+    PbstoResult result = plan();
+    recordPlanning(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                   result);
+    result_.unstable_rollouts += result.unstable_rollouts;
+    if (!result.last_problem.empty()) result_.last_unstable_problem = result.last_problem;
+    if (hooks_.on_plan) hooks_.on_plan(result.plan);
+    return result;
+  }
+
+  // Executes u for Delta_t and observes. Returns an outcome if the run ends
+  // here (an object dropped, the world failed, time ran out, a stop).
+  std::optional<Outcome> execute(const Control& u, double duration);
+  // Before planning or acting: time limit and stop request.
+  std::optional<Outcome> checkBudget();
+
+  // The run's goal on the observed state (Pbsto::graspReady).
+  bool targetInPregrasp() const;
+  // Closes the gripper. Held: the run ends kSucceeded. Not held: with
+  // replan.grasp_attempts left, re-opens the gripper and returns nothing (the
+  // executor backs off and plans again); otherwise the run ends kNotHeld.
+  std::optional<RunResult> grasp();
+  RunResult finish(Outcome outcome, std::string message);
+
+  void report(Phase phase, double predicted_cost, double deviation);
+  RunResult& result() { return result_; }
+
+ private:
+  void recordPlanning(double wall_seconds, const PbstoResult& plan);
+  double elapsed() const;
+
+  ExecutionWorld& world_;
+  const Pbsto& planner_;
+  const WorldModel& model_;
+  const CostModel& cost_;
+  ReplanOptions options_;
+  RunHooks hooks_;
+  RunResult result_;
+  WorldState current_;
+  Control previous_control_ = Control::Zero();
+  double planning_s_ = 0.0;  // all planning charged to the budget, initial included
+  double robot_s_ = 0.0;
+  bool planned_once_ = false;
+  int grasp_attempts_ = 0;
+};
+
+}  // namespace gic

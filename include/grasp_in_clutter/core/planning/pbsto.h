@@ -1,0 +1,133 @@
+// PBSTO, Alg. 1 of the paper: K noisy copies of the control sequence rolled
+// out in parallel in MuJoCo from x_0, the cheapest kept if it lowers the
+// cost, until the cost falls below C_thresh or the iterations run out.
+//
+// Built once per planning model: the thread pool, one World (mjData) per
+// worker and the sample buffers live as long as the Pbsto object, so an
+// iteration creates no thread, model or data. Results depend only on the
+// inputs and the seed, never on the number of threads: sample k of
+// iteration i draws its noise from its own generator seeded by (seed, i, k).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "grasp_in_clutter/core/planning/cost.h"
+#include "grasp_in_clutter/core/planning/planner_options.h"
+#include "grasp_in_clutter/core/planning/thread_pool.h"
+#include "grasp_in_clutter/core/physics/world.h"
+
+namespace gic {
+
+struct Trajectory {
+  std::vector<Control> controls;  // u_{0:n-1}
+  std::vector<WorldState> states; // x_{0:n} as the planning world predicts them
+  double cost = std::numeric_limits<double>::infinity();  // Eq. (2)
+  bool stable = true;             // false: the physics went wrong; never chosen
+  std::string problem;            // what went wrong, when !stable
+  // With feasibility.reject_unsafe: false when it predicts an object off the
+  // table or the target toppled (cost +infinity; never chosen).
+  bool safe = true;
+};
+
+struct PbstoResult {
+  Trajectory plan;
+  int iterations = 0;             // iterations run (the while loop of lines 2-13)
+  bool below_threshold = false;   // the plan reaches the goal (reachesGoal)
+  bool safe = true;               // the plan is stable and safe (no candidate was, if false)
+  bool cut_short = false;         // returned by lines 8-9
+  bool interrupted = false;       // the interrupt stopped it early
+  int unstable_rollouts = 0;      // discarded because the physics broke
+  int rollouts = 0;               // trajectories rolled out (line 1's and the samples)
+  int rollout_actions = 0;        // actions simulated over all rollouts: the work done
+  std::string last_problem;       // the last such rollout's problem
+};
+
+class Pbsto {
+ public:
+  Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOptions& options, int target);
+
+  // Alg. 1. x0: the state to plan from (velocities zero); initial: u_{0:n-1}.
+  // alternative (ours, may be empty): a second initial sequence rolled out
+  // beside the first in line 1; the cheaper of the two is the candidate.
+  // OR passes a fresh straight line here, so that a warm start that has gone
+  // stale (the target pushed away) is not refined for ever.
+  PbstoResult optimize(const WorldState& x0, const std::vector<Control>& initial,
+                       int max_iterations, std::uint64_t seed,
+                       const std::vector<Control>& alternative = {});
+
+  // Rolls out trajectory.controls from `start` in `world` and fills its
+  // states and cost. With cut_at_threshold, stops at the first t >= n_min
+  // whose (u_{0:t}, x_{0:t+1}) reaches the goal and truncates (Alg. 1 line 8).
+  // Returns whether it was cut short.
+  bool rollout(World& world, const Snapshot& start, Trajectory& trajectory,
+               bool cut_at_threshold) const;
+
+  // "Cost <= C_thresh implying success" (lines 2 and 8). Ours: the cost alone
+  // cannot say that the target is in the gripper (w_phi phi^2 outweighs d^2
+  // and the running terms add up on the way), so success also needs the
+  // target in the pre-grasp region of the predicted state.
+  bool reachesGoal(const WorldState& final_state, double cost) const;
+  // The target is ready to be grasped in `state`: in the pre-grasp region and,
+  // with goal.clear_between_fingers, alone between the fingers.
+  bool graspReady(const WorldState& state) const;
+  // A predicted state the task forbids: an object off the table, the target toppled.
+  bool predictsFailure(const WorldState& state) const;
+  bool reachesGoal(const Trajectory& trajectory) const;
+
+  // Robust rollouts (options().robust): the planning worlds to re-score
+  // candidates in, built from the planning scene with the level's noise
+  // (makeRobustPlanningScenes). Fewer than robust.worlds are used as given;
+  // none switches robust scoring off whatever the options say.
+  void setRobustModels(std::vector<std::shared_ptr<const WorldModel>> models);
+  int robustWorlds() const { return static_cast<int>(robust_models_.size()); }
+
+  // Polled between iterations: when it returns true, optimize() returns the
+  // best plan so far at once (a preempted goal must not wait for 50 iterations).
+  void setInterrupt(std::function<bool()> interrupt) { interrupt_ = std::move(interrupt); }
+
+  const CostModel& cost() const { return cost_; }
+  const WorldModel& model() const { return *model_; }
+  int threads() const { return pool_.size(); }
+  const PlannerOptions& options() const { return options_; }
+
+ private:
+  void addNoise(const std::vector<Control>& mean, std::uint64_t seed, int iteration, int sample,
+                std::vector<Control>& out) const;
+
+  std::shared_ptr<const WorldModel> model_;
+  PlannerOptions options_;
+  CostModel cost_;
+  ThreadPool pool_;
+  std::vector<std::unique_ptr<World>> worlds_;  // one per worker
+  std::vector<Trajectory> samples_;             // K
+  Trajectory alternative_;
+  // Robust scoring: sets candidates[i]->cost to the mean (or worst) cost over
+  // the nominal and the robust worlds, +infinity if unsafe or broken in any.
+  void scoreRobustly(const WorldState& x0, const std::vector<Trajectory*>& candidates,
+                     PbstoResult& result);
+
+  // pbsto.update: weighted. The cost-weighted mean of the K samples into
+  // weighted_.controls; false when no sample has a finite cost.
+  bool weightedMean(int K);
+
+  std::vector<Control> mean_;  // the controls the samples of an iteration perturb
+  Trajectory weighted_;        // their cost-weighted mean (pbsto.update: weighted)
+  // Robust rollouts: per drawn model, one World per worker, its start and
+  // the height shift that stands each object on the table; trial buffers.
+  std::vector<std::shared_ptr<const WorldModel>> robust_models_;
+  std::vector<std::vector<std::unique_ptr<World>>> robust_worlds_;
+  std::vector<std::vector<double>> robust_height_offset_;
+  std::vector<Snapshot> robust_starts_;
+  std::vector<Trajectory> robust_trials_;
+  bool weighted_cut_ = false;
+  std::vector<char> cut_;                       // per sample: cut short by lines 8-9
+  Control control_min_, control_max_;
+  std::function<bool()> interrupt_;
+};
+
+}  // namespace gic

@@ -1,0 +1,54 @@
+// One run of the paper's simulation study ("Simulation experiments"): the
+// execution world of a random scene, the planning world of an uncertainty
+// level, and OR or NR between them; and the CSV rows and summary of a study.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "grasp_in_clutter/core/planning/planner_options.h"
+#include "grasp_in_clutter/core/planning/replanning.h"
+#include "grasp_in_clutter/core/scene/uncertainty.h"
+#include "grasp_in_clutter/core/physics/world_options.h"
+
+namespace gic {
+
+struct RunSpec {
+  std::uint64_t scene_seed = 0;
+  UncertaintyLevel level = UncertaintyLevel::kNone;
+  Strategy strategy = Strategy::kOnlineReplanning;
+  // "scene_seed,level,planner", the key a resumed study skips.
+  std::string key() const;
+};
+
+struct RunRecord {
+  RunSpec spec;
+  RunResult result;
+  bool success = false;  // stopped with the target in the pre-grasp region, nothing off the table
+  double replan_s_sum = 0, replan_s_sumsq = 0;
+};
+
+// The planning world of scene_seed at the level is drawn with seed scene_seed;
+// the execution noise and PBSTO's noise are seeded from it too, so a run is
+// reproducible (up to the wall-clock times). A non-empty trace_dir gets the
+// run's trace (RunTrace) as <trace_dir>/<scene>_<level>_<planner>.json.
+RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world, const PlannerOptions& planner,
+                        const RunHooks& hooks = {}, const std::string& trace_dir = "");
+
+// CSV: one header, one row per run.
+std::string csvHeader();
+std::string csvRow(const RunRecord& record);
+// Rows of an existing results file, by key (an absent file is empty).
+std::vector<RunRecord> readCsv(const std::string& path);
+
+// Fig. 4a-d of the paper for each (level, planner): success rate; mean
+// re-plans, execution cost of the successes and elapsed time of the
+// successes, each with the half-width of a 95% confidence interval; and the
+// initial-plan and re-plan times over all runs.
+std::string summaryTable(const std::vector<RunRecord>& records);
+
+}  // namespace gic

@@ -1,0 +1,37 @@
+// The in-process execution world of the simulation study: a MuJoCo World of
+// the true scene with Eq. (3) velocity noise. Observations are the true
+// poses, as in the paper's simulations (Alg. 2 line 7 observes the execution
+// world); the planning world's pose noise thus only misleads the initial
+// plan, its shape, mass and friction noise every prediction. An object's
+// height is shifted by the difference of its half-heights in the two scenes,
+// so that the planning model's object stands on the table, not in it.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "grasp_in_clutter/core/planning/execution_world.h"
+#include "grasp_in_clutter/core/physics/world.h"
+
+namespace gic {
+
+class SimExecutionWorld : public ExecutionWorld {
+ public:
+  SimExecutionWorld(std::shared_ptr<const WorldModel> truth, const Scene& planning_scene,
+                    double velocity_noise, std::uint64_t noise_seed);
+
+  WorldState observe() override;
+  bool execute(const Control& u, double duration, std::string& problem) override;
+  bool closeGripper(int object, const Control& closing, double duration) override;
+  void stop() override {}
+
+  World& world() { return world_; }
+  WorldState trueState() const { return world_.state(); }
+
+ private:
+  World world_;
+  std::vector<double> height_offset_;  // planning half-height minus true half-height
+};
+
+}  // namespace gic

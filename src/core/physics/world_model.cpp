@@ -1,0 +1,181 @@
+#include "grasp_in_clutter/core/physics/world_model.h"
+
+#include <cmath>
+
+#include "grasp_in_clutter/core/common/errors.h"
+#include "grasp_in_clutter/core/physics/mjcf.h"
+
+namespace gic {
+
+namespace {
+
+// Holds a VFS that contains one in-memory file (MuJoCo 2.2 loads from files).
+struct InMemoryFile {
+  mjVFS vfs;
+  InMemoryFile(const std::string& name, const std::string& text) {
+    mj_defaultVFS(&vfs);
+    mj_makeEmptyFileVFS(&vfs, name.c_str(), static_cast<int>(text.size()));
+    const int index = mj_findFileVFS(&vfs, name.c_str());
+    std::copy(text.begin(), text.end(), static_cast<char*>(vfs.filedata[index]));
+  }
+  ~InMemoryFile() { mj_deleteVFS(&vfs); }
+};
+
+int requireId(const mjModel* m, mjtObj type, const std::string& name, const std::string& source) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw InputError(source, name, "not found in the model");
+  return id;
+}
+
+}  // namespace
+
+std::shared_ptr<const WorldModel> WorldModel::build(const Scene& scene,
+                                                    const WorldOptions& options,
+                                                    const std::string& scene_source) {
+  validateScene(scene, scene_source);
+  const std::string models_dir =
+      options.models_dir.empty() ? defaultModelsDir() : options.models_dir;
+  const std::string robot_path = models_dir + "/robot.xml";
+
+  std::shared_ptr<WorldModel> world(new WorldModel());
+  world->scene_ = scene;
+  world->options_ = options;
+  {
+    InMemoryFile file("scene.xml", sceneToMjcf(scene, options.physics, robot_path));
+    char error[1024] = "";
+    world->model_ = mj_loadXML("scene.xml", &file.vfs, error, sizeof error);
+    if (!world->model_)
+      throw InputError(robot_path, "MJCF", std::string("MuJoCo rejected the model: ") + error);
+  }
+  const mjModel* m = world->model_;
+
+  const char* joints[5] = {"robot_x", "robot_y", "robot_rotation", "finger_left",
+                           "finger_right"};
+  for (int j = 0; j < 5; ++j) {
+    const int id = requireId(m, mjOBJ_JOINT, joints[j], robot_path);
+    world->robot_qpos_[j] = m->jnt_qposadr[id];
+    world->robot_dof_[j] = m->jnt_dofadr[id];
+  }
+  world->finger_geoms_[0] = requireId(m, mjOBJ_GEOM, "finger_left", robot_path);
+  world->finger_geoms_[1] = requireId(m, mjOBJ_GEOM, "finger_right", robot_path);
+  world->gripper_.palm_front = m->site_pos[3 * requireId(m, mjOBJ_SITE, "palm_front", robot_path)];
+  world->gripper_.grasp_point = m->site_pos[3 * requireId(m, mjOBJ_SITE, "grasp_point", robot_path)];
+  world->gripper_.fingertips = m->site_pos[3 * requireId(m, mjOBJ_SITE, "fingertips", robot_path)];
+
+  for (const ObjectSpec& o : scene.objects) {
+    ObjectAddress a;
+    a.body = requireId(m, mjOBJ_BODY, o.name, robot_path);
+    const int joint = m->body_jntadr[a.body];
+    a.qpos = m->jnt_qposadr[joint];
+    a.dof = m->jnt_dofadr[joint];
+    a.geom = m->body_geomadr[a.body];
+    world->objects_.push_back(a);
+  }
+  world->target_index_ = scene.indexOf("target");
+  return world;
+}
+
+WorldModel::~WorldModel() { mj_deleteModel(model_); }
+
+int WorldModel::stepsFor(double duration) const {
+  return std::max(1, static_cast<int>(std::lround(duration / model_->opt.timestep)));
+}
+
+WorldState WorldModel::initialState() const {
+  WorldState state;
+  state.robot << scene_.robot.x, scene_.robot.y, scene_.robot.rotation, scene_.robot.gripper;
+  for (const ObjectSpec& o : scene_.objects) {
+    ObjectPose pose;
+    pose.position << o.pose.x, o.pose.y, 0.5 * o.height;
+    pose.orientation = Eigen::AngleAxisd(o.pose.yaw, Eigen::Vector3d::UnitZ());
+    state.objects.push_back(pose);
+  }
+  return state;
+}
+
+bool WorldModel::inPregrasp(const WorldState& state, int object) const {
+  const ObjectPose& pose = state.objects[object];
+  const double c = std::cos(state.robot[kRobotRotation]), s = std::sin(state.robot[kRobotRotation]);
+  const double dx = pose.position.x() - state.robot[kRobotX];
+  const double dy = pose.position.y() - state.robot[kRobotY];
+  const double forward = c * dx + s * dy - gripper_.grasp_point;
+  const double lateral = -s * dx + c * dy;
+  const TaskRegionOptions& r = options_.regions;
+  return std::abs(forward) <= r.pregrasp_half_length && std::abs(lateral) <= r.pregrasp_half_width &&
+         pose.tilt() <= r.pregrasp_max_tilt && !objectOffTable(state, object);
+}
+
+bool WorldModel::onlyObjectBetweenFingers(const WorldState& state, int object) const {
+  // The space the closing fingers sweep, as a box footprint on the table.
+  const double theta = state.robot[kRobotRotation];
+  const double middle = 0.5 * (gripper_.palm_front + gripper_.fingertips);
+  ObjectSpec swept;
+  swept.shape = Shape::kBox;
+  swept.extent_x = gripper_.fingertips - gripper_.palm_front;
+  swept.extent_y = std::max(1e-6, state.robot[kGripperOpening]);
+  swept.pose = {state.robot[kRobotX] + middle * std::cos(theta),
+                state.robot[kRobotY] + middle * std::sin(theta), theta};
+  for (int i = 0; i < objectCount(); ++i) {
+    if (i == object || objectOffTable(state, i)) continue;
+    ObjectSpec other = scene_.objects[i];
+    const ObjectPose& pose = state.objects[i];
+    other.pose = {pose.position.x(), pose.position.y(), pose.yaw()};
+    if (footprintsOverlap(swept, other)) return false;
+  }
+  return true;
+}
+
+double WorldModel::clutterBetweenFingers(const WorldState& state, int object) const {
+  const double theta = state.robot[kRobotRotation], c = std::cos(theta), s = std::sin(theta);
+  const double half_opening = 0.5 * std::max(0.0, state.robot[kGripperOpening]);
+  double sum = 0.0;
+  for (int i = 0; i < objectCount(); ++i) {
+    if (i == object) continue;
+    const ObjectSpec& spec = scene_.objects[i];
+    const ObjectPose& pose = state.objects[i];
+    const double dx = pose.position.x() - state.robot[kRobotX], dy = pose.position.y() - state.robot[kRobotY];
+    const double along = c * dx + s * dy, across = -s * dx + c * dy;
+    double half_along = spec.radius, half_across = spec.radius;
+    if (spec.shape == Shape::kBox) {
+      const double yaw = pose.yaw() - theta;
+      const double ca = std::abs(std::cos(yaw)), sa = std::abs(std::sin(yaw));
+      half_along = 0.5 * (spec.extent_x * ca + spec.extent_y * sa);
+      half_across = 0.5 * (spec.extent_x * sa + spec.extent_y * ca);
+    }
+    const double depth_across = std::min(half_across + half_opening - std::abs(across), 2.0 * half_opening);
+    const double depth_along = std::min(along + half_along - gripper_.palm_front,
+                                        gripper_.fingertips - (along - half_along));
+    const double depth = std::min(depth_across, depth_along);
+    if (depth > 0.0) sum += depth * depth;
+  }
+  return sum;
+}
+
+bool WorldModel::objectOffTable(const WorldState& state, int object) const {
+  const Eigen::Vector3d& p = state.objects[object].position;
+  return std::abs(p.x()) > 0.5 * scene_.table.size_x || std::abs(p.y()) > 0.5 * scene_.table.size_y ||
+         p.z() < -options_.regions.off_table_drop;
+}
+
+bool WorldModel::objectToppled(const WorldState& state, int object) const {
+  return state.objects[object].tilt() > options_.regions.topple_tilt;
+}
+
+std::vector<std::string> WorldModel::objectsOffTable(const WorldState& state) const {
+  std::vector<std::string> names;
+  for (int i = 0; i < objectCount(); ++i)
+    if (objectOffTable(state, i)) names.push_back(scene_.objects[i].name);
+  return names;
+}
+
+double ObjectPose::yaw() const {
+  const Eigen::Vector3d x_axis = orientation * Eigen::Vector3d::UnitX();
+  return std::atan2(x_axis.y(), x_axis.x());
+}
+
+double ObjectPose::tilt() const {
+  const Eigen::Vector3d z_axis = orientation * Eigen::Vector3d::UnitZ();
+  return std::acos(std::clamp(z_axis.z(), -1.0, 1.0));
+}
+
+}  // namespace gic

@@ -1,0 +1,158 @@
+#include "grasp_in_clutter/core/planning/execution_tracker.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace gic {
+
+const char* outcomeName(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kSucceeded: return "succeeded";
+    case Outcome::kNotHeld: return "not_held";
+    case Outcome::kObjectDropped: return "object_dropped";
+    case Outcome::kTimedOut: return "timed_out";
+    case Outcome::kStopped: return "stopped";
+    case Outcome::kError: return "error";
+  }
+  return "?";
+}
+
+const char* phaseName(Phase phase) {
+  switch (phase) {
+    case Phase::kPlanning: return "PLANNING";
+    case Phase::kExecuting: return "EXECUTING";
+    case Phase::kReplanning: return "REPLANNING";
+    case Phase::kGrasping: return "GRASPING";
+  }
+  return "?";
+}
+
+ExecutionTracker::ExecutionTracker(ExecutionWorld& world, const Pbsto& planner, const RunHooks& hooks)
+    : world_(world),
+      planner_(planner),
+      model_(planner.model()),
+      cost_(planner.cost()),
+      options_(planner.options().replan),
+      hooks_(hooks) {}
+
+const WorldState& ExecutionTracker::observe() {
+  current_ = world_.observe();
+  return current_;
+}
+
+void ExecutionTracker::recordPlanning(double wall_seconds, const PbstoResult& plan) {
+  const double charged = options_.charge_per_rollout_action > 0.0
+                             ? plan.rollout_actions * options_.charge_per_rollout_action
+                             : wall_seconds;
+  planning_s_ += charged;
+  result_.rollout_actions += plan.rollout_actions;
+  if (!planned_once_) {
+    result_.initial_plan_s = wall_seconds;
+    result_.initial_plan_charged_s = charged;
+    planned_once_ = true;
+  } else {
+    result_.replan_s.push_back(wall_seconds);
+    result_.replan_rollouts.push_back(plan.rollouts);
+    ++result_.replans;
+  }
+}
+
+double ExecutionTracker::elapsed() const { return planning_s_ + robot_s_; }
+
+std::optional<Outcome> ExecutionTracker::checkBudget() {
+  if (hooks_.stop_requested && hooks_.stop_requested()) return Outcome::kStopped;
+  if (elapsed() > options_.time_limit) return Outcome::kTimedOut;
+  return std::nullopt;
+}
+
+std::optional<Outcome> ExecutionTracker::execute(const Control& u, double duration) {
+  if (auto end = checkBudget()) return end;
+  const WorldState before = current_;
+  std::string problem;
+  if (!world_.execute(u, duration, problem)) {
+    // An action cut short because a stop was asked for is a stop, not a fault.
+    if (hooks_.stop_requested && hooks_.stop_requested()) return Outcome::kStopped;
+    result_.message = problem;
+    return Outcome::kError;
+  }
+  robot_s_ += duration;
+  ++result_.executed_actions;
+  observe();
+  result_.execution_cost += cost_.step(previous_control_, u, before, current_);
+  previous_control_ = u;
+  if (hooks_.on_step) hooks_.on_step(u, current_);
+  result_.dropped = model_.objectsOffTable(current_);
+  if (!result_.dropped.empty()) return Outcome::kObjectDropped;
+  return std::nullopt;
+}
+
+bool ExecutionTracker::targetInPregrasp() const { return planner_.graspReady(current_); }
+
+std::optional<RunResult> ExecutionTracker::grasp() {
+  report(Phase::kGrasping, 0.0, 0.0);
+  // close_advance_speed > 0: forward along the fingers while they close, to
+  // push the target against the palm (0 in config: it did not grasp more).
+  const double heading = current_.robot[kRobotRotation], v = options_.close_advance_speed;
+  const Control closing(v * std::cos(heading), v * std::sin(heading), 0.0, options_.close_rate);
+  result_.grasped = world_.closeGripper(cost_.target(), closing, options_.close_duration);
+  ++grasp_attempts_;
+  // An object can leave the table while the gripper closes (three runs of
+  // the old study ended "succeeded" with one off the table): that is a drop.
+  observe();
+  result_.dropped = model_.objectsOffTable(current_);
+  if (!result_.dropped.empty()) {
+    result_.grasped = false;
+    return finish(Outcome::kObjectDropped, "");
+  }
+  if (result_.grasped) return finish(Outcome::kSucceeded, "the target is in the gripper");
+  if (grasp_attempts_ >= options_.grasp_attempts)
+    return finish(Outcome::kNotHeld, "the target was in the pre-grasp region but the closed gripper "
+                                     "does not hold it (" + std::to_string(grasp_attempts_) +
+                                     (grasp_attempts_ == 1 ? " attempt)" : " attempts)"));
+  // Open again at the closing rate, long enough to reach the full opening.
+  const double open_time = (model_.scene().robot.gripper - current_.robot[kGripperOpening]) /
+                           -options_.close_rate;
+  if (auto end = execute(Control(0.0, 0.0, 0.0, -options_.close_rate),
+                         std::max(open_time, options_.close_duration)))
+    return finish(*end, "");
+  return std::nullopt;
+}
+
+RunResult ExecutionTracker::finish(Outcome outcome, std::string message) {
+  world_.stop();
+  result_.outcome = outcome;
+  if (result_.message.empty() || outcome != Outcome::kError) {
+    if (outcome == Outcome::kObjectDropped) {
+      std::ostringstream m;
+      m << "dropped off the table:";
+      for (const auto& name : result_.dropped) m << " " << name;
+      message = m.str();
+    } else if (outcome == Outcome::kTimedOut) {
+      std::ostringstream m;
+      m << "the time limit of " << options_.time_limit << " s ran out";
+      message = m.str();
+    } else if (outcome == Outcome::kStopped && message.empty()) {
+      message = "stopped on request";
+    }
+    result_.message = message;
+  }
+  result_.execution_cost += cost_.terminal(current_);
+  // The paper's elapsed time: from the first move, so without the initial plan.
+  result_.planning_charged_s = planning_s_;
+  result_.elapsed_s = elapsed() - result_.initial_plan_charged_s;
+  return result_;
+}
+
+void ExecutionTracker::report(Phase phase, double predicted_cost, double deviation) {
+  if (!hooks_.on_progress) return;
+  Progress p;
+  p.phase = phase;
+  p.executed_actions = result_.executed_actions;
+  p.replans = result_.replans;
+  p.predicted_cost = predicted_cost;
+  p.state_deviation = deviation;
+  p.last_replan_s = result_.replan_s.empty() ? 0.0 : result_.replan_s.back();
+  hooks_.on_progress(p);
+}
+
+}  // namespace gic

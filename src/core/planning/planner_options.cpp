@@ -1,0 +1,117 @@
+#include "grasp_in_clutter/core/planning/planner_options.h"
+
+#include "grasp_in_clutter/core/common/errors.h"
+#include "grasp_in_clutter/core/common/yaml_fields.h"
+
+namespace gic {
+
+namespace {
+
+double positive(const YamlFields& f, const std::string& key) {
+  const double value = f.number(key);
+  if (value <= 0.0) throw InputError(f.source(), f.fieldPath(key), "must be positive");
+  return value;
+}
+
+double nonNegative(const YamlFields& f, const std::string& key) {
+  const double value = f.number(key);
+  if (value < 0.0) throw InputError(f.source(), f.fieldPath(key), "must not be negative");
+  return value;
+}
+
+int atLeast(const YamlFields& f, const std::string& key, int least) {
+  const int value = f.integer(key);
+  if (value < least)
+    throw InputError(f.source(), f.fieldPath(key), "must be at least " + std::to_string(least));
+  return value;
+}
+
+}  // namespace
+
+PlannerOptions loadPlannerOptions(const std::string& path) {
+  const YamlFields doc(loadYamlFile(path), path, "");
+  PlannerOptions o;
+
+  const YamlFields cost = doc.map("cost");
+  o.cost.w_g = nonNegative(cost, "w_g");
+  o.cost.w_phi = nonNegative(cost, "w_phi");
+  o.cost.w_e = nonNegative(cost, "w_e");
+  o.cost.k = nonNegative(cost, "k");
+  o.cost.w_a = nonNegative(cost, "w_a");
+  o.cost.w_d = nonNegative(cost, "w_d");
+  o.cost.safe_zone_margin = nonNegative(cost, "safe_zone_margin");
+  o.cost.w_clear = nonNegative(cost, "w_clear");
+  o.cost.w_target = nonNegative(cost, "w_target");
+  cost.rejectUnknownKeys();
+
+  const YamlFields goal = doc.map("goal");
+  o.goal.clear_between_fingers = goal.flag("clear_between_fingers", o.goal.clear_between_fingers);
+  goal.rejectUnknownKeys();
+
+  const YamlFields feasibility = doc.map("feasibility");
+  o.feasibility.reject_unsafe = feasibility.flag("reject_unsafe", o.feasibility.reject_unsafe);
+  o.feasibility.backoff_distance = nonNegative(feasibility, "backoff_distance");
+  o.feasibility.backoff_iterations = atLeast(feasibility, "backoff_iterations", 0);
+  o.feasibility.stuck_replans = atLeast(feasibility, "stuck_replans", 0);
+  feasibility.rejectUnknownKeys();
+
+  const YamlFields robust = doc.map("robust");
+  o.robust.worlds = atLeast(robust, "worlds", 0);
+  o.robust.candidates = atLeast(robust, "candidates", 1);
+  const std::string aggregate = robust.text("aggregate");
+  if (aggregate != "mean" && aggregate != "worst")
+    throw InputError(path, robust.fieldPath("aggregate"), "must be mean or worst, not '" + aggregate + "'");
+  o.robust.worst_case = aggregate == "worst";
+  robust.rejectUnknownKeys();
+
+  const YamlFields pbsto = doc.map("pbsto");
+  o.pbsto.samples = atLeast(pbsto, "samples", 1);
+  const std::string update = pbsto.has("update") ? pbsto.text("update") : "best";
+  if (update == "best") o.pbsto.update = PbstoUpdate::kBestOfK;
+  else if (update == "weighted") o.pbsto.update = PbstoUpdate::kWeightedMean;
+  else throw InputError(path, pbsto.fieldPath("update"), "must be best or weighted, not '" + update + "'");
+  o.pbsto.weight_sharpness = pbsto.number("weight_sharpness", o.pbsto.weight_sharpness);
+  if (!(o.pbsto.weight_sharpness > 0.0))
+    throw InputError(path, pbsto.fieldPath("weight_sharpness"), "must be positive");
+  o.pbsto.sampling_stddev = nonNegative(pbsto, "sampling_stddev");
+  o.pbsto.fine_samples = atLeast(pbsto, "fine_samples", 0);
+  if (o.pbsto.fine_samples > o.pbsto.samples)
+    throw InputError(path, pbsto.fieldPath("fine_samples"), "must not be more than samples");
+  o.pbsto.fine_scale = nonNegative(pbsto, "fine_scale");
+  const YAML::Node scale = pbsto.sequence("noise_scale");
+  if (scale.size() != 4)
+    throw InputError(path, pbsto.fieldPath("noise_scale"), "must list 4 numbers (x, y, rotation, gripper)");
+  for (int i = 0; i < 4; ++i) {
+    double value = 0.0;
+    if (!YAML::convert<double>::decode(scale[i], value) || !(value >= 0.0) || value > 1e3)
+      throw InputError(path, pbsto.fieldPath("noise_scale") + "[" + std::to_string(i) + "]",
+                       "must be a non-negative number");
+    o.pbsto.noise_scale[i] = value;
+  }
+  o.pbsto.cost_threshold = nonNegative(pbsto, "cost_threshold");
+  o.pbsto.min_steps = atLeast(pbsto, "min_steps", 1);
+  o.pbsto.control_duration = positive(pbsto, "control_duration");
+  o.pbsto.threads = atLeast(pbsto, "threads", 0);
+  pbsto.rejectUnknownKeys();
+
+  const YamlFields replan = doc.map("replan");
+  o.replan.many_iterations = atLeast(replan, "many_iterations", 0);
+  o.replan.few_iterations = atLeast(replan, "few_iterations", 0);
+  o.replan.state_deviation_threshold = nonNegative(replan, "state_deviation_threshold");
+  o.replan.initial_actions = atLeast(replan, "initial_actions", 1);
+  o.replan.initial_speed = positive(replan, "initial_speed");
+  o.replan.time_limit = positive(replan, "time_limit");
+  o.replan.close_duration = positive(replan, "close_duration");
+  o.replan.close_rate = replan.number("close_rate");
+  if (o.replan.close_rate >= 0.0)
+    throw InputError(path, replan.fieldPath("close_rate"), "must be negative (closing)");
+  o.replan.close_advance_speed = nonNegative(replan, "close_advance_speed");
+  o.replan.charge_per_rollout_action = nonNegative(replan, "charge_per_rollout_action");
+  o.replan.grasp_attempts = atLeast(replan, "grasp_attempts", 1);
+  replan.rejectUnknownKeys();
+
+  doc.rejectUnknownKeys();
+  return o;
+}
+
+}  // namespace gic

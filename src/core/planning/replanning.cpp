@@ -1,0 +1,169 @@
+#include "grasp_in_clutter/core/planning/replanning.h"
+
+#include <cmath>
+#include <exception>
+#include <optional>
+
+#include "grasp_in_clutter/core/planning/execution_tracker.h"
+#include "grasp_in_clutter/core/planning/state_deviation.h"
+#include "grasp_in_clutter/core/planning/straight_line.h"
+
+namespace gic {
+
+const char* strategyName(Strategy strategy) {
+  return strategy == Strategy::kOnlineReplanning ? "OR" : "NR";
+}
+
+namespace {
+
+std::vector<Control> initialControls(const Pbsto& planner, const WorldState& x) {
+  const ReplanOptions& o = planner.options().replan;
+  return straightLineControls(planner.model(), x, planner.cost().target(), o.initial_actions,
+                              o.initial_speed, planner.options().pbsto.control_duration);
+}
+
+// No candidate of the last PBSTO call was safe (feasibility.reject_unsafe):
+// rather than execute the least bad one, move the gripper straight back along
+// its heading, as a careful operator would, and let the caller plan afresh.
+std::optional<Outcome> backOff(const Pbsto& planner, ExecutionTracker& tracker) {
+  const double dt = planner.options().pbsto.control_duration;
+  const double speed = planner.options().feasibility.backoff_distance / dt;
+  const double heading = tracker.current().robot[kRobotRotation];
+  return tracker.execute(Control(-speed * std::cos(heading), -speed * std::sin(heading), 0.0, 0.0), dt);
+}
+
+bool mustBackOff(const Pbsto& planner, const PbstoResult& plan) {
+  return planner.options().feasibility.reject_unsafe && !plan.safe;
+}
+
+// Runs `body`, turning an exception into an error result: the tracker's
+// destructor has already stopped the robot when this returns. PBSTO polls the
+// run's stop request between its iterations while the body runs.
+template <typename Body>
+RunResult guarded(Pbsto& planner, const RunHooks& hooks, ExecutionTracker& tracker, Body&& body) {
+  struct Interrupt {
+    Pbsto& planner;
+    ~Interrupt() { planner.setInterrupt(nullptr); }
+  } interrupt{planner};
+  planner.setInterrupt(hooks.stop_requested);
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    return tracker.finish(Outcome::kError, std::string("planner failed: ") + e.what());
+  }
+}
+
+}  // namespace
+
+RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_t seed,
+                              const RunHooks& hooks) {
+  const ReplanOptions& o = planner.options().replan;
+  const double dt = planner.options().pbsto.control_duration;
+  const int target = planner.cost().target();
+  ExecutionTracker tracker(world, planner, hooks);
+  return guarded(planner, hooks, tracker, [&]() -> RunResult {
+    std::uint64_t call = 0;
+    const WorldState& x = tracker.observe();  // line 1
+    tracker.report(Phase::kPlanning, 0.0, 0.0);
+    if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
+    PbstoResult plan = tracker.timePlanning(  // line 2
+        [&] { return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call++); });
+    Trajectory& p = plan.plan;
+
+    bool afresh = false;  // ours: back off, then plan from a fresh straight line
+    int stuck = 0;        // re-plans in a row whose plan does not reach the goal
+    while (true) {  // line 3: until grasped
+      if (tracker.targetInPregrasp()) {
+        if (auto done = tracker.grasp()) return *done;
+        afresh = true;  // not held: the gripper is open again
+      }
+      if (afresh || mustBackOff(planner, plan)) {  // ours: not held, or no safe candidate
+        afresh = false;
+        if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
+        if (tracker.targetInPregrasp()) continue;
+        tracker.report(Phase::kReplanning, p.cost, 0.0);
+        if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
+        const WorldState& now = tracker.current();
+        plan = tracker.timePlanning([&] {
+          return planner.optimize(now, initialControls(planner, now),
+                                  planner.options().feasibility.backoff_iterations, seed + call++);
+        });
+        continue;
+      }
+      if (p.controls.empty())  // cannot happen after a re-plan; keeps the loop safe
+        p.controls.push_back(straightStepToward(planner.model(), tracker.current(), target,
+                                                o.initial_speed, dt));
+      tracker.report(Phase::kExecuting, p.cost, 0.0);
+      if (auto end = tracker.execute(p.controls.front(), dt)) return tracker.finish(*end, "");  // line 4
+      p.controls.erase(p.controls.begin());  // line 5
+      if (p.states.size() > 1) p.states.erase(p.states.begin());  // line 6
+      const WorldState& now = tracker.current();  // line 7
+      if (tracker.targetInPregrasp()) continue;  // grasped at the top of the loop
+
+      const double deviation = stateDeviation(p.states.front(), now);
+      const bool predicted_grasp = planner.graspReady(p.states.back());
+      const bool replan = !predicted_grasp || deviation > o.state_deviation_threshold ||  // lines 8-10
+                          static_cast<int>(p.controls.size()) < planner.options().pbsto.min_steps;
+      if (!replan) continue;  // line 14: n <- n - 1 (the erase above)
+      tracker.report(Phase::kReplanning, p.cost, deviation);
+      if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
+      std::vector<Control> warm = p.controls;  // line 11: shifted plan + a straight step
+      warm.push_back(straightStepToward(planner.model(), p.states.back(), target, o.initial_speed, dt));
+      plan = tracker.timePlanning([&] {  // line 12, with a fresh straight line beside the warm start
+        return planner.optimize(now, warm, o.few_iterations, seed + call++, initialControls(planner, now));
+      });
+      // Ours: stuck (feasibility.stuck_replans): back off and plan afresh.
+      stuck = planner.graspReady(p.states.back()) ? 0 : stuck + 1;
+      const int patience = planner.options().feasibility.stuck_replans;
+      if (patience > 0 && stuck >= patience) {
+        stuck = 0;
+        afresh = true;
+      }
+    }
+  });
+}
+
+RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_t seed,
+                             const RunHooks& hooks) {
+  const ReplanOptions& o = planner.options().replan;
+  const double dt = planner.options().pbsto.control_duration;
+  ExecutionTracker tracker(world, planner, hooks);
+  return guarded(planner, hooks, tracker, [&]() -> RunResult {
+    tracker.observe();
+    for (std::uint64_t call = 0;; ++call) {  // line 1: until grasped
+      if (tracker.targetInPregrasp()) {
+        if (auto done = tracker.grasp()) return *done;
+        // not held: the gripper is open again; back off and plan afresh
+        if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
+        continue;
+      }
+      const WorldState x = tracker.current();  // line 2
+      tracker.report(call == 0 ? Phase::kPlanning : Phase::kReplanning, 0.0, 0.0);
+      if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
+      PbstoResult plan = tracker.timePlanning(  // lines 3-4
+          [&] { return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call); });
+      if (mustBackOff(planner, plan)) {  // ours: no safe candidate; the next plan starts afresh
+        if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
+        continue;
+      }
+      // Every rollout broke at its first step (the planning physics cannot
+      // start from this state): act on one straight step rather than plan
+      // again from the same state for ever.
+      if (plan.plan.controls.empty())
+        plan.plan.controls.push_back(straightStepToward(planner.model(), x, planner.cost().target(),
+                                                        o.initial_speed, dt));
+      for (const Control& u : plan.plan.controls) {  // line 5: open loop
+        tracker.report(Phase::kExecuting, plan.plan.cost, 0.0);
+        if (auto end = tracker.execute(u, dt)) return tracker.finish(*end, "");
+      }
+    }
+  });
+}
+
+RunResult runStrategy(Strategy strategy, Pbsto& planner, ExecutionWorld& world,
+                      std::uint64_t seed, const RunHooks& hooks) {
+  return strategy == Strategy::kOnlineReplanning ? runOnlineReplanning(planner, world, seed, hooks)
+                                                 : runNaiveReplanning(planner, world, seed, hooks);
+}
+
+}  // namespace gic

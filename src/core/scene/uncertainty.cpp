@@ -1,0 +1,81 @@
+#include "grasp_in_clutter/core/scene/uncertainty.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "grasp_in_clutter/core/common/rng.h"
+
+namespace gic {
+
+UncertaintyLevel parseUncertaintyLevel(const std::string& name) {
+  if (name == "none") return UncertaintyLevel::kNone;
+  if (name == "low") return UncertaintyLevel::kLow;
+  if (name == "medium") return UncertaintyLevel::kMedium;
+  if (name == "high") return UncertaintyLevel::kHigh;
+  throw std::invalid_argument("unknown uncertainty level '" + name +
+                              "' (none, low, medium or high)");
+}
+
+const char* uncertaintyLevelName(UncertaintyLevel level) {
+  switch (level) {
+    case UncertaintyLevel::kNone: return "none";
+    case UncertaintyLevel::kLow: return "low";
+    case UncertaintyLevel::kMedium: return "medium";
+    case UncertaintyLevel::kHigh: return "high";
+  }
+  return "?";
+}
+
+double noiseMultiplier(UncertaintyLevel level) { return static_cast<int>(level); }
+
+double executionVelocityNoise(UncertaintyLevel level) {
+  return 0.003 * noiseMultiplier(level);
+}
+
+Scene makePlanningScene(const Scene& execution_scene, UncertaintyLevel level,
+                        std::uint64_t seed, const PlanningNoise& noise) {
+  const double m = noiseMultiplier(level);
+  Scene planning = execution_scene;
+  if (m == 0.0) return planning;
+  Rng rng(seed);
+  auto size = [&](double value) {
+    return std::max(noise.min_size, rng.gaussian(value, m * noise.size));
+  };
+  for (size_t i = 0; i < planning.objects.size(); ++i) {
+    const ObjectSpec truth = execution_scene.objects[i];
+    ObjectSpec& o = planning.objects[i];
+    bool placed = false;
+    for (int attempt = 0; attempt < noise.max_redraws && !placed; ++attempt) {
+      o = truth;
+      if (o.shape == Shape::kBox) {
+        o.extent_x = size(truth.extent_x);
+        o.extent_y = size(truth.extent_y);
+      } else {
+        o.radius = size(truth.radius);
+      }
+      o.height = size(truth.height);
+      o.mass = std::max(noise.min_mass, rng.gaussian(truth.mass, m * noise.mass));
+      o.friction = std::max(noise.min_friction, rng.gaussian(truth.friction, m * noise.friction));
+      o.pose = {rng.gaussian(truth.pose.x, m * noise.position),
+                rng.gaussian(truth.pose.y, m * noise.position),
+                rng.gaussian(truth.pose.yaw, m * noise.yaw)};
+      placed = std::abs(o.pose.x) <= 0.5 * planning.table.size_x &&
+               std::abs(o.pose.y) <= 0.5 * planning.table.size_y;
+      for (size_t j = 0; j < i && placed; ++j)
+        placed = !footprintsOverlap(o, planning.objects[j]);
+    }
+    if (!placed) o = truth;
+  }
+  return planning;
+}
+
+std::vector<Scene> makeRobustPlanningScenes(const Scene& planning_scene, UncertaintyLevel level, int count,
+                                            std::uint64_t seed) {
+  std::vector<Scene> scenes;
+  if (noiseMultiplier(level) == 0.0) return scenes;
+  for (int m = 0; m < count; ++m)
+    scenes.push_back(makePlanningScene(planning_scene, level, seed * 1000003 + 17 * (m + 1)));
+  return scenes;
+}
+
+}  // namespace gic

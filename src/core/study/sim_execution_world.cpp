@@ -1,0 +1,54 @@
+#include "grasp_in_clutter/core/study/sim_execution_world.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace gic {
+
+SimExecutionWorld::SimExecutionWorld(std::shared_ptr<const WorldModel> truth,
+                                     const Scene& planning_scene, double velocity_noise,
+                                     std::uint64_t noise_seed)
+    : world_(std::move(truth)) {
+  const Scene& true_scene = world_.worldModel().scene();
+  if (planning_scene.objects.size() != true_scene.objects.size())
+    throw std::invalid_argument("the planning scene and the true scene have different objects");
+  for (size_t i = 0; i < true_scene.objects.size(); ++i) {
+    const ObjectSpec& t = true_scene.objects[i];
+    const ObjectSpec& p = planning_scene.objects[i];
+    height_offset_.push_back(0.5 * (p.height - t.height));
+  }
+  world_.setVelocityNoise(velocity_noise, noise_seed);
+}
+
+WorldState SimExecutionWorld::observe() {
+  WorldState x = world_.state();
+  for (size_t i = 0; i < x.objects.size(); ++i) {
+    // Only an upright object stands on its base; shifting a tilted or fallen
+    // one could push it into the table, and the planning physics then blows up.
+    if (x.objects[i].tilt() < 0.3) x.objects[i].position.z() += height_offset_[i];
+  }
+  return x;
+}
+
+bool SimExecutionWorld::execute(const Control& u, double duration, std::string& problem) {
+  const StepResult r = world_.step(u, duration);
+  if (!r.ok) problem = "execution world: " + r.problem;
+  return r.ok;
+}
+
+bool SimExecutionWorld::closeGripper(int object, const Control& closing, double duration) {
+  // Held: both fingers touch the object in most of the last ten physics
+  // steps (the execution noise breaks a squeezed contact for a step now and
+  // then, so one instant says little).
+  constexpr int kWindow = 10;
+  const int steps = std::max(kWindow, world_.worldModel().stepsFor(duration));
+  if (!world_.stepPhysics(closing, steps - kWindow).ok) return false;
+  int touching = 0;
+  for (int s = 0; s < kWindow; ++s) {
+    if (!world_.stepPhysics(closing, 1).ok) return false;
+    touching += world_.fingersTouch(object);
+  }
+  return touching > kWindow / 2;
+}
+
+}  // namespace gic

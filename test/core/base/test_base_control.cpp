@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "grasp_in_clutter/core/base/base_transform.h"
+#include "grasp_in_clutter/core/base/velocity_limiter.h"
+
+namespace gic {
+namespace {
+
+const GripperInBase kMount{0.8, 0.1, 0.0};
+
+TEST(BaseTransform, PureTranslationPassesThroughRotated) {
+  // Base facing +y (theta = pi/2): a gripper velocity +y in the table is +x in the base.
+  const BaseTwist t = gripperToBaseTwist(Eigen::Vector3d(0.0, 0.04, 0.0), M_PI / 2, kMount);
+  EXPECT_NEAR(t.vx, 0.04, 1e-12);
+  EXPECT_NEAR(t.vy, 0.0, 1e-12);
+  EXPECT_NEAR(t.wz, 0.0, 1e-12);
+}
+
+TEST(BaseTransform, TurningTheGripperInPlaceSwingsTheBase) {
+  // The gripper turns on the spot: the base must move on a circle around it,
+  // v_base = -w x r. Base at theta = 0, r = (0.8, 0.1): v_base = -w (-0.1, 0.8).
+  const double w = 0.2;
+  const BaseTwist t = gripperToBaseTwist(Eigen::Vector3d(0, 0, w), 0.0, kMount);
+  EXPECT_NEAR(t.vx, w * 0.1, 1e-12);
+  EXPECT_NEAR(t.vy, -w * 0.8, 1e-12);
+  EXPECT_NEAR(t.wz, w, 1e-12);
+}
+
+TEST(BaseTransform, InverseGivesTheGripperVelocityBack) {
+  for (double theta : {0.0, 0.7, -2.0, 3.0}) {
+    const Eigen::Vector3d v(0.03, -0.02, 0.15);
+    const Eigen::Vector3d back = baseTwistToGripper(gripperToBaseTwist(v, theta, kMount), theta, kMount);
+    EXPECT_TRUE(back.isApprox(v, 1e-12)) << theta;
+  }
+}
+
+TEST(BaseTransform, PosesRoundTrip) {
+  const GripperInBase mount{0.8, 0.1, 0.3};
+  const PlanarPose2 base{1.0, -2.0, 0.5};
+  const PlanarPose2 gripper = gripperFromBase(base, mount);
+  EXPECT_NEAR(gripper.theta, 0.8, 1e-12);
+  const PlanarPose2 again = baseFromGripper(gripper, mount);
+  EXPECT_NEAR(again.x, base.x, 1e-12);
+  EXPECT_NEAR(again.y, base.y, 1e-12);
+  EXPECT_NEAR(again.theta, base.theta, 1e-12);
+  // Moving the base by its twist for a short time moves the gripper by the mapped velocity.
+  const BaseTwist t{0.1, 0.05, 0.2};
+  const double dt = 1e-6;
+  const double c = std::cos(base.theta), s = std::sin(base.theta);
+  const PlanarPose2 moved{base.x + (c * t.vx - s * t.vy) * dt, base.y + (s * t.vx + c * t.vy) * dt,
+                          base.theta + t.wz * dt};
+  const PlanarPose2 g2 = gripperFromBase(moved, mount);
+  const Eigen::Vector3d v = baseTwistToGripper(t, base.theta, mount);
+  EXPECT_NEAR((g2.x - gripper.x) / dt, v.x(), 1e-5);
+  EXPECT_NEAR((g2.y - gripper.y) / dt, v.y(), 1e-5);
+}
+
+TEST(VelocityLimiter, ClampsSpeedKeepingDirection) {
+  const VelocityLimits limits;
+  const BaseTwist out = limitTwist({3.0, 4.0, 5.0}, {3.0, 4.0, 5.0}, 0.0, limits);
+  EXPECT_NEAR(std::hypot(out.vx, out.vy), 1.1, 1e-12);
+  EXPECT_NEAR(out.vx / out.vy, 0.75, 1e-12);
+  EXPECT_NEAR(out.wz, 2.0, 1e-12);
+}
+
+TEST(VelocityLimiter, ClampsAcceleration) {
+  const VelocityLimits limits;
+  const BaseTwist out = limitTwist({1.0, 0.0, 1.0}, {0.0, 0.0, 0.0}, 0.02, limits);
+  EXPECT_NEAR(out.vx, 2.5 * 0.02, 1e-12);
+  EXPECT_NEAR(out.wz, 1.0 * 0.02, 1e-12);
+  // A sign flip is limited the same way.
+  const BaseTwist flip = limitTwist({-1.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 0.02, limits);
+  EXPECT_NEAR(flip.vx, 1.0 - 0.05, 1e-12);
+}
+
+}  // namespace
+}  // namespace gic

@@ -1,0 +1,171 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "grasp_in_clutter/core/planning/cost.h"
+#include "test_helpers.h"
+
+namespace gic {
+namespace {
+
+class CostTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Scene s;
+    s.objects = {test::cylinder("target", 0.0, 0.0), test::box("object_1", 0.1, 0.1),
+                 test::box("object_2", 0.27, 0.0)};  // object_2 outside the 5 cm safe zone
+    model_ = WorldModel::build(s, test::worldOptions());
+    x_ = model_->initialState();
+    // Gripper facing +y with its grasp point on the target.
+    x_.robot << 0.0, -model_->gripper().grasp_point, M_PI / 2, 0.12;
+  }
+  std::shared_ptr<const WorldModel> model_;
+  CostWeights weights_;
+  WorldState x_;
+};
+
+TEST_F(CostTest, GoalIsZeroWithTheTargetAtTheGraspPoint) {
+  const CostModel cost(*model_, weights_, 0);
+  EXPECT_NEAR(cost.goal(x_), 0.0, 1e-20);
+  EXPECT_NEAR(cost.terminal(x_), 0.0, 1e-16);
+}
+
+// Our two planning terms, each off at weight 0 (the paper's cost) and
+// counted as documented when on.
+TEST_F(CostTest, PlanningTerminalAddsClutterAndTargetDrift) {
+  WorldState moved = x_;
+  moved.objects[0].position.x() += 0.1;  // the target pushed 10 cm along x
+  CostWeights w = weights_;
+  w.w_clear = w.w_target = 0.0;
+  const CostModel paper(*model_, w, 0);
+  EXPECT_EQ(paper.planningTerminal(x_, moved), paper.terminal(moved));
+
+  w.w_target = 10000.0;
+  const CostModel drift(*model_, w, 0);
+  EXPECT_NEAR(drift.planningTerminal(x_, moved) - drift.terminal(moved), 10000.0 * 0.01, 1e-9);
+  EXPECT_EQ(drift.planningTerminal(x_, x_), drift.terminal(x_));
+
+  w.w_target = 0.0;
+  w.w_clear = 100000.0;
+  const CostModel clear(*model_, w, 0);
+  EXPECT_EQ(clear.planningTerminal(x_, x_), clear.terminal(x_));  // object_1 is outside the fingers
+  WorldState crowded = x_;
+  crowded.objects[1].position.head<2>() << 0.045, 0.0;  // a 4 cm box inside the left finger's sweep
+  // It reaches 0.02 + 0.06 - 0.045 = 0.035 m across, less than along: 0.035^2.
+  EXPECT_NEAR(model_->clutterBetweenFingers(crowded, 0), 0.035 * 0.035, 1e-12);
+  EXPECT_NEAR(clear.planningTerminal(crowded, crowded) - clear.terminal(crowded), 100000.0 * 0.035 * 0.035, 1e-9);
+}
+
+TEST_F(CostTest, GoalCountsDistanceAndAngle) {
+  const CostModel cost(*model_, weights_, 0);
+  WorldState x = x_;
+  x.robot[kRobotY] -= 0.1;  // 10 cm straight back: d = 0.1, phi = 0
+  EXPECT_NEAR(cost.goalDistance(x), 0.1, 1e-12);
+  EXPECT_NEAR(cost.goalAngle(x), 0.0, 1e-12);
+  EXPECT_NEAR(cost.goal(x), 0.01, 1e-12);
+  x = x_;
+  x.objects[0].position.x() = 0.03;  // 3 cm to the side of the grasp point
+  const double reach = model_->gripper().grasp_point;
+  EXPECT_NEAR(cost.goalDistance(x), 0.03, 1e-12);
+  EXPECT_NEAR(cost.goalAngle(x), std::atan2(0.03, reach), 1e-12);  // seen from the palm centre
+  EXPECT_NEAR(cost.goal(x), 0.03 * 0.03 + std::pow(std::atan2(0.03, reach), 2), 1e-12);
+  CostWeights heavy = weights_;
+  heavy.w_phi = 4.0;
+  EXPECT_NEAR(CostModel(*model_, heavy, 0).goal(x), 0.03 * 0.03 + 4 * std::pow(std::atan2(0.03, reach), 2), 1e-12);
+}
+
+TEST_F(CostTest, DisturbanceIsSquaredMotionOfTheOthers) {
+  const CostModel cost(*model_, weights_, 0);
+  WorldState next = x_;
+  next.objects[1].position += Eigen::Vector3d(0.03, 0.04, 0.0);
+  EXPECT_NEAR(cost.disturbance(x_, next), 0.0025, 1e-15);
+  next.objects[0].position.x() += 0.2;  // the target may move freely
+  EXPECT_NEAR(cost.disturbance(x_, next), 0.0025, 1e-15);
+}
+
+TEST_F(CostTest, EdgeCostOnlyForPushesOutsideTheSafeZone) {
+  const CostModel cost(*model_, weights_, 0);
+  EXPECT_TRUE(cost.inSafeZone(x_.objects[1].position));
+  EXPECT_FALSE(cost.inSafeZone(x_.objects[2].position));
+  WorldState next = x_;
+  EXPECT_EQ(cost.edge(x_, next), 0.0);  // at rest near the edge: nothing
+  next.objects[1].position.x() += 0.002;  // pushed, but inside: nothing
+  EXPECT_EQ(cost.edge(x_, next), 0.0);
+  next.objects[2].position.x() += 0.002;  // pushed 2 mm outside: e^(1000 * 0.002) - 1
+  EXPECT_NEAR(cost.edge(x_, next), std::exp(2.0) - 1.0, 1e-12);
+  next.objects[2].position.x() += 10.0;  // far: huge but finite
+  EXPECT_TRUE(std::isfinite(cost.edge(x_, next)));
+}
+
+TEST_F(CostTest, AccelerationAndWeightedStep) {
+  const Control a(0.04, 0.0, 0.1, 0.0), b(0.0, 0.04, 0.0, 0.0);
+  EXPECT_NEAR(CostModel::acceleration(a, b), 0.04 * 0.04 * 2 + 0.01, 1e-15);
+  const CostModel cost(*model_, weights_, 0);
+  WorldState next = x_;
+  next.objects[1].position.x() += 0.01;
+  next.objects[2].position.x() += 0.001;
+  EXPECT_NEAR(cost.step(a, b, x_, next),
+              0.1 * CostModel::acceleration(a, b) + 800 * (1e-4 + 1e-6) + 1.0 * (std::exp(1.0) - 1.0), 1e-12);
+}
+
+TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
+  const std::string path = std::string(GIC_SOURCE_DIR) + "/config/planner.yaml";
+  const PlannerOptions o = loadPlannerOptions(path);
+  EXPECT_EQ(o.cost.w_g, 10000);
+  EXPECT_EQ(o.cost.w_d, 800);
+  EXPECT_EQ(o.cost.k, 1000);
+  EXPECT_EQ(o.cost.w_a, 0.1);
+  EXPECT_EQ(o.pbsto.samples, 8);
+  EXPECT_EQ(o.pbsto.min_steps, 2);
+  EXPECT_EQ(o.replan.many_iterations, 50);
+  EXPECT_EQ(o.replan.few_iterations, 1);
+  EXPECT_EQ(o.replan.state_deviation_threshold, 0.5);
+  EXPECT_EQ(o.replan.initial_actions, 6);
+  EXPECT_EQ(o.replan.close_advance_speed, 0.0);
+  EXPECT_EQ(o.replan.initial_speed, 0.04);
+
+  std::ifstream in(path);
+  std::string text(std::istreambuf_iterator<char>(in), {});
+  const std::string bad = ::testing::TempDir() + "/bad_planner.yaml";
+  std::ofstream(bad) << std::string(text).replace(text.find("samples: 8"), 10, "samples: 0");
+  test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "pbsto.samples", "at least 1"});
+  std::ofstream(bad) << std::string(text).replace(text.find("w_d: 800"), 8, "w_d: lots");
+  test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "cost.w_d", "number"});
+}
+
+// config/planner_paper.yaml is config/planner.yaml with our levers off:
+// every other line the same, and the levers off when read.
+TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
+  const std::string dir = std::string(GIC_SOURCE_DIR) + "/config/";
+  const PlannerOptions paper = loadPlannerOptions(dir + "planner_paper.yaml");
+  EXPECT_EQ(paper.cost.w_clear, 0.0);
+  EXPECT_EQ(paper.cost.w_target, 0.0);
+  EXPECT_FALSE(paper.goal.clear_between_fingers);
+  EXPECT_FALSE(paper.feasibility.reject_unsafe);
+  EXPECT_EQ(paper.robust.worlds, 0);
+  EXPECT_EQ(paper.pbsto.update, PbstoUpdate::kBestOfK);
+  EXPECT_EQ(paper.replan.grasp_attempts, 1);
+  EXPECT_EQ(paper.pbsto.fine_samples, 0);
+  EXPECT_EQ(paper.feasibility.stuck_replans, 0);
+  const char* levers[] = {"w_clear:", "w_target:", "clear_between_fingers:", "reject_unsafe:",
+                          "worlds:", "update:", "grasp_attempts:", "fine_samples:", "stuck_replans:"};
+  auto lines = [](const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::string> out;
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty() && line[0] != '#') out.push_back(line);
+    return out;
+  };
+  const auto ours = lines(dir + "planner.yaml"), theirs = lines(dir + "planner_paper.yaml");
+  ASSERT_EQ(ours.size(), theirs.size());
+  for (size_t i = 0; i < ours.size(); ++i) {
+    bool lever = false;
+    for (const char* key : levers) lever |= ours[i].find(key) != std::string::npos;
+    if (!lever) EXPECT_EQ(ours[i], theirs[i]);
+  }
+}
+
+}  // namespace
+}  // namespace gic

@@ -1,0 +1,335 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "grasp_in_clutter/core/planning/pbsto.h"
+#include "grasp_in_clutter/core/scene/random_scene.h"
+#include "grasp_in_clutter/core/planning/straight_line.h"
+#include "grasp_in_clutter/core/scene/uncertainty.h"
+#include "test_helpers.h"
+
+namespace gic {
+namespace {
+
+PlannerOptions plannerOptions(int threads) {
+  PlannerOptions o = loadPlannerOptions(std::string(GIC_SOURCE_DIR) + "/config/planner.yaml");
+  o.pbsto.threads = threads;
+  return o;
+}
+
+// The target off to the side; the initial controls go straight ahead, so
+// the straight line ends far from it and there is cost to remove.
+struct OffsetScene {
+  OffsetScene() {
+    Scene s;
+    s.objects = {test::cylinder("target", 0.08, 0.02), test::box("object_1", -0.15, 0.15)};
+    model = WorldModel::build(s, test::worldOptions());
+    x0 = model->initialState();
+    controls.assign(6, Control(0.0, 0.04, 0.0, 0.0));
+  }
+  std::shared_ptr<const WorldModel> model;
+  WorldState x0;
+  std::vector<Control> controls;
+};
+
+TEST(Pbsto, LowersTheCostAndNeverRaisesIt) {
+  OffsetScene scene;
+  Pbsto planner(scene.model, plannerOptions(2), 0);
+  const PbstoResult none = planner.optimize(scene.x0, scene.controls, 0, 1);
+  const PbstoResult some = planner.optimize(scene.x0, scene.controls, 20, 1);
+  EXPECT_EQ(none.iterations, 0);
+  EXPECT_GT(some.iterations, 0);
+  EXPECT_LT(some.plan.cost, 0.5 * none.plan.cost);
+  // The cost each iteration keeps is never above the one before (lines 10-13).
+  double previous = none.plan.cost;
+  for (int iterations = 1; iterations <= 4; ++iterations) {
+    const double cost = planner.optimize(scene.x0, scene.controls, iterations, 7).plan.cost;
+    EXPECT_LE(cost, previous);
+    previous = cost;
+  }
+}
+
+TEST(Pbsto, PredictedStatesMatchAReplayOfTheControls) {
+  OffsetScene scene;
+  Pbsto planner(scene.model, plannerOptions(2), 0);
+  const PbstoResult r = planner.optimize(scene.x0, scene.controls, 5, 3);
+  ASSERT_EQ(r.plan.states.size(), r.plan.controls.size() + 1);
+  World world(scene.model);
+  world.setState(scene.x0);
+  for (const Control& u : r.plan.controls) ASSERT_TRUE(world.step(u, 1.0).ok);
+  EXPECT_EQ(world.state().robot, r.plan.states.back().robot);
+  EXPECT_EQ(world.state().objects[0].position, r.plan.states.back().objects[0].position);
+}
+
+TEST(Pbsto, SameResultForAnyNumberOfThreads) {
+  // Paper scene 2, aimed off to the side so that the iterations have work.
+  const auto model = WorldModel::build(makeRandomScene(2), test::worldOptions());
+  const WorldState x0 = model->initialState();
+  const std::vector<Control> controls(6, Control(0.02, 0.04, 0.0, 0.0));
+  Pbsto one(model, plannerOptions(1), 0), two(model, plannerOptions(2), 0),
+      three(model, plannerOptions(3), 0);
+  const PbstoResult a = one.optimize(x0, controls, 4, 11);
+  const PbstoResult b = two.optimize(x0, controls, 4, 11);
+  const PbstoResult c = three.optimize(x0, controls, 4, 11);
+  ASSERT_GT(a.iterations, 0);
+  EXPECT_EQ(one.threads(), 1);
+  EXPECT_EQ(two.threads(), 2);
+  ASSERT_EQ(a.plan.controls.size(), b.plan.controls.size());
+  ASSERT_EQ(a.plan.controls.size(), c.plan.controls.size());
+  for (size_t t = 0; t < a.plan.controls.size(); ++t) {
+    EXPECT_EQ(a.plan.controls[t], b.plan.controls[t]) << t;
+    EXPECT_EQ(a.plan.controls[t], c.plan.controls[t]) << t;
+  }
+  EXPECT_EQ(a.plan.cost, b.plan.cost);
+  EXPECT_EQ(a.plan.cost, c.plan.cost);
+  // And another seed explores differently.
+  EXPECT_NE(one.optimize(x0, controls, 4, 12).plan.cost, a.plan.cost);
+}
+
+TEST(Pbsto, AnInterruptEndsTheIterationsEarly) {
+  OffsetScene scene;
+  PlannerOptions o = plannerOptions(2);
+  o.pbsto.cost_threshold = -1.0;  // nothing reaches the goal: all 50 iterations would run
+  Pbsto planner(scene.model, o, 0);
+  int polls = 0;
+  planner.setInterrupt([&] { return ++polls >= 3; });
+  const PbstoResult r = planner.optimize(scene.x0, scene.controls, 50, 1);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.iterations, 3);
+  planner.setInterrupt(nullptr);
+  EXPECT_EQ(planner.optimize(scene.x0, scene.controls, 5, 1).iterations, 5);
+}
+
+TEST(Pbsto, StopsAtTheGoalAndCutsTheSequenceShort) {
+  // The target 10 cm ahead of the grasp point: two 0.05 m/s actions reach it,
+  // so ten straight actions are cut short once the goal is reached.
+  Scene s;
+  s.robot = {0.0, -0.15, M_PI / 2, 0.12};
+  s.objects = {test::cylinder("target", 0.0, 0.0), test::box("object_1", 0.2, 0.2)};
+  const auto model = WorldModel::build(s, test::worldOptions());
+  Pbsto planner(model, plannerOptions(2), 0);
+  const WorldState x0 = model->initialState();
+  std::vector<Control> controls(10, Control(0.0, 0.05, 0.0, 0.0));
+  const PbstoResult nominal = planner.optimize(x0, controls, 0, 1);
+  EXPECT_FALSE(planner.reachesGoal(nominal.plan));  // ten actions overshoot by 40 cm
+  const PbstoResult r = planner.optimize(x0, controls, 50, 1);
+  EXPECT_TRUE(r.below_threshold);
+  EXPECT_TRUE(r.cut_short);
+  EXPECT_LT(r.plan.controls.size(), controls.size());
+  EXPECT_GE(static_cast<int>(r.plan.controls.size()), planner.options().pbsto.min_steps);
+  EXPECT_TRUE(model->inPregrasp(r.plan.states.back(), 0));
+}
+
+}  // namespace
+}  // namespace gic
+
+namespace gic {
+namespace {
+
+// A rollout whose physics breaks (here: a non-finite control at step 2, which
+// World::step refuses) keeps what came before, costs +inf and is unstable,
+// so lines 10-13 never choose it.
+TEST(Pbsto, ABrokenRolloutIsDiscarded) {
+  OffsetScene scene;
+  Pbsto planner(scene.model, plannerOptions(1), 0);
+  World world(scene.model);
+  world.setState(scene.x0);
+  const Snapshot start = world.snapshot();
+  Trajectory t;
+  t.controls = scene.controls;
+  t.controls[2][kRobotX] = std::nan("");
+  EXPECT_FALSE(planner.rollout(world, start, t, false));
+  EXPECT_FALSE(t.stable);
+  EXPECT_TRUE(std::isinf(t.cost));
+  EXPECT_EQ(t.controls.size(), 2u);
+  EXPECT_EQ(t.states.size(), 3u);
+  EXPECT_NE(t.problem.find("not finite"), std::string::npos) << t.problem;
+  // As the initial sequence: the first iteration's samples inherit the NaN
+  // and break too; none is chosen, and the optimiser goes on from the part
+  // of the sequence that worked, so the result is stable and finite.
+  std::vector<Control> broken = scene.controls;
+  broken[2][kRobotX] = std::nan("");
+  const PbstoResult b = planner.optimize(scene.x0, broken, 3, 1);
+  EXPECT_TRUE(b.plan.stable);
+  EXPECT_TRUE(std::isfinite(b.plan.cost));
+  EXPECT_EQ(b.plan.controls.size(), 2u);
+  for (const Control& u : b.plan.controls) EXPECT_TRUE(u.allFinite());
+  EXPECT_GT(b.unstable_rollouts, 0);
+}
+
+}  // namespace
+}  // namespace gic
+
+namespace gic {
+namespace {
+
+// goal.clear_between_fingers: off, the paper's pre-grasp region is the goal;
+// on, a neighbour between the fingers makes the same state no goal.
+TEST(Pbsto, ClearBetweenFingersSwitchDecidesTheGoal) {
+  Scene s;
+  s.objects = {test::box("target", 0.0, 0.0, 0.0, 0.03), test::box("object_1", 0.045, 0.0)};
+  const auto model = WorldModel::build(s, test::worldOptions());
+  WorldState state = model->initialState();
+  state.robot << 0.0, -model->gripper().grasp_point, M_PI / 2, 0.12;
+  PlannerOptions o = plannerOptions(1);
+  o.goal.clear_between_fingers = false;
+  EXPECT_TRUE(Pbsto(model, o, 0).graspReady(state));
+  o.goal.clear_between_fingers = true;
+  EXPECT_FALSE(Pbsto(model, o, 0).graspReady(state));
+  state.objects[1].position.x() = 0.09;  // moved out of the fingers
+  EXPECT_TRUE(Pbsto(model, o, 0).graspReady(state));
+}
+
+}  // namespace
+}  // namespace gic
+
+namespace gic {
+namespace {
+
+// The gripper faces the near (-y) edge with a box between its fingers 5 cm
+// from the edge; the controls push it off. feasibility.reject_unsafe decides
+// whether such a candidate can be the plan.
+struct BoxAtTheEdge {
+  BoxAtTheEdge() {
+    Scene s;
+    s.objects = {test::cylinder("target", 0.0, 0.15), test::box("object_1", 0.0, -0.25)};
+    model = WorldModel::build(s, test::worldOptions());
+    x0 = model->initialState();
+    x0.robot << 0.0, -0.19, -M_PI / 2, 0.12;  // grasp point on the box
+    push.assign(4, Control(0.0, -0.08, 0.0, 0.0));
+  }
+  bool dropsSomething(const Trajectory& t) const {
+    for (const WorldState& x : t.states)
+      if (!model->objectsOffTable(x).empty()) return true;
+    return false;
+  }
+  std::shared_ptr<const WorldModel> model;
+  WorldState x0;
+  std::vector<Control> push;
+};
+
+TEST(Feasibility, APlanThatDropsAnObjectIsNeverChosen) {
+  BoxAtTheEdge scene;
+  PlannerOptions o = plannerOptions(2);
+  o.feasibility.reject_unsafe = false;
+  const PbstoResult off = Pbsto(scene.model, o, 0).optimize(scene.x0, scene.push, 0, 3);
+  ASSERT_TRUE(scene.dropsSomething(off.plan));  // the setup does push it off
+  EXPECT_TRUE(std::isfinite(off.plan.cost));
+  EXPECT_TRUE(off.safe);
+
+  o.feasibility.reject_unsafe = true;
+  Pbsto planner(scene.model, o, 0);
+  const PbstoResult on = planner.optimize(scene.x0, scene.push, 0, 3);
+  EXPECT_FALSE(on.safe);
+  EXPECT_FALSE(on.plan.safe);
+  EXPECT_TRUE(std::isinf(on.plan.cost));
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    const PbstoResult r = planner.optimize(scene.x0, scene.push, 10, seed);
+    if (r.safe) EXPECT_FALSE(scene.dropsSomething(r.plan)) << seed;
+  }
+}
+
+}  // namespace
+}  // namespace gic
+
+namespace gic {
+namespace {
+
+// pbsto.update: the same samples (same seed); the weighted mean competes
+// with the best of them, so its one-iteration plan is never worse, is better
+// for some seed, and costs one rollout more.
+TEST(Pbsto, WeightedUpdateNeverWorseThanBestOfK) {
+  OffsetScene scene;
+  PlannerOptions o = plannerOptions(2);
+  o.pbsto.update = PbstoUpdate::kBestOfK;
+  Pbsto best(scene.model, o, 0);
+  o.pbsto.update = PbstoUpdate::kWeightedMean;
+  Pbsto weighted(scene.model, o, 0);
+  int better = 0;
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    const PbstoResult b = best.optimize(scene.x0, scene.controls, 1, seed);
+    const PbstoResult w = weighted.optimize(scene.x0, scene.controls, 1, seed);
+    if (b.cut_short || w.cut_short) continue;
+    EXPECT_LE(w.plan.cost, b.plan.cost) << seed;
+    EXPECT_EQ(w.rollouts, b.rollouts + 1) << seed;
+    better += w.plan.cost < b.plan.cost;
+  }
+  EXPECT_GT(better, 0);
+}
+
+}  // namespace
+}  // namespace gic
+
+namespace gic {
+namespace {
+
+// Robust rollouts in three drawn worlds of paper scene 2 at high uncertainty:
+// the plan is the same bit for bit on 1, 2 and 3 threads; it does more work
+// than the nominal planner and, with worlds 0, exactly the nominal work.
+TEST(RobustRollouts, SamePlanOnAnyNumberOfThreadsAndOffAtZeroWorlds) {
+  const Scene truth = makeRandomScene(2);
+  const Scene planning = makePlanningScene(truth, UncertaintyLevel::kHigh, 2);
+  const auto model = WorldModel::build(planning, test::worldOptions());
+  std::vector<std::shared_ptr<const WorldModel>> drawn;
+  for (const Scene& s : makeRobustPlanningScenes(planning, UncertaintyLevel::kHigh, 3, 2))
+    drawn.push_back(WorldModel::build(s, test::worldOptions()));
+  ASSERT_EQ(drawn.size(), 3u);
+  EXPECT_TRUE(makeRobustPlanningScenes(planning, UncertaintyLevel::kNone, 3, 2).empty());
+
+  const WorldState x0 = model->initialState();
+  const std::vector<Control> controls(6, Control(0.02, 0.04, 0.0, 0.0));
+  auto plan = [&](int threads, int worlds) {
+    PlannerOptions o = plannerOptions(threads);
+    o.robust.worlds = worlds;
+    Pbsto planner(model, o, 0);
+    planner.setRobustModels(drawn);
+    EXPECT_EQ(planner.robustWorlds(), worlds);
+    return planner.optimize(x0, controls, 4, 11);
+  };
+  const PbstoResult a = plan(1, 3), b = plan(2, 3), c = plan(3, 3);
+  ASSERT_GT(a.iterations, 0);
+  ASSERT_EQ(a.plan.controls.size(), b.plan.controls.size());
+  ASSERT_EQ(a.plan.controls.size(), c.plan.controls.size());
+  for (size_t t = 0; t < a.plan.controls.size(); ++t) {
+    EXPECT_EQ(a.plan.controls[t], b.plan.controls[t]) << t;
+    EXPECT_EQ(a.plan.controls[t], c.plan.controls[t]) << t;
+  }
+  EXPECT_EQ(a.plan.cost, b.plan.cost);
+  EXPECT_EQ(a.plan.cost, c.plan.cost);
+  EXPECT_EQ(a.rollouts, c.rollouts);
+
+  PlannerOptions o = plannerOptions(2);
+  o.robust.worlds = 0;
+  Pbsto nominal(model, o, 0);
+  const PbstoResult n = nominal.optimize(x0, controls, 4, 11);
+  EXPECT_GT(a.rollouts, n.rollouts);
+  const PbstoResult off = plan(2, 0);  // drawn models given, but 0 worlds asked for
+  EXPECT_EQ(off.rollouts, n.rollouts);
+  EXPECT_EQ(off.plan.cost, n.plan.cost);
+}
+
+}  // namespace
+}  // namespace gic
+
+namespace gic {
+namespace {
+
+// pbsto.fine_samples: samples past K - fine_samples use sampling_stddev *
+// fine_scale. With every sample fine at scale 0 they all equal the nominal,
+// so nothing improves; with none fine, the iteration finds a better plan.
+TEST(Pbsto, FineSamplesUseTheSmallerNoise) {
+  OffsetScene scene;
+  PlannerOptions o = plannerOptions(2);
+  o.pbsto.update = PbstoUpdate::kBestOfK;
+  o.pbsto.fine_scale = 0.0;
+  o.pbsto.fine_samples = o.pbsto.samples;
+  const PbstoResult still = Pbsto(scene.model, o, 0).optimize(scene.x0, scene.controls, 3, 1);
+  EXPECT_EQ(still.plan.controls, scene.controls);
+  o.pbsto.fine_samples = 0;
+  const PbstoResult moved = Pbsto(scene.model, o, 0).optimize(scene.x0, scene.controls, 3, 1);
+  EXPECT_NE(moved.plan.controls, scene.controls);
+  EXPECT_LT(moved.plan.cost, still.plan.cost);
+}
+
+}  // namespace
+}  // namespace gic

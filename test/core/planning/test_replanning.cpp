@@ -1,0 +1,220 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "grasp_in_clutter/core/planning/replanning.h"
+#include "grasp_in_clutter/core/scene/scene_file.h"
+#include "grasp_in_clutter/core/study/sim_execution_world.h"
+#include "test_helpers.h"
+
+namespace gic {
+namespace {
+
+PlannerOptions plannerOptions() {
+  PlannerOptions o = loadPlannerOptions(std::string(GIC_SOURCE_DIR) + "/config/planner.yaml");
+  o.pbsto.threads = 2;
+  return o;
+}
+
+Scene twoObjects() {
+  return loadSceneFile(std::string(GIC_SOURCE_DIR) + "/models/scenes/two_objects.yaml");
+}
+
+// The in-process world, counting the zero-velocity commands an executor gives.
+class CountingWorld : public SimExecutionWorld {
+ public:
+  using SimExecutionWorld::SimExecutionWorld;
+  void stop() override { ++stops; }
+  bool execute(const Control& u, double duration, std::string& problem) override {
+    if (fail_after >= 0 && executed >= fail_after) {
+      problem = "the robot driver went away";
+      return false;
+    }
+    ++executed;
+    return SimExecutionWorld::execute(u, duration, problem);
+  }
+  bool closeGripper(int object, const Control& closing, double duration) override {
+    before_closing = trueState();
+    last_closing = closing;
+    ++closings;
+    const bool held = SimExecutionWorld::closeGripper(object, closing, duration);
+    return held && !never_holds;
+  }
+  int stops = 0, executed = 0, fail_after = -1, closings = 0;
+  bool never_holds = false;  // a gripper that holds nothing (jammed, slippery)
+  WorldState before_closing;
+  Control last_closing = Control::Zero();
+};
+
+struct Rig {
+  explicit Rig(const Scene& scene, PlannerOptions o = plannerOptions())
+      : model(WorldModel::build(scene, test::worldOptions())),
+        planner(model, o, model->targetIndex()),
+        world(model, scene, 0.0, 1) {}
+  std::shared_ptr<const WorldModel> model;
+  Pbsto planner;
+  CountingWorld world;
+};
+
+// The gripper closes while moving forward along its fingers at
+// close_advance_speed, so the target ends against the palm.
+TEST(OnlineReplanning, ClosesWhileAdvancingAlongTheFingers) {
+  PlannerOptions o = plannerOptions();
+  o.replan.close_advance_speed = 0.03;
+  Rig s(twoObjects(), o);
+  const RunResult r = runOnlineReplanning(s.planner, s.world, 1, {});
+  ASSERT_EQ(r.outcome, Outcome::kSucceeded) << r.message;
+  const WorldState& x0 = s.world.before_closing;
+  const double heading = x0.robot[kRobotRotation];
+  EXPECT_NEAR(s.world.last_closing[0], 0.03 * std::cos(heading), 1e-12);
+  EXPECT_NEAR(s.world.last_closing[1], 0.03 * std::sin(heading), 1e-12);
+  EXPECT_EQ(s.world.last_closing[2], 0.0);
+  EXPECT_EQ(s.world.last_closing[3], o.replan.close_rate);
+  const WorldState x1 = s.world.trueState();
+  const double forward = std::cos(heading) * (x1.robot[kRobotX] - x0.robot[kRobotX]) +
+                         std::sin(heading) * (x1.robot[kRobotY] - x0.robot[kRobotY]);
+  EXPECT_NEAR(forward, 0.03 * o.replan.close_duration, 0.01);
+  EXPECT_TRUE(r.grasped) << r.message;
+}
+
+// replan.grasp_attempts: a gripper that never holds ends kNotHeld after that
+// many closings, re-opening between them; both executors; the robot stopped.
+TEST(Executors, NotHeldAfterTheGraspAttempts) {
+  for (Strategy strategy : {Strategy::kOnlineReplanning, Strategy::kNaiveReplanning})
+    for (int attempts : {1, 2}) {
+      PlannerOptions o = plannerOptions();
+      o.replan.grasp_attempts = attempts;
+      Rig s(twoObjects(), o);
+      s.world.never_holds = true;
+      const RunResult r = runStrategy(strategy, s.planner, s.world, 1);
+      EXPECT_EQ(r.outcome, Outcome::kNotHeld) << strategyName(strategy) << " " << attempts << ": " << r.message;
+      EXPECT_EQ(s.world.closings, attempts) << strategyName(strategy);
+      EXPECT_FALSE(r.grasped);
+      EXPECT_NE(r.message.find("does not hold"), std::string::npos) << r.message;
+      EXPECT_GE(s.world.stops, 1);
+    }
+}
+
+TEST(OnlineReplanning, GraspsTheTargetWithoutUncertainty) {
+  Rig s(twoObjects());
+  std::vector<Progress> progress;
+  RunHooks hooks;
+  hooks.on_progress = [&](const Progress& p) { progress.push_back(p); };
+  const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+  EXPECT_EQ(r.outcome, Outcome::kSucceeded) << r.message;
+  EXPECT_TRUE(r.grasped) << r.message;
+  EXPECT_TRUE(r.dropped.empty());
+  EXPECT_GT(r.executed_actions, 0);
+  EXPECT_GT(r.initial_plan_s, 0.0);
+  EXPECT_TRUE(s.model->inPregrasp(s.world.trueState(), 0) || r.grasped);
+  EXPECT_GE(s.world.stops, 1);  // the robot is stopped at the end
+  ASSERT_FALSE(progress.empty());
+  EXPECT_EQ(progress.front().phase, Phase::kPlanning);
+  EXPECT_EQ(progress.back().phase, Phase::kGrasping);
+}
+
+TEST(NaiveReplanning, PlansAgainUntilTheTargetIsReached) {
+  // Two 1 s actions at 0.04 m/s cover 8 of the 24 cm to the target, and with
+  // no optimisation (ManyIter = 0) every plan ends short: NR must loop.
+  PlannerOptions o = plannerOptions();
+  o.replan.many_iterations = 0;
+  o.replan.initial_actions = 2;
+  Scene scene = twoObjects();
+  scene.objects[1].pose = {0.2, 0.2, 0.0};  // out of the way
+  Rig s(scene, o);
+  const RunResult r = runNaiveReplanning(s.planner, s.world, 1);
+  EXPECT_EQ(r.outcome, Outcome::kSucceeded) << r.message;
+  EXPECT_GE(r.replans, 2);
+  EXPECT_EQ(r.executed_actions % 2, 0);  // whole plans, open loop
+  EXPECT_GE(s.world.stops, 1);
+}
+
+TEST(Executors, StopTheRobotOnEveryWayOut) {
+  for (Strategy strategy : {Strategy::kOnlineReplanning, Strategy::kNaiveReplanning}) {
+    {  // a stop request before the first action
+      Rig s(twoObjects());
+      RunHooks hooks;
+      hooks.stop_requested = [] { return true; };
+      const RunResult r = runStrategy(strategy, s.planner, s.world, 1, hooks);
+      EXPECT_EQ(r.outcome, Outcome::kStopped);
+      EXPECT_EQ(s.world.executed, 0);
+      EXPECT_GE(s.world.stops, 1);
+    }
+    {  // the execution world fails after one action
+      Rig s(twoObjects());
+      s.world.fail_after = 1;
+      const RunResult r = runStrategy(strategy, s.planner, s.world, 1);
+      EXPECT_EQ(r.outcome, Outcome::kError);
+      EXPECT_NE(r.message.find("driver went away"), std::string::npos) << r.message;
+      EXPECT_GE(s.world.stops, 1);
+    }
+    {  // a time limit shorter than the way to the target
+      PlannerOptions o = plannerOptions();
+      o.replan.time_limit = 0.5;
+      Rig s(twoObjects(), o);
+      const RunResult r = runStrategy(strategy, s.planner, s.world, 1);
+      EXPECT_EQ(r.outcome, Outcome::kTimedOut) << strategyName(strategy);
+      EXPECT_NE(r.message.find("0.5 s"), std::string::npos) << r.message;
+      EXPECT_LE(r.executed_actions, 1);
+      EXPECT_GE(s.world.stops, 1);
+    }
+  }
+}
+
+TEST(Executors, ReportADroppedObject) {
+  // A box at the far edge straight behind the target: pushing through drops it.
+  Scene scene;
+  scene.robot = {0.0, 0.12, M_PI / 2, 0.02};  // almost closed: the target is pushed, not grasped
+  scene.objects = {test::box("target", 0.0, 0.22), test::box("object_1", -0.2, -0.2)};
+  PlannerOptions o = plannerOptions();
+  o.replan.many_iterations = 0;
+  o.replan.initial_speed = 0.1;
+  o.feasibility.reject_unsafe = false;  // the paper's PBSTO executes what it planned
+  {
+    Rig s(scene, o);
+    const RunResult r = runNaiveReplanning(s.planner, s.world, 1);
+    EXPECT_EQ(r.outcome, Outcome::kObjectDropped) << r.message;
+    EXPECT_EQ(r.dropped, std::vector<std::string>{"target"});
+    EXPECT_NE(r.message.find("target"), std::string::npos);
+    EXPECT_GE(s.world.stops, 1);
+  }
+  // With the lever on, the plan that drops the target is never executed:
+  // the robot backs off instead, and the run times out with nothing dropped.
+  o.feasibility.reject_unsafe = true;
+  o.replan.time_limit = 10.0;
+  for (Strategy strategy : {Strategy::kNaiveReplanning, Strategy::kOnlineReplanning}) {
+    Rig s(scene, o);
+    const RunResult r = runStrategy(strategy, s.planner, s.world, 1);
+    EXPECT_NE(r.outcome, Outcome::kObjectDropped) << strategyName(strategy) << ": " << r.message;
+    EXPECT_TRUE(r.dropped.empty()) << strategyName(strategy);
+    EXPECT_GE(r.executed_actions, 1) << strategyName(strategy);  // it backed off
+  }
+}
+
+// feasibility.stuck_replans: re-plans that never reach the goal (here the
+// speed is too low for six actions to get there, and no samples are drawn)
+// make OR back off along its heading once `patience` of them ran in a row;
+// with 0 it never backs off.
+TEST(OnlineReplanning, BacksOffWhenStuckOnlyWhenAsked) {
+  for (int patience : {0, 3}) {
+    PlannerOptions o = plannerOptions();
+    o.replan.initial_speed = 0.002;
+    o.replan.many_iterations = o.replan.few_iterations = 0;
+    o.replan.time_limit = 12.0;
+    o.feasibility.stuck_replans = patience;
+    Rig s(twoObjects(), o);
+    int backoffs = 0;
+    RunHooks hooks;
+    hooks.on_step = [&](const Control& u, const WorldState&) {
+      // facing +y: a back-off is -backoff_distance / 1 s along y
+      backoffs += std::abs(u[kRobotY] + o.feasibility.backoff_distance) < 1e-9;
+    };
+    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+    EXPECT_EQ(r.outcome, Outcome::kTimedOut) << r.message;
+    if (patience == 0) EXPECT_EQ(backoffs, 0);
+    else EXPECT_GE(backoffs, 1);
+  }
+}
+
+}  // namespace
+}  // namespace gic

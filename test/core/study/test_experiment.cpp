@@ -1,0 +1,81 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "grasp_in_clutter/core/study/experiment.h"
+#include "test_helpers.h"
+
+namespace gic {
+namespace {
+
+TEST(ExperimentCsv, RowsReadBackAsWritten) {
+  RunRecord r;
+  r.spec = {17, UncertaintyLevel::kMedium, Strategy::kNaiveReplanning};
+  r.success = true;
+  r.result.outcome = Outcome::kSucceeded;
+  r.result.grasped = true;
+  r.result.replans = 3;
+  r.result.execution_cost = 123.456;
+  r.result.elapsed_s = 17.25;
+  r.result.initial_plan_s = 1.5;
+  r.result.dropped = {"object_3", "object_9"};
+  r.replan_s_sum = 0.3;
+  r.replan_s_sumsq = 0.05;
+  const std::string path = ::testing::TempDir() + "/rows.csv";
+  std::ofstream(path) << csvHeader() << "\n" << csvRow(r) << "\n" << "17,medium,OR,1,succ";  // a cut-off last row
+  const auto rows = readCsv(path);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].spec.key(), "17,medium,NR");
+  EXPECT_EQ(csvRow(rows[0]), csvRow(r));
+  std::remove(path.c_str());
+}
+
+// The experiment tool end to end: two scenes, both planners, no uncertainty;
+// then the same command again adds nothing (resume), and a bad argument is a
+// usage error.
+TEST(ExperimentTool, RunsResumesAndSummarises) {
+  const std::string out = ::testing::TempDir() + "/study.csv";
+  std::remove(out.c_str());
+  const std::string command = std::string(GIC_EXPERIMENT_BIN) +
+                              " --scenes 2 --seed 3 --levels none --planners OR,NR --time-limit 60"
+                              " --out " + out;
+  ASSERT_EQ(std::system((command + " > " + out + ".summary 2>/dev/null").c_str()), 0);
+  auto rows = readCsv(out);
+  ASSERT_EQ(rows.size(), 4u);
+  for (const RunRecord& r : rows) {
+    EXPECT_TRUE(r.spec.scene_seed == 3 || r.spec.scene_seed == 4);
+    EXPECT_NE(r.result.outcome, Outcome::kError) << r.spec.key();
+  }
+  std::ifstream summary(out + ".summary");
+  const std::string table(std::istreambuf_iterator<char>(summary), {});
+  EXPECT_NE(table.find("| none | OR | 2 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| none | NR | 2 |"), std::string::npos) << table;
+
+  ASSERT_EQ(std::system((command + " > /dev/null 2>&1").c_str()), 0);
+  EXPECT_EQ(readCsv(out).size(), 4u);  // nothing run twice
+
+  const std::string bad = std::string(GIC_EXPERIMENT_BIN) + " --scenes two --out " + out + " >/dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
+  const std::string bad_level = std::string(GIC_EXPERIMENT_BIN) + " --levels extreme --out " + out + " >/dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad_level.c_str())), 2);
+  std::remove(out.c_str());
+  std::remove((out + ".summary").c_str());
+}
+
+TEST(ExperimentSummary, CountsSuccessesPerLevelAndPlanner) {
+  std::vector<RunRecord> rows(4);
+  for (int i = 0; i < 4; ++i) {
+    rows[i].spec = {static_cast<std::uint64_t>(i), UncertaintyLevel::kHigh, Strategy::kOnlineReplanning};
+    rows[i].success = i < 3;
+    rows[i].result.outcome = i < 3 ? Outcome::kSucceeded : Outcome::kObjectDropped;
+    rows[i].result.elapsed_s = 10.0 * (i + 1);
+  }
+  const std::string table = summaryTable(rows);
+  EXPECT_NE(table.find("| high | OR | 4 | 75% |"), std::string::npos) << table;
+  EXPECT_NE(table.find("20.0 ± 11.3"), std::string::npos) << table;  // 10, 20, 30: mean 20, 1.96 * 10 / sqrt(3)
+}
+
+}  // namespace
+}  // namespace gic
