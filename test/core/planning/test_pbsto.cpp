@@ -120,11 +120,6 @@ TEST(Pbsto, StopsAtTheGoalAndCutsTheSequenceShort) {
   EXPECT_TRUE(model->inPregrasp(r.plan.states.back(), 0));
 }
 
-}  // namespace
-}  // namespace gic
-
-namespace gic {
-namespace {
 
 // A rollout whose physics breaks (here: a non-finite control at step 2, which
 // World::step refuses) keeps what came before, costs +inf and is unstable,
@@ -157,11 +152,6 @@ TEST(Pbsto, ABrokenRolloutIsDiscarded) {
   EXPECT_GT(b.unstable_rollouts, 0);
 }
 
-}  // namespace
-}  // namespace gic
-
-namespace gic {
-namespace {
 
 // goal.clear_between_fingers: off, the paper's pre-grasp region is the goal;
 // on, a neighbour between the fingers makes the same state no goal.
@@ -180,11 +170,6 @@ TEST(Pbsto, ClearBetweenFingersSwitchDecidesTheGoal) {
   EXPECT_TRUE(Pbsto(model, o, 0).graspReady(state));
 }
 
-}  // namespace
-}  // namespace gic
-
-namespace gic {
-namespace {
 
 // The gripper faces the near (-y) edge with a box between its fingers 5 cm
 // from the edge; the controls push it off. feasibility.reject_unsafe decides
@@ -229,11 +214,6 @@ TEST(Feasibility, APlanThatDropsAnObjectIsNeverChosen) {
   }
 }
 
-}  // namespace
-}  // namespace gic
-
-namespace gic {
-namespace {
 
 // pbsto.update: the same samples (same seed); the weighted mean competes
 // with the best of them, so its one-iteration plan is never worse, is better
@@ -257,11 +237,6 @@ TEST(Pbsto, WeightedUpdateNeverWorseThanBestOfK) {
   EXPECT_GT(better, 0);
 }
 
-}  // namespace
-}  // namespace gic
-
-namespace gic {
-namespace {
 
 // Robust rollouts in three drawn worlds of paper scene 2 at high uncertainty:
 // the plan is the same bit for bit on 1, 2 and 3 threads; it does more work
@@ -308,11 +283,6 @@ TEST(RobustRollouts, SamePlanOnAnyNumberOfThreadsAndOffAtZeroWorlds) {
   EXPECT_EQ(off.plan.cost, n.plan.cost);
 }
 
-}  // namespace
-}  // namespace gic
-
-namespace gic {
-namespace {
 
 // pbsto.fine_samples: samples past K - fine_samples use sampling_stddev *
 // fine_scale. With every sample fine at scale 0 they all equal the nominal,
