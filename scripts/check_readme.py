@@ -1,0 +1,133 @@
+#!/usr/bin/env python3
+"""Checks that what the README tells a user to run exists (a package check
+of `make test`): every `make` target, tool, script, launch and test file it
+names, every flag and launch argument it passes them, every topic of its
+topic tables, and every repository path it mentions. It does not run them
+(the rostests and gtests run the stack itself); it fails on a command, flag,
+argument, topic or file that the README documents and the package lacks.
+
+    /usr/bin/python3 scripts/check_readme.py [README.md]
+"""
+import os
+import re
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PATH_PREFIXES = ("config/", "docs/", "scripts/", "models/", "launch/", "test/", "src/", "include/", "msg/",
+                 "srv/", "action/")
+
+
+def read(path):
+    with open(os.path.join(ROOT, path)) as f:
+        return f.read()
+
+
+def commands(readme):
+    """Inline code spans and indented code lines, whitespace joined."""
+    spans = [" ".join(m.split()) for m in re.findall(r"`([^`]+)`", readme)]
+    block, lines = [], []
+    for line in readme.splitlines():
+        if line.startswith("    ") and line.strip():
+            block.append(line.strip().rstrip("\\").strip())
+            if not line.rstrip().endswith("\\"):
+                lines.append(" ".join(block))
+                block = []
+        else:
+            block = []
+    return spans + lines
+
+
+def tool_source(name):
+    for folder in ("src/tools", "scripts"):
+        for candidate in (name + ".cpp", name):
+            path = os.path.join(folder, candidate)
+            if os.path.exists(os.path.join(ROOT, path)):
+                return path
+    return None
+
+
+def check_flags(words, source, problems, what):
+    text = read(source)
+    for w in words:
+        flag = w.split("=")[0]
+        if flag.startswith("--") and flag not in text:
+            problems.append("%s: flag %s is not in %s" % (what, flag, source))
+
+
+def check_command(cmd, makefile, problems):
+    words = [w for w in cmd.split() if w not in ("...", "\\")]
+    if not words:
+        return
+    if words[0] == "make" and len(words) > 1 and not words[1].startswith("-"):
+        target = words[1]
+        if not re.search(r"^%s:" % re.escape(target), makefile, re.M):
+            problems.append("`%s`: no make target %s" % (cmd, target))
+        for w in words[2:]:
+            var = w.split("=")[0]
+            if "=" in w and var not in makefile:
+                problems.append("`%s`: make variable %s is not in the Makefile" % (cmd, var))
+        return
+    if words[0].startswith("build/devel/lib/grasp_in_clutter/"):
+        name = words[0].rsplit("/", 1)[1]
+        source = tool_source(name)
+        if not source:
+            problems.append("`%s`: no tool %s" % (cmd, name))
+        elif source.endswith(".cpp"):
+            check_flags(words[1:], source, problems, "`%s`" % cmd)
+        return
+    if words[0] in ("/usr/bin/python3", "bash") and len(words) > 1 and words[1].startswith("scripts/"):
+        if not os.path.exists(os.path.join(ROOT, words[1])):
+            problems.append("`%s`: no script %s" % (cmd, words[1]))
+        else:
+            check_flags(words[2:], words[1], problems, "`%s`" % cmd)
+        return
+    if words[0] in ("rosrun", "roslaunch", "rostest") and len(words) > 2 and words[1] == "grasp_in_clutter":
+        name = words[2]
+        if words[0] == "rosrun":
+            source = tool_source(name)
+            if not source:
+                problems.append("`%s`: no tool or script %s" % (cmd, name))
+            elif source.endswith((".cpp", ".py")):
+                check_flags(words[3:], source, problems, "`%s`" % cmd)
+            return
+        path = ("launch/" if words[0] == "roslaunch" else "test/ros/") + name
+        if not os.path.exists(os.path.join(ROOT, path)):
+            problems.append("`%s`: no file %s" % (cmd, path))
+            return
+        text = read(path)
+        for w in words[3:]:
+            if ":=" in w:
+                arg = w.split(":=")[0].lstrip("[")
+                if 'name="%s"' % arg not in text:
+                    problems.append("`%s`: %s has no arg %s" % (cmd, path, arg))
+
+
+def main():
+    readme_path = sys.argv[1] if len(sys.argv) > 1 else "README.md"
+    readme = read(readme_path)
+    makefile = read("Makefile")
+    problems = []
+    for cmd in commands(readme):
+        check_command(cmd, makefile, problems)
+    # Paths in the repository the README names.
+    for span in re.findall(r"`([^`\s]+)`", readme):
+        path = span.rstrip(".,:;)")
+        if path.startswith(PATH_PREFIXES) and not any(c in path for c in "*<>{}"):
+            if not os.path.exists(os.path.join(ROOT, path)):
+                problems.append("path %s does not exist" % path)
+    # Topics of the ROS tables: each must appear in the nodelets or the launch files.
+    sources = "".join(read(os.path.join(d, f)) for d in ("src/ros", "launch")
+                      for f in os.listdir(os.path.join(ROOT, d)))
+    for row in re.findall(r"^\| `(/[^|]+)` \|", readme, re.M):
+        for topic in re.findall(r"`(/[a-z_/<>]+)`", "`" + row):
+            parts = [p for p in topic.strip("/").split("/") if p and "<" not in p]
+            if parts and parts[-1] not in sources:
+                problems.append("topic %s: '%s' appears in no nodelet or launch file" % (topic, parts[-1]))
+    for p in problems:
+        print(p)
+    print("%d code spans and lines checked, %d problems" % (len(commands(readme)), len(problems)))
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
