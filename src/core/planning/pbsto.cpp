@@ -118,7 +118,9 @@ void Pbsto::setRobustModels(std::vector<std::shared_ptr<const WorldModel>> model
     robust_height_offset_.push_back(offset);
   }
   robust_starts_.resize(robust_models_.size());
-  robust_trials_.resize(robust_models_.size() * options_.robust.candidates + robust_models_.size() * 2);
+  // Line 1's two rollouts or the re-scored candidates, in each world; more
+  // goal-reaching samples at once grow it in scoreRobustly.
+  robust_trials_.resize(robust_models_.size() * std::max(options_.robust.candidates, 2));
 }
 
 void Pbsto::scoreRobustly(const WorldState& x0, const std::vector<Trajectory*>& candidates,
@@ -286,13 +288,14 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
     // the samples (STOMP's exp(-h (C - C_min) / (C_max - C_min)) weights) and
     // let it compete with the best one; the noise averages out of it.
     if (best >= 0 && options_.pbsto.update == PbstoUpdate::kWeightedMean && weightedMean(K)) {
+      bool weighted_cut = false;
       pool_.parallelFor(1, [&](int, int worker) {
-        weighted_cut_ = rollout(*worlds_[worker], start, weighted_, true);
+        weighted_cut = rollout(*worlds_[worker], start, weighted_, true);
       });
       ++result.rollouts;
       result.rollout_actions += static_cast<int>(weighted_.states.size()) - 1;
-      if (weighted_cut_ && returnIfGoal({&weighted_})) return result;
-      if (weighted_.stable && !weighted_cut_ && weighted_.cost < samples_[best].cost)
+      if (weighted_cut && returnIfGoal({&weighted_})) return result;
+      if (weighted_.stable && !weighted_cut && weighted_.cost < samples_[best].cost)
         std::swap(samples_[best], weighted_);
     }
     // Ours (robust rollouts): the cheapest few, re-scored; the best of them.

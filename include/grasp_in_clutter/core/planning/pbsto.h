@@ -124,7 +124,6 @@ class Pbsto {
   std::vector<std::vector<double>> robust_height_offset_;
   std::vector<Snapshot> robust_starts_;
   std::vector<Trajectory> robust_trials_;
-  bool weighted_cut_ = false;
   std::vector<char> cut_;                       // per sample: cut short by lines 8-9
   Control control_min_, control_max_;
   std::function<bool()> interrupt_;
