@@ -1,7 +1,7 @@
 # grasp_in_clutter: the two commands of the README.
 #   make demo   install what is needed, build, run the simulated stack headless
 #   make test   install what is needed, build, run every test; ends with "N passed, N failed"
-# Other targets: demo-core (no ROS), deps, build, bench, catkin-ws, lint, clean.
+# Other targets: demo-core (no ROS), rviz, deps, build, bench, catkin-ws, lint, clean.
 
 SHELL := /bin/bash
 # catkin needs Debian's python3 (with catkin_pkg), not a pyenv one on PATH.
@@ -17,9 +17,10 @@ DEBIAN_PACKAGES := \
   ros-geometry-msgs ros-std-msgs ros-visualization-msgs ros-nav-msgs ros-sensor-msgs \
   librostest-dev python3-rostest python3-roslaunch python3-rosmaster python3-rosnode python3-rostopic \
   libdiagnostic-updater-dev libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \
-  python3-matplotlib catkin-lint cmake g++ make clang libclang-rt-14-dev rosbash
+  python3-matplotlib catkin-lint cmake g++ make clang libclang-rt-14-dev rosbash \
+  rviz xvfb imagemagick
 
-.PHONY: demo demo-core test deps build tests bench fuzz catkin-ws lint clean
+.PHONY: demo demo-core rviz test deps build tests bench fuzz catkin-ws lint clean
 
 # The simulated ROS stack, headless, grasping a target (scripts/demo.sh).
 # SEED, LEVEL (none|low|medium|high) and STRATEGY (OR|NR) choose the run.
@@ -29,6 +30,15 @@ demo: build
 # The same in-process, without ROS: the core alone.
 demo-core: build
 	$(BIN)/grasp_demo $(DEMO_ARGS)
+
+# The simulated stack with rviz: in a window on $$DISPLAY, or without one a
+# screenshot under Xvfb to rviz_shot.png (what make test checks).
+rviz: build
+	@if [ -n "$$DISPLAY" ]; then \
+	  source $(BUILD)/devel/setup.bash && roslaunch grasp_in_clutter sim.launch seed:=$(or $(SEED),3) uncertainty:=$(or $(LEVEL),low) rviz:=true; \
+	else \
+	  BUILD=$(abspath $(BUILD)) bash scripts/rviz_screenshot.sh rviz_shot.png $(or $(SEED),3) $(or $(LEVEL),low); \
+	fi
 
 test: deps
 	@bash scripts/run_tests.sh $(BUILD) $(JOBS)

@@ -7,6 +7,7 @@
 #   core_is_ros_free   no ros header in the core library (src/core, include/.../core)
 #   core_layers_one_way  the core's folders include one way (scripts/check_core_layers.sh)
 #   readme_commands    every command, flag, launch argument, topic and path the README names exists
+#   rviz_screenshot    the README's rviz line under Xvfb with a goal: the screenshot shows the target and table
 #   catkin_lint        catkin_lint finds no error
 #   catkin_workspace   the package builds with catkin_make in a workspace
 #   fuzz               5 s of libFuzzer on each harness (scene parser, world state) finds no crash
@@ -45,6 +46,7 @@ check() {  # name, command...: runs the command, writes a JUnit file
 check core_is_ros_free bash -c '! grep -rnE "#include [<\"](ros|nodelet|actionlib|tf2_ros|pluginlib)/" src/core include/grasp_in_clutter/core'
 check core_layers_one_way bash scripts/check_core_layers.sh
 check readme_commands /usr/bin/python3 scripts/check_readme.py
+check rviz_screenshot env BUILD="$(cd "$build" && pwd)" bash scripts/rviz_screenshot.sh "$build/rviz_shot.png"
 check catkin_lint catkin_lint -W0 .
 check catkin_workspace bash scripts/build_in_catkin_ws.sh
 check fuzz bash scripts/fuzz.sh 5

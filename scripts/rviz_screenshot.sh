@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The README's rviz line, run headless: the simulated stack with rviz under
+# Xvfb, one goal sent, screenshots of the screen until the target's red
+# marker shows (or 90 s pass). Exit 0 when the last screenshot shows the
+# scene: enough of the target's red and of the table's colour
+# (scripts/check_screenshot.py). `make test` runs it; `make rviz` is the
+# same with a window of your own.
+#   bash scripts/rviz_screenshot.sh OUT.png [seed] [level]
+set -o pipefail
+export PATH=/usr/bin:$PATH
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${BUILD:-$root/build}
+out=${1:?usage: rviz_screenshot.sh OUT.png [seed] [level]}
+seed=${2:-3}; level=${3:-low}
+# shellcheck disable=SC1091
+source "$build/devel/setup.bash"
+export ROS_MASTER_URI=http://127.0.0.1:11412
+display=:$((90 + RANDOM % 9))
+Xvfb "$display" -screen 0 1280x800x24 > /dev/null 2>&1 &
+xvfb=$!
+log=$(mktemp /tmp/grasp_in_clutter_rviz.XXXXXX.log)
+DISPLAY=$display roslaunch -p 11412 grasp_in_clutter sim.launch seed:="$seed" uncertainty:="$level" rviz:=true \
+  > "$log" 2>&1 &
+launch=$!
+goal=""
+cleanup() {
+  [ -n "$goal" ] && kill "$goal" 2>/dev/null
+  kill -INT $launch 2>/dev/null; wait $launch 2>/dev/null
+  kill $xvfb 2>/dev/null
+}
+trap cleanup EXIT
+for _ in $(seq 100); do rosnode list > /dev/null 2>&1 && break; sleep 0.2; done  # until the master answers
+python3 "$root/scripts/send_goal.py" --server-wait 60 > /dev/null 2>&1 &
+goal=$!
+for _ in $(seq 90); do
+  if DISPLAY=$display import -window root "$out" 2> /dev/null &&
+     /usr/bin/python3 "$root/scripts/check_screenshot.py" "$out" > /dev/null; then
+    /usr/bin/python3 "$root/scripts/check_screenshot.py" "$out"
+    exit 0
+  fi
+  sleep 1  # rviz renders on its own clock; the check above is the condition waited for
+done
+echo "rviz_screenshot: no screenshot showed the scene within 90 s (log: $log)"
+/usr/bin/python3 "$root/scripts/check_screenshot.py" "$out"
+exit 1
