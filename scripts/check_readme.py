@@ -2,11 +2,13 @@
 """Checks that what the README tells a user to run exists (a package check
 of `make test`): every `make` target, tool, script, launch and test file it
 names, every flag and launch argument it passes them, every topic of its
-topic tables, and every repository path it mentions. It does not run them
-(the rostests and gtests run the stack itself); it fails on a command, flag,
-argument, topic or file that the README documents and the package lacks.
+topic tables, and every repository path it mentions; it fails on a command,
+flag, argument, topic or file that the README documents and the package
+lacks. With --run it also runs the study and plotting lines in a short
+form (SHORT_FORMS) on the built tree; NOT_RUN lists the others and why
+(the rostests run the stack itself, the rviz check its rviz line).
 
-    /usr/bin/python3 scripts/check_readme.py [README.md]
+    /usr/bin/python3 scripts/check_readme.py [--run] [README.md]
 """
 import os
 import re
@@ -102,8 +104,53 @@ def check_command(cmd, makefile, problems):
                     problems.append("`%s`: %s has no arg %s" % (cmd, path, arg))
 
 
+# The README's command lines that are run, each in a short form (one scene,
+# no uncertainty), in a scratch folder on the built tree; the rest are
+# checked only, for the reason given.
+SHORT_FORMS = [
+    ("build/devel/lib/grasp_in_clutter/experiment --scenes 1 --seed 2 --levels high",
+     "{build}/devel/lib/grasp_in_clutter/experiment --scenes 1 --seed 3 --levels none --planners OR "
+     "--out {tmp}/two.csv --trace {tmp}/traces --time-limit 30"),
+    ("/usr/bin/python3 scripts/plot_run.py",
+     "/usr/bin/python3 scripts/plot_run.py {tmp}/traces/3_none_OR.json {tmp}/run.png --frames 2"),
+    ("/usr/bin/python3 scripts/explain_run.py", "/usr/bin/python3 scripts/explain_run.py {tmp}/traces/3_none_OR.json"),
+    ("/usr/bin/python3 scripts/plot_results.py",
+     "/usr/bin/python3 scripts/plot_results.py {tmp}/two.csv {tmp}/fig4.png"),
+    ("build/devel/lib/grasp_in_clutter/experiment --scenes 100",
+     "{build}/devel/lib/grasp_in_clutter/experiment --summary-only --out docs/results/results.csv"),
+]
+NOT_RUN = {
+    "roslaunch grasp_in_clutter robot.launch": "the real robot",
+    "make demo": "the rostests run the same stack and goal (stack.test)",
+    "make test": "this is make test",
+    "build/devel/lib/grasp_in_clutter/bench_planner": "a benchmark: minutes, and only alone on the machine",
+    "rostest grasp_in_clutter soak.test": "make test runs it",
+    "rosrun grasp_in_clutter send_goal.py": "needs a running stack; make demo runs it",
+}
+
+
+def run_short_forms(readme, problems):
+    import subprocess
+    import tempfile
+    lines = commands(readme)
+    with tempfile.TemporaryDirectory() as tmp:
+        for documented, short in SHORT_FORMS:
+            if not any(line.startswith(documented) for line in lines):
+                problems.append("the README no longer has a command starting %r (update SHORT_FORMS)" % documented)
+                continue
+            cmd = short.format(tmp=tmp, build=os.environ.get("BUILD", "build"))
+            done = subprocess.run(cmd, shell=True, cwd=ROOT, capture_output=True, text=True)
+            print("ran: %s -> %d" % (cmd, done.returncode))
+            if done.returncode != 0:
+                problems.append("`%s` failed (%d): %s" % (cmd, done.returncode, (done.stderr or done.stdout)[-300:]))
+    for prefix, why in NOT_RUN.items():
+        print("not run: %s (%s)" % (prefix, why))
+
+
 def main():
-    readme_path = sys.argv[1] if len(sys.argv) > 1 else "README.md"
+    run = "--run" in sys.argv
+    args = [a for a in sys.argv[1:] if a != "--run"]
+    readme_path = args[0] if args else "README.md"
     readme = read(readme_path)
     makefile = read("Makefile")
     problems = []
@@ -123,6 +170,8 @@ def main():
             parts = [p for p in topic.strip("/").split("/") if p and "<" not in p]
             if parts and parts[-1] not in sources:
                 problems.append("topic %s: '%s' appears in no nodelet or launch file" % (topic, parts[-1]))
+    if run:
+        run_short_forms(readme, problems)
     for p in problems:
         print(p)
     print("%d code spans and lines checked, %d problems" % (len(commands(readme)), len(problems)))

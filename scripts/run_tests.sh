@@ -45,7 +45,7 @@ check() {  # name, command...: runs the command, writes a JUnit file
 }
 check core_is_ros_free bash -c '! grep -rnE "#include [<\"](ros|nodelet|actionlib|tf2_ros|pluginlib)/" src/core include/grasp_in_clutter/core'
 check core_layers_one_way bash scripts/check_core_layers.sh
-check readme_commands /usr/bin/python3 scripts/check_readme.py
+check readme_commands env BUILD="$(cd "$build" && pwd)" /usr/bin/python3 scripts/check_readme.py --run
 check rviz_screenshot env BUILD="$(cd "$build" && pwd)" bash scripts/rviz_screenshot.sh "$build/rviz_shot.png"
 check catkin_lint catkin_lint -W0 .
 check catkin_workspace bash scripts/build_in_catkin_ws.sh
