@@ -15,7 +15,9 @@ seed=${2:-3}; level=${3:-low}
 # shellcheck disable=SC1091
 source "$build/devel/setup.bash"
 export ROS_MASTER_URI=http://127.0.0.1:11412
-display=:$((90 + RANDOM % 9))
+display=""
+for n in $(seq 90 99); do [ -e "/tmp/.X$n-lock" ] || { display=:$n; break; }; done
+[ -n "$display" ] || { echo "rviz_screenshot: no free X display in :90-:99"; exit 1; }
 Xvfb "$display" -screen 0 1280x800x24 > /dev/null 2>&1 &
 xvfb=$!
 log=$(mktemp /tmp/grasp_in_clutter_rviz.XXXXXX.log)
@@ -26,7 +28,7 @@ goal=""
 cleanup() {
   [ -n "$goal" ] && kill "$goal" 2>/dev/null
   kill -INT $launch 2>/dev/null; wait $launch 2>/dev/null
-  kill $xvfb 2>/dev/null
+  kill $xvfb 2>/dev/null; wait $xvfb 2>/dev/null
 }
 trap cleanup EXIT
 for _ in $(seq 100); do rosnode list > /dev/null 2>&1 && break; sleep 0.2; done  # until the master answers
