@@ -17,6 +17,13 @@ PlannerOptions plannerOptions(int threads) {
   return o;
 }
 
+// The same controls and cost, bit for bit.
+void expectSamePlan(const PbstoResult& a, const PbstoResult& b) {
+  ASSERT_EQ(a.plan.controls.size(), b.plan.controls.size());
+  for (size_t t = 0; t < a.plan.controls.size(); ++t) EXPECT_EQ(a.plan.controls[t], b.plan.controls[t]) << t;
+  EXPECT_EQ(a.plan.cost, b.plan.cost);
+}
+
 // The target off to the side; the initial controls go straight ahead, so
 // the straight line ends far from it and there is cost to remove.
 struct OffsetScene {
@@ -74,14 +81,8 @@ TEST(Pbsto, SameResultForAnyNumberOfThreads) {
   ASSERT_GT(a.iterations, 0);
   EXPECT_EQ(one.threads(), 1);
   EXPECT_EQ(two.threads(), 2);
-  ASSERT_EQ(a.plan.controls.size(), b.plan.controls.size());
-  ASSERT_EQ(a.plan.controls.size(), c.plan.controls.size());
-  for (size_t t = 0; t < a.plan.controls.size(); ++t) {
-    EXPECT_EQ(a.plan.controls[t], b.plan.controls[t]) << t;
-    EXPECT_EQ(a.plan.controls[t], c.plan.controls[t]) << t;
-  }
-  EXPECT_EQ(a.plan.cost, b.plan.cost);
-  EXPECT_EQ(a.plan.cost, c.plan.cost);
+  expectSamePlan(a, b);
+  expectSamePlan(a, c);
   // And another seed explores differently.
   EXPECT_NE(one.optimize(x0, controls, 4, 12).plan.cost, a.plan.cost);
 }
@@ -263,14 +264,8 @@ TEST(RobustRollouts, SamePlanOnAnyNumberOfThreadsAndOffAtZeroWorlds) {
   };
   const PbstoResult a = plan(1, 3), b = plan(2, 3), c = plan(3, 3);
   ASSERT_GT(a.iterations, 0);
-  ASSERT_EQ(a.plan.controls.size(), b.plan.controls.size());
-  ASSERT_EQ(a.plan.controls.size(), c.plan.controls.size());
-  for (size_t t = 0; t < a.plan.controls.size(); ++t) {
-    EXPECT_EQ(a.plan.controls[t], b.plan.controls[t]) << t;
-    EXPECT_EQ(a.plan.controls[t], c.plan.controls[t]) << t;
-  }
-  EXPECT_EQ(a.plan.cost, b.plan.cost);
-  EXPECT_EQ(a.plan.cost, c.plan.cost);
+  expectSamePlan(a, b);
+  expectSamePlan(a, c);
   EXPECT_EQ(a.rollouts, c.rollouts);
 
   PlannerOptions o = plannerOptions(2);
