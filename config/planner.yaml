@@ -10,6 +10,9 @@ cost:                    # Eq. (2)
   safe_zone_margin: 0.05 # ours [m]: the safe zone is the table shrunk by 5 cm
   w_clear: 100000        # ours: other objects reaching between the fingers at x_n, per m^2 of depth^2 (0 = the paper)
   w_target: 10000        # ours: the target's squared displacement over a rollout [1/m^2] (0 = the paper)
+approach:                # ours: initial sequences besides the paper's straight line (Alg. 2 line 2, Alg. 3 line 3, a plan afresh)
+  angles_deg: [-30, 30, -60, 60]   # each arrives turned by this from the straight line, via a point behind the goal pose ([] = the paper)
+  via_distance: 0.10     # m behind the goal pose, on the final heading
 goal:                    # ours: "the target in the gripper" (Alg. 1 lines 2, 8; Alg. 2 line 8; a run's end)
   clear_between_fingers: false  # also no other object between the fingers (README, "Diagnosis")
 feasibility:             # ours: plans that predict what the task forbids
@@ -29,6 +32,7 @@ pbsto:                   # Alg. 1
   noise_scale: [1.0, 1.0, 1.0, 0.0]  # ours: per (x, y, rotation, gripper); the gripper stays open
   fine_samples: 0        # ours: of the K samples, this many perturb with sampling_stddev * fine_scale (0 = the paper)
   fine_scale: 0.1        # ours
+  settle_time: 0.2       # ours [s]: the planning world settles this long from the observed state, robot still, before the rollouts (0 = the paper)
   cost_threshold: 500    # ours: C_thresh; success also needs the target in the pre-grasp region (src/core/planning/pbsto.cpp)
   min_steps: 2           # n_min
   control_duration: 1.0  # Delta_t [s]

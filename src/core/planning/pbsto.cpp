@@ -98,6 +98,20 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
   return false;
 }
 
+Snapshot Pbsto::settledStart(World& world, const WorldState& x0) const {
+  world.setState(x0);
+  const Snapshot observed = world.snapshot();
+  if (!(options_.pbsto.settle_time > 0.0)) return observed;
+  // Ours (pbsto.settle_time): the observed poses of objects whose planning
+  // shapes are larger than the true ones overlap; MuJoCo pushes them apart
+  // in the first steps of every rollout, and an object so moved outside the
+  // safe zone costs e^(k * 2 cm) in each (README, "Diagnosis"). Let them
+  // settle with the robot held still, then plan from there.
+  if (!world.stepPhysics(Control::Zero(), world.worldModel().stepsFor(options_.pbsto.settle_time)).ok)
+    return observed;
+  return world.snapshot();
+}
+
 bool Pbsto::reachesGoal(const WorldState& final_state, double cost) const {
   return cost <= options_.pbsto.cost_threshold && graspReady(final_state);
 }
@@ -134,8 +148,7 @@ void Pbsto::scoreRobustly(const WorldState& x0, const std::vector<Trajectory*>& 
     WorldState x = x0;
     for (size_t i = 0; i < x.objects.size(); ++i)
       if (x.objects[i].tilt() < 0.3) x.objects[i].position.z() += robust_height_offset_[m][i];
-    robust_worlds_[m][0]->setState(x);
-    robust_starts_[m] = robust_worlds_[m][0]->snapshot();
+    robust_starts_[m] = settledStart(*robust_worlds_[m][0], x);
   }
   pool_.parallelFor(M * C, [&](int task, int worker) {
     const int c = task / M, m = task % M;
@@ -201,21 +214,21 @@ bool Pbsto::reachesGoal(const Trajectory& trajectory) const {
 
 PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& initial,
                             int max_iterations, std::uint64_t seed,
-                            const std::vector<Control>& alternative) {
+                            const std::vector<std::vector<Control>>& alternatives) {
   PbstoResult result;
   const int K = options_.pbsto.samples;
 
-  worlds_[0]->setState(x0);
-  const Snapshot start = worlds_[0]->snapshot();
+  const Snapshot start = settledStart(*worlds_[0], x0);
   result.plan.controls = initial;
-  const bool has_alternative = !alternative.empty();
-  if (has_alternative) alternative_.controls = alternative;
+  const int A = static_cast<int>(alternatives.size());
+  if (static_cast<int>(alternatives_.size()) < A) alternatives_.resize(A);
+  for (int a = 0; a < A; ++a) alternatives_[a].controls = alternatives[a];
 
-  // Line 1 (task K, and the alternative as task K + 1) runs alongside the
-  // first iteration's K samples, so that a one-iteration re-plan costs one
+  // Line 1 (task K, and the alternatives as tasks K + 1 ...) runs alongside
+  // the first iteration's K samples, so that a one-iteration re-plan costs one
   // parallel batch, not two. The samples perturb `initial`; they are used
   // only if the while condition of line 2 holds.
-  const int first_batch = (max_iterations > 0 ? K : 0) + 1 + (has_alternative ? 1 : 0);
+  const int first_batch = (max_iterations > 0 ? K : 0) + 1 + A;
   for (int iteration = 0;; ++iteration) {
     const int batch = iteration == 0 ? first_batch : K;
     const int offset = max_iterations > 0 ? K : 0;  // index of the nominal in the first batch
@@ -223,8 +236,8 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
     pool_.parallelFor(batch, [&](int task, int worker) {
       if (iteration == 0 && task == offset) {
         rollout(*worlds_[worker], start, result.plan, false);
-      } else if (iteration == 0 && task == offset + 1) {
-        rollout(*worlds_[worker], start, alternative_, false);
+      } else if (iteration == 0 && task > offset) {
+        rollout(*worlds_[worker], start, alternatives_[task - offset - 1], false);
       } else {
         addNoise(mean_, seed, iteration, task, samples_[task].controls);
         cut_[task] = rollout(*worlds_[worker], start, samples_[task], true);
@@ -238,7 +251,7 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
     };
     for (int task = 0; task < batch; ++task) {
       if (iteration == 0 && task == offset) count(result.plan);
-      else if (iteration == 0 && task == offset + 1) count(alternative_);
+      else if (iteration == 0 && task > offset) count(alternatives_[task - offset - 1]);
       else count(samples_[task]);
     }
     const bool robust = !robust_models_.empty();
@@ -246,11 +259,14 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
       if (!result.plan.stable) ++result.unstable_rollouts, result.last_problem = result.plan.problem;
       if (robust) {
         std::vector<Trajectory*> line1{&result.plan};
-        if (has_alternative) line1.push_back(&alternative_);
+        for (int a = 0; a < A; ++a) line1.push_back(&alternatives_[a]);
         scoreRobustly(x0, line1, result);
       }
-      if (has_alternative && alternative_.stable && alternative_.cost < result.plan.cost)
-        std::swap(result.plan, alternative_);
+      // The cheapest of line 1's rollouts; the first of equals, so that the
+      // order of the alternatives alone decides ties.
+      for (int a = 0; a < A; ++a)
+        if (alternatives_[a].stable && alternatives_[a].cost < result.plan.cost)
+          std::swap(result.plan, alternatives_[a]);
     }
     if (iteration >= max_iterations || reachesGoal(result.plan)) break;  // line 2
     result.iterations = iteration + 1;

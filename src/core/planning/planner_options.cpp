@@ -1,5 +1,7 @@
 #include "grasp_in_clutter/core/planning/planner_options.h"
 
+#include <cmath>
+
 #include "grasp_in_clutter/core/common/errors.h"
 #include "grasp_in_clutter/core/common/yaml_fields.h"
 
@@ -43,6 +45,19 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   o.cost.w_clear = nonNegative(cost, "w_clear");
   o.cost.w_target = nonNegative(cost, "w_target");
   cost.rejectUnknownKeys();
+
+  const YamlFields approach = doc.map("approach");
+  const YAML::Node angles = approach.sequence("angles_deg");
+  for (size_t i = 0; i < angles.size(); ++i) {
+    double degrees = 0.0;
+    if (!YAML::convert<double>::decode(angles[i], degrees) || !(std::abs(degrees) < 90.0) ||
+        degrees == 0.0)
+      throw InputError(path, approach.fieldPath("angles_deg") + "[" + std::to_string(i) + "]",
+                       "must be a number of degrees in (-90, 90), not 0 (the straight line is always tried)");
+    o.approach.angles.push_back(degrees * M_PI / 180.0);
+  }
+  o.approach.via_distance = nonNegative(approach, "via_distance");
+  approach.rejectUnknownKeys();
 
   const YamlFields goal = doc.map("goal");
   o.goal.clear_between_fingers = goal.flag("clear_between_fingers", o.goal.clear_between_fingers);
@@ -88,6 +103,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
                        "must be a non-negative number");
     o.pbsto.noise_scale[i] = value;
   }
+  o.pbsto.settle_time = nonNegative(pbsto, "settle_time");
   o.pbsto.cost_threshold = nonNegative(pbsto, "cost_threshold");
   o.pbsto.min_steps = atLeast(pbsto, "min_steps", 1);
   o.pbsto.control_duration = positive(pbsto, "control_duration");

@@ -4,6 +4,7 @@
 #include <exception>
 #include <optional>
 
+#include "grasp_in_clutter/core/planning/approach_paths.h"
 #include "grasp_in_clutter/core/planning/execution_tracker.h"
 #include "grasp_in_clutter/core/planning/state_deviation.h"
 #include "grasp_in_clutter/core/planning/straight_line.h"
@@ -20,6 +21,18 @@ std::vector<Control> initialControls(const Pbsto& planner, const WorldState& x) 
   const ReplanOptions& o = planner.options().replan;
   return straightLineControls(planner.model(), x, planner.cost().target(), o.initial_actions,
                               o.initial_speed, planner.options().pbsto.control_duration);
+}
+
+// Ours (approach.angles_deg): the approaches from other sides, rolled out
+// beside the straight line when a plan starts afresh.
+std::vector<std::vector<Control>> approachAlternatives(const Pbsto& planner, const WorldState& x) {
+  const PlannerOptions& o = planner.options();
+  std::vector<std::vector<Control>> paths;
+  for (double angle : o.approach.angles)
+    paths.push_back(approachControls(planner.model(), x, planner.cost().target(),
+                                     {angle, o.approach.via_distance}, o.replan.initial_actions,
+                                     o.replan.initial_speed, o.pbsto.control_duration));
+  return paths;
 }
 
 // No candidate of the last PBSTO call was safe (feasibility.reject_unsafe):
@@ -67,7 +80,10 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
     tracker.report(Phase::kPlanning, 0.0, 0.0);
     if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
     PbstoResult plan = tracker.timePlanning(  // line 2
-        [&] { return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call++); });
+        [&] {
+          return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call++,
+                                  approachAlternatives(planner, x));
+        });
     Trajectory& p = plan.plan;
 
     bool afresh = false;  // ours: back off, then plan from a fresh straight line
@@ -86,7 +102,8 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
         const WorldState& now = tracker.current();
         plan = tracker.timePlanning([&] {
           return planner.optimize(now, initialControls(planner, now),
-                                  planner.options().feasibility.backoff_iterations, seed + call++);
+                                  planner.options().feasibility.backoff_iterations, seed + call++,
+                                  approachAlternatives(planner, now));
         });
         continue;
       }
@@ -110,7 +127,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       std::vector<Control> warm = p.controls;  // line 11: shifted plan + a straight step
       warm.push_back(straightStepToward(planner.model(), p.states.back(), target, o.initial_speed, dt));
       plan = tracker.timePlanning([&] {  // line 12, with a fresh straight line beside the warm start
-        return planner.optimize(now, warm, o.few_iterations, seed + call++, initialControls(planner, now));
+        return planner.optimize(now, warm, o.few_iterations, seed + call++, {initialControls(planner, now)});
       });
       // Ours: stuck (feasibility.stuck_replans): back off and plan afresh.
       stuck = planner.graspReady(p.states.back()) ? 0 : stuck + 1;
@@ -141,7 +158,10 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
       tracker.report(call == 0 ? Phase::kPlanning : Phase::kReplanning, 0.0, 0.0);
       if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
       PbstoResult plan = tracker.timePlanning(  // lines 3-4
-          [&] { return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call); });
+          [&] {
+            return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call,
+                                    approachAlternatives(planner, x));
+          });
       if (mustBackOff(planner, plan)) {  // ours: no safe candidate; the next plan starts afresh
         if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
         continue;

@@ -133,6 +133,13 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "pbsto.samples", "at least 1"});
   std::ofstream(bad) << std::string(text).replace(text.find("w_d: 800"), 8, "w_d: lots");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "cost.w_d", "number"});
+  EXPECT_EQ(o.approach.angles.size(), 4u);
+  EXPECT_NEAR(o.approach.angles[1], M_PI / 6.0, 1e-12);  // degrees in the file, radians in code
+  for (const char* angle : {"0", "90", "-120", "wide"}) {
+    std::ofstream(bad) << std::string(text).replace(text.find("angles_deg: [-30,"), 18,
+                                                    std::string("angles_deg: [") + angle + ",");
+    test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "approach.angles_deg[0]", "(-90, 90)"});
+  }
 }
 
 // config/planner_paper.yaml is config/planner.yaml with our levers off:
@@ -149,7 +156,9 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_EQ(paper.replan.grasp_attempts, 1);
   EXPECT_EQ(paper.pbsto.fine_samples, 0);
   EXPECT_EQ(paper.feasibility.stuck_replans, 0);
-  const char* levers[] = {"w_clear:", "w_target:", "clear_between_fingers:", "reject_unsafe:",
+  EXPECT_TRUE(paper.approach.angles.empty());
+  EXPECT_EQ(paper.pbsto.settle_time, 0.0);
+  const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "clear_between_fingers:", "reject_unsafe:",
                           "worlds:", "update:", "grasp_attempts:", "fine_samples:", "stuck_replans:"};
   auto lines = [](const std::string& path) {
     std::ifstream in(path);

@@ -58,11 +58,15 @@ TEST(Pbsto, LowersTheCostAndNeverRaisesIt) {
 
 TEST(Pbsto, PredictedStatesMatchAReplayOfTheControls) {
   OffsetScene scene;
-  Pbsto planner(scene.model, plannerOptions(2), 0);
+  const PlannerOptions o = plannerOptions(2);
+  ASSERT_GT(o.pbsto.settle_time, 0.0);
+  Pbsto planner(scene.model, o, 0);
   const PbstoResult r = planner.optimize(scene.x0, scene.controls, 5, 3);
   ASSERT_EQ(r.plan.states.size(), r.plan.controls.size() + 1);
   World world(scene.model);
   world.setState(scene.x0);
+  // the rollouts start after settle_time with the robot still
+  ASSERT_TRUE(world.stepPhysics(Control::Zero(), scene.model->stepsFor(o.pbsto.settle_time)).ok);
   for (const Control& u : r.plan.controls) ASSERT_TRUE(world.step(u, 1.0).ok);
   EXPECT_EQ(world.state().robot, r.plan.states.back().robot);
   EXPECT_EQ(world.state().objects[0].position, r.plan.states.back().objects[0].position);
@@ -294,6 +298,39 @@ TEST(Pbsto, FineSamplesUseTheSmallerNoise) {
   const PbstoResult moved = Pbsto(scene.model, o, 0).optimize(scene.x0, scene.controls, 3, 1);
   EXPECT_NE(moved.plan.controls, scene.controls);
   EXPECT_LT(moved.plan.cost, still.plan.cost);
+}
+
+}  // namespace
+}  // namespace gic
+
+namespace gic {
+namespace {
+
+// pbsto.settle_time: two boxes overlapping by 1.5 cm at observed poses (as
+// objects do when the planning world's sizes are larger than the true ones),
+// one outside the safe zone. Without settling, MuJoCo pushes them apart in
+// the first step of every rollout and the edge term charges e^(k * push) for
+// it, whatever the robot does; settled first, the robot standing still costs
+// next to nothing, and the plan starts from the separated boxes.
+TEST(Settling, OverlapsAreResolvedBeforeTheRolloutsCount) {
+  Scene s;
+  s.objects = {test::cylinder("target", 0.0, 0.0), test::box("object_1", 0.0, 0.23),
+               test::box("object_2", 0.0, 0.28)};
+  const auto model = WorldModel::build(s, test::worldOptions());
+  WorldState x0 = model->initialState();
+  x0.objects[2].position.y() = 0.255;  // 1.5 cm into object_1, just outside the safe zone
+  const std::vector<Control> still(3, Control::Zero());
+  PlannerOptions o = plannerOptions(2);
+  o.pbsto.settle_time = 0.0;
+  const PbstoResult raw = Pbsto(model, o, 0).optimize(x0, still, 0, 1);
+  EXPECT_EQ(raw.plan.states.front().objects[2].position, x0.objects[2].position);
+  o.pbsto.settle_time = 0.2;
+  const PbstoResult settled = Pbsto(model, o, 0).optimize(x0, still, 0, 1);
+  // The rest is the goal term: the robot is 35 cm from the target.
+  EXPECT_GT(raw.plan.cost - settled.plan.cost, 1e3);
+  EXPECT_GT(settled.plan.states.front().objects[2].position.y() - 0.255, 0.003);
+  // The robot was held still while the boxes settled.
+  EXPECT_LT((settled.plan.states.front().robot - x0.robot).norm(), 1e-3);
 }
 
 }  // namespace

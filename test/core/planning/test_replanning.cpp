@@ -119,6 +119,7 @@ TEST(NaiveReplanning, PlansAgainUntilTheTargetIsReached) {
   PlannerOptions o = plannerOptions();
   o.replan.many_iterations = 0;
   o.replan.initial_actions = 2;
+  o.approach.angles.clear();  // straight lines only: an approach path would reach the target at once
   Scene scene = twoObjects();
   scene.objects[1].pose = {0.2, 0.2, 0.0};  // out of the way
   Rig s(scene, o);
@@ -170,6 +171,7 @@ TEST(Executors, ReportADroppedObject) {
   o.replan.many_iterations = 0;
   o.replan.initial_speed = 0.1;
   o.feasibility.reject_unsafe = false;  // the paper's PBSTO executes what it planned
+  o.approach.angles.clear();             // straight through the target, nothing else
   {
     Rig s(scene, o);
     const RunResult r = runNaiveReplanning(s.planner, s.world, 1);
@@ -199,9 +201,10 @@ TEST(OnlineReplanning, BacksOffWhenStuckOnlyWhenAsked) {
   for (int patience : {0, 3}) {
     PlannerOptions o = plannerOptions();
     o.replan.initial_speed = 0.002;
-    o.replan.many_iterations = o.replan.few_iterations = 0;
+    o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
     o.replan.time_limit = 12.0;
     o.feasibility.stuck_replans = patience;
+    o.approach.angles.clear();  // an approach path of 175 slow actions would reach the goal
     Rig s(twoObjects(), o);
     int backoffs = 0;
     RunHooks hooks;

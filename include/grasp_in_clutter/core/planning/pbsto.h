@@ -52,13 +52,14 @@ class Pbsto {
   Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOptions& options, int target);
 
   // Alg. 1. x0: the state to plan from (velocities zero); initial: u_{0:n-1}.
-  // alternative (ours, may be empty): a second initial sequence rolled out
-  // beside the first in line 1; the cheaper of the two is the candidate.
-  // OR passes a fresh straight line here, so that a warm start that has gone
-  // stale (the target pushed away) is not refined for ever.
+  // alternatives (ours, may be empty): more initial sequences rolled out
+  // beside the first in line 1; the cheapest of them all is the candidate.
+  // OR's re-plans pass a fresh straight line here, so that a warm start that
+  // has gone stale (the target pushed away) is not refined for ever; initial
+  // plans pass the approach paths (approach_paths.h).
   PbstoResult optimize(const WorldState& x0, const std::vector<Control>& initial,
                        int max_iterations, std::uint64_t seed,
-                       const std::vector<Control>& alternative = {});
+                       const std::vector<std::vector<Control>>& alternatives = {});
 
   // Rolls out trajectory.controls from `start` in `world` and fills its
   // states and cost. With cut_at_threshold, stops at the first t >= n_min
@@ -99,13 +100,17 @@ class Pbsto {
   void addNoise(const std::vector<Control>& mean, std::uint64_t seed, int iteration, int sample,
                 std::vector<Control>& out) const;
 
+  // The start of every rollout of a call: x0, and after settle_time with
+  // the robot held still (pbsto.settle_time; 0: x0 itself, the paper).
+  Snapshot settledStart(World& world, const WorldState& x0) const;
+
   std::shared_ptr<const WorldModel> model_;
   PlannerOptions options_;
   CostModel cost_;
   ThreadPool pool_;
   std::vector<std::unique_ptr<World>> worlds_;  // one per worker
   std::vector<Trajectory> samples_;             // K
-  Trajectory alternative_;
+  std::vector<Trajectory> alternatives_;
   // Robust scoring: sets candidates[i]->cost to the mean (or worst) cost over
   // the nominal and the robust worlds, +infinity if unsafe or broken in any.
   void scoreRobustly(const WorldState& x0, const std::vector<Trajectory*>& candidates,

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 namespace gic {
 
@@ -47,6 +48,10 @@ struct PbstoOptions {
   // Ours: nu is scaled per component (x, y, rotation, gripper rate). The
   // gripper is not explored: it stays open on the way and closes at the end.
   Eigen::Vector4d noise_scale = Eigen::Vector4d(1.0, 1.0, 1.0, 0.0);
+  // Ours: every PBSTO call lets the planning world settle this long [s] from
+  // the observed state, robot still, before its rollouts start (objects of
+  // the planning world's sizes overlap at observed poses). 0: the paper.
+  double settle_time = 0.0;
   double cost_threshold = 500.0;  // C_thresh, ours (see Pbsto::reachesGoal)
   int min_steps = 2;              // n_min
   double control_duration = 1.0;  // Delta_t [s]
@@ -108,8 +113,19 @@ struct RobustOptions {
   bool worst_case = false;   // false: the mean
 };
 
+// Ours: more initial sequences than the paper's one straight line (Alg. 2
+// line 2, Alg. 3 line 3, and a plan made afresh after backing off). Each
+// angle adds an approach that arrives with the gripper turned by it from the
+// straight line (approach_paths.h); PBSTO rolls them out beside the straight
+// line at line 1 and starts from the cheapest. Empty: the paper.
+struct ApproachOptions {
+  std::vector<double> angles;  // [rad]
+  double via_distance = 0.10;  // [m] behind the goal pose, on the final heading
+};
+
 struct PlannerOptions {
   CostWeights cost;
+  ApproachOptions approach;
   GoalOptions goal;
   FeasibilityOptions feasibility;
   RobustOptions robust;

@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""The lever ablation of issue 9: OR on scenes 0-39 at medium and high
+uncertainty with the paper's PBSTO (config/planner_paper.yaml), each lever
+switched on alone, and all on (config/planner.yaml).
+
+  scripts/run_ablation.py OUT_DIR [--threads T] [--variants a,b]   # run (resumes)
+  scripts/run_ablation.py OUT_DIR --table                           # markdown table
+
+Each variant writes OUT_DIR/<variant>.yaml (the paper config with the lever's
+keys set) and OUT_DIR/<variant>.csv; `experiment` skips rows already in a CSV,
+so a stopped ablation resumes. Outcomes do not depend on wall time (planning is
+charged per rollout action), so it may run on a busy machine.
+"""
+import argparse
+import csv
+import os
+import statistics
+import subprocess
+import sys
+
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+EXPERIMENT = os.path.join(ROOT, "build/devel/lib/grasp_in_clutter/experiment")
+
+# variant -> (what it is, the keys it sets over the paper's config). The
+# values of the levers that are off by default are the ones the README's
+# "The levers, measured" table tried.
+VARIANTS = [
+    ("paper", "the paper's PBSTO, every lever off", {}),
+    ("feasibility", "unsafe rollouts never chosen; back off when none is safe",
+     {"feasibility.reject_unsafe": True}),
+    ("weighted", "cost-weighted mean update", {"pbsto.update": "weighted"}),
+    ("w_clear", "planning term: clutter between the fingers", {"cost.w_clear": 1.0e5}),
+    ("w_target", "planning term: target displacement", {"cost.w_target": 1.0e4}),
+    ("attempts", "2 grasp attempts", {"replan.grasp_attempts": 2}),
+    ("clear_goal", "the goal needs clear fingers", {"goal.clear_between_fingers": True}),
+    ("robust", "robust rollouts, 3 worlds, re-rank 2, mean", {"robust.worlds": 3}),
+    ("fine", "4 fine samples of 8", {"pbsto.fine_samples": 4}),
+    ("stuck", "back off after 5 re-plans short of the goal", {"replan.stuck_replans": 5}),
+    ("release", "clutter between the fingers: release sideways before closing",
+     {"grasp.release_clutter": True}),
+    ("all_on", "the defaults (config/planner.yaml)", None),
+]
+
+
+def variant_config(out_dir, name, keys, paper_config):
+    if keys is None:
+        return os.path.join(ROOT, "config/planner.yaml")
+    with open(paper_config) as f:
+        config = yaml.safe_load(f)
+    for dotted, value in keys.items():
+        section, key = dotted.split(".")
+        if section not in config or key not in config[section]:
+            sys.exit(f"run_ablation: {dotted} is not a key of {paper_config}")
+        config[section][key] = value
+    path = os.path.join(out_dir, name + ".yaml")
+    with open(path, "w") as f:
+        yaml.safe_dump(config, f, sort_keys=False)
+    return path
+
+
+def run(out_dir, threads, chosen, experiment, paper_config):
+    for name, _, keys in VARIANTS:
+        if chosen and name not in chosen:
+            continue
+        config = variant_config(out_dir, name, keys, paper_config)
+        cmd = [experiment, "--scenes", "40", "--seed", "0", "--levels", "medium,high",
+               "--planners", "OR", "--time-limit", "120", "--planner-config", config,
+               "--out", os.path.join(out_dir, name + ".csv"), "--threads", str(threads)]
+        print("run_ablation:", name, flush=True)
+        with open(os.path.join(out_dir, name + ".log"), "a") as log:
+            subprocess.run(cmd, check=True, stdout=log, stderr=subprocess.STDOUT)
+
+
+def table(out_dir):
+    print("| variant | level | runs | success | held (of successes) | drops | timeouts | errors |"
+          " re-plans p50 | rollout actions per run p50 |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for name, what, _ in VARIANTS:
+        path = os.path.join(out_dir, name + ".csv")
+        if not os.path.exists(path):
+            continue
+        rows = list(csv.DictReader(open(path)))
+        for level in ("medium", "high"):
+            r = [x for x in rows if x["level"] == level]
+            if not r:
+                continue
+            ok = [x for x in r if x["success"] == "1"]
+            held = sum(x["grasped"] == "1" for x in ok)
+            count = lambda outcome: sum(x["outcome"] == outcome for x in r)
+            replans = statistics.median(int(x["replans"]) for x in r)
+            actions = statistics.median(int(x["rollout_actions"]) for x in r)
+            print(f"| {name}: {what} | {level} | {len(r)} | {len(ok)} | {held} | "
+                  f"{count('object_dropped')} | {count('timed_out')} | {count('error')} | "
+                  f"{replans:g} | {actions:g} |")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("out_dir")
+    p.add_argument("--threads", type=int, default=0)
+    p.add_argument("--variants", default="")
+    p.add_argument("--table", action="store_true")
+    p.add_argument("--experiment", default=EXPERIMENT,
+                   help="the binary (a copy keeps a long ablation on one build)")
+    p.add_argument("--paper-config", default=os.path.join(ROOT, "config/planner_paper.yaml"),
+                   help="the config the levers are switched on in (one the binary reads)")
+    a = p.parse_args()
+    os.makedirs(a.out_dir, exist_ok=True)
+    if a.table:
+        table(a.out_dir)
+    else:
+        run(a.out_dir, a.threads, set(v for v in a.variants.split(",") if v), a.experiment, a.paper_config)
+
+
+if __name__ == "__main__":
+    main()

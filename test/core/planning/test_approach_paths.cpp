@@ -1,0 +1,125 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "grasp_in_clutter/core/physics/world.h"
+#include "grasp_in_clutter/core/planning/approach_paths.h"
+#include "grasp_in_clutter/core/planning/replanning.h"
+#include "grasp_in_clutter/core/planning/straight_line.h"
+#include "grasp_in_clutter/core/scene/scene_file.h"
+#include "grasp_in_clutter/core/study/sim_execution_world.h"
+#include "test_helpers.h"
+
+namespace gic {
+namespace {
+
+// The target at the origin, the gripper 40 cm before it, and a box 13 cm
+// before it and 5 cm beside the straight line, inside the open fingers' span
+// (models/scenes/two_objects.yaml with the box moved): the neighbour the
+// study's not-held runs had pushed up against the target.
+std::shared_ptr<const WorldModel> boxInTheWay() {
+  Scene scene = loadSceneFile(std::string(GIC_SOURCE_DIR) + "/models/scenes/two_objects.yaml");
+  scene.objects[1].pose = {0.05, -0.13, 0.3};
+  return WorldModel::build(scene, test::worldOptions());
+}
+
+// Where the controls take the robot if nothing is in the way.
+Eigen::Vector3d endPose(const WorldState& x, const std::vector<Control>& controls, double dt) {
+  Eigen::Vector3d pose = x.robot.head<3>();
+  for (const Control& u : controls) pose += u.head<3>() * dt;
+  return pose;
+}
+
+TEST(ApproachPaths, AngleZeroIsThePapersStraightLine) {
+  const auto model = boxInTheWay();
+  const WorldState x = model->initialState();
+  const auto straight = straightLineControls(*model, x, 0, 6, 0.04, 1.0);
+  const auto approach = approachControls(*model, x, 0, {0.0, 0.1}, 6, 0.04, 1.0);
+  ASSERT_EQ(approach.size(), straight.size());
+  for (size_t t = 0; t < straight.size(); ++t) EXPECT_EQ(approach[t], straight[t]) << t;
+}
+
+TEST(ApproachPaths, EndOnTheTargetTurnedByTheAngleAtTheSpeed) {
+  const auto model = boxInTheWay();
+  const WorldState x = model->initialState();
+  const Eigen::Vector2d target = x.objects[0].position.head<2>();
+  const double straight = std::atan2(target.y() - x.robot[kRobotY], target.x() - x.robot[kRobotX]);
+  for (double angle : {-1.0, -0.5, 0.5, 1.0}) {
+    const auto controls = approachControls(*model, x, 0, {angle, 0.1}, 6, 0.04, 1.0);
+    const double heading = straight + angle;
+    const Eigen::Vector3d end = endPose(x, controls, 1.0);
+    const Eigen::Vector2d goal = target - model->gripper().grasp_point * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    EXPECT_NEAR(end.x(), goal.x(), 1e-9) << angle;
+    EXPECT_NEAR(end.y(), goal.y(), 1e-9) << angle;
+    EXPECT_NEAR(std::remainder(end.z() - heading, 2.0 * M_PI), 0.0, 1e-9) << angle;
+    // It passes the via point, 10 cm behind the goal pose on the heading.
+    const Eigen::Vector2d via = goal - 0.1 * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    Eigen::Vector2d palm = x.robot.head<2>();
+    double nearest = (palm - via).norm();
+    for (const Control& u : controls) {
+      EXPECT_LE(u.head<2>().norm(), 0.04 + 1e-12) << angle;
+      EXPECT_EQ(u[kGripperOpening], 0.0);
+      palm += u.head<2>();
+      nearest = std::min(nearest, (palm - via).norm());
+    }
+    EXPECT_LT(nearest, 1e-9) << angle;
+    // A longer way than the straight line's 6 actions, none of them wasted.
+    EXPECT_GT(controls.size(), 6u) << angle;
+  }
+}
+
+// The straight line shoves the box up against the target, between the
+// fingers; a path from another side reaches the target with the fingers clear.
+TEST(ApproachPaths, AnotherSideLeavesTheNeighbourOutOfTheFingers) {
+  const auto model = boxInTheWay();
+  World world(model);
+  const WorldState x = model->initialState();
+  auto endState = [&](const std::vector<Control>& controls) {
+    world.setState(x);
+    for (const Control& u : controls) EXPECT_TRUE(world.step(u, 1.0).ok);
+    return world.state();
+  };
+  const WorldState straight = endState(straightLineControls(*model, x, 0, 10, 0.04, 1.0));
+  EXPECT_TRUE(model->inPregrasp(straight, 0));
+  EXPECT_FALSE(model->onlyObjectBetweenFingers(straight, 0));
+  // from the side away from the box
+  const WorldState side = endState(approachControls(*model, x, 0, {-0.5, 0.1}, 6, 0.04, 1.0));
+  EXPECT_TRUE(model->inPregrasp(side, 0));
+  EXPECT_TRUE(model->onlyObjectBetweenFingers(side, 0));
+}
+
+PlannerOptions options(bool approaches) {
+  PlannerOptions o = loadPlannerOptions(std::string(GIC_SOURCE_DIR) + "/config/planner.yaml");
+  o.pbsto.threads = 2;
+  if (!approaches) o.approach.angles.clear();
+  return o;
+}
+
+// The lever in both positions, through OR without uncertainty and without
+// PBSTO's sampling (0 iterations: each plan is the cheapest of line 1's
+// rollouts): with the approaches the gripper closes on the target alone; with
+// the straight line alone (the paper) the box is between the fingers.
+TEST(ApproachPaths, TheLeverDecidesWhatIsBetweenTheFingersAtTheClosing) {
+  for (bool approaches : {false, true}) {
+    const auto model = boxInTheWay();
+    PlannerOptions o = options(approaches);
+    o.replan.grasp_attempts = 1;
+    o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
+    Pbsto planner(model, o, 0);
+    struct Recording : SimExecutionWorld {
+      using SimExecutionWorld::SimExecutionWorld;
+      bool closeGripper(int object, const Control& closing, double duration) override {
+        before_closing = trueState();
+        return SimExecutionWorld::closeGripper(object, closing, duration);
+      }
+      WorldState before_closing;
+    } world(model, model->scene(), 0.0, 1);
+    const RunResult r = runOnlineReplanning(planner, world, 1, {});
+    ASSERT_NE(r.outcome, Outcome::kError) << r.message;
+    ASSERT_FALSE(world.before_closing.objects.empty()) << "never closed: " << r.message;
+    EXPECT_EQ(model->onlyObjectBetweenFingers(world.before_closing, 0), approaches) << approaches;
+  }
+}
+
+}  // namespace
+}  // namespace gic
