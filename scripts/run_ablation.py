@@ -38,8 +38,9 @@ VARIANTS = [
     ("robust", "robust rollouts, 3 worlds, re-rank 2, mean", {"robust.worlds": 3}),
     ("fine", "4 fine samples of 8", {"pbsto.fine_samples": 4}),
     ("stuck", "back off after 5 re-plans short of the goal", {"replan.stuck_replans": 5}),
-    ("release", "clutter between the fingers: release sideways before closing",
-     {"grasp.release_clutter": True}),
+    ("approach", "approach paths from 4 other sides beside the straight line",
+     {"approach.angles_deg": [-30, 30, -60, 60]}),
+    ("settle", "the planning world settles 0.2 s before the rollouts", {"pbsto.settle_time": 0.2}),
     ("all_on", "the defaults (config/planner.yaml)", None),
 ]
 
