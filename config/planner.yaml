@@ -19,7 +19,7 @@ feasibility:             # ours: plans that predict what the task forbids
   reject_unsafe: true    # a rollout predicting an object off the table or the target toppled is never chosen
   backoff_distance: 0.05 # m: when no candidate is safe, back off this far along the heading in one action,
   backoff_iterations: 10 #    then plan with this many iterations from a fresh straight line
-  stuck_replans: 0       # OR: after this many re-plans in a row that do not reach the goal, back off and plan afresh too (0 = off)
+  stuck_replans: 10       # OR: after this many re-plans in a row that do not reach the goal, back off and plan afresh too (0 = off)
 robust:                  # ours: robust rollouts (README, "Levers")
   worlds: 0              # planning worlds drawn around the estimate with the level's noise; 0 = off
   candidates: 2          # the cheapest candidates of each iteration re-scored in them
@@ -32,7 +32,7 @@ pbsto:                   # Alg. 1
   noise_scale: [1.0, 1.0, 1.0, 0.0]  # ours: per (x, y, rotation, gripper); the gripper stays open
   fine_samples: 0        # ours: of the K samples, this many perturb with sampling_stddev * fine_scale (0 = the paper)
   fine_scale: 0.1        # ours
-  settle_time: 0.2       # ours [s]: the planning world settles this long from the observed state, robot still, before the rollouts (0 = the paper)
+  settle_time: 0.0       # ours [s]: the planning world settles this long from the observed state, robot still, before the rollouts (0 = the paper)
   cost_threshold: 500    # ours: C_thresh; success also needs the target in the pre-grasp region (src/core/planning/pbsto.cpp)
   min_steps: 2           # n_min
   control_duration: 1.0  # Delta_t [s]
