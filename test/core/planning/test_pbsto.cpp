@@ -58,18 +58,21 @@ TEST(Pbsto, LowersTheCostAndNeverRaisesIt) {
 
 TEST(Pbsto, PredictedStatesMatchAReplayOfTheControls) {
   OffsetScene scene;
-  const PlannerOptions o = plannerOptions(2);
-  ASSERT_GT(o.pbsto.settle_time, 0.0);
-  Pbsto planner(scene.model, o, 0);
-  const PbstoResult r = planner.optimize(scene.x0, scene.controls, 5, 3);
-  ASSERT_EQ(r.plan.states.size(), r.plan.controls.size() + 1);
-  World world(scene.model);
-  world.setState(scene.x0);
-  // the rollouts start after settle_time with the robot still
-  ASSERT_TRUE(world.stepPhysics(Control::Zero(), scene.model->stepsFor(o.pbsto.settle_time)).ok);
-  for (const Control& u : r.plan.controls) ASSERT_TRUE(world.step(u, 1.0).ok);
-  EXPECT_EQ(world.state().robot, r.plan.states.back().robot);
-  EXPECT_EQ(world.state().objects[0].position, r.plan.states.back().objects[0].position);
+  for (double settle : {0.0, 0.2}) {
+    PlannerOptions o = plannerOptions(2);
+    o.pbsto.settle_time = settle;
+    Pbsto planner(scene.model, o, 0);
+    const PbstoResult r = planner.optimize(scene.x0, scene.controls, 5, 3);
+    ASSERT_EQ(r.plan.states.size(), r.plan.controls.size() + 1);
+    World world(scene.model);
+    world.setState(scene.x0);
+    // with pbsto.settle_time the rollouts start after it, the robot still
+    if (settle > 0.0)
+      ASSERT_TRUE(world.stepPhysics(Control::Zero(), scene.model->stepsFor(settle)).ok);
+    for (const Control& u : r.plan.controls) ASSERT_TRUE(world.step(u, 1.0).ok);
+    EXPECT_EQ(world.state().robot, r.plan.states.back().robot) << settle;
+    EXPECT_EQ(world.state().objects[0].position, r.plan.states.back().objects[0].position) << settle;
+  }
 }
 
 TEST(Pbsto, SameResultForAnyNumberOfThreads) {
