@@ -4,6 +4,7 @@
 
 #include "grasp_in_clutter/core/physics/world.h"
 #include "grasp_in_clutter/core/planning/approach_paths.h"
+#include "grasp_in_clutter/core/planning/pbsto.h"
 #include "grasp_in_clutter/core/planning/replanning.h"
 #include "grasp_in_clutter/core/planning/straight_line.h"
 #include "grasp_in_clutter/core/scene/scene_file.h"
@@ -86,6 +87,30 @@ TEST(ApproachPaths, AnotherSideLeavesTheNeighbourOutOfTheFingers) {
   const WorldState side = endState(approachControls(*model, x, 0, {-0.5, 0.1}, 6, 0.04, 1.0));
   EXPECT_TRUE(model->inPregrasp(side, 0));
   EXPECT_TRUE(model->onlyObjectBetweenFingers(side, 0));
+}
+
+// Line 1 with the approaches as alternatives: the same plan on 1, 2 and 3
+// threads (each alternative is its own task; ties go to the first).
+TEST(ApproachPaths, TheSamePlanOnAnyNumberOfThreads) {
+  const auto model = boxInTheWay();
+  const WorldState x = model->initialState();
+  std::vector<std::vector<Control>> alternatives;
+  for (double angle : {-0.5, 0.5, -1.0, 1.0})
+    alternatives.push_back(approachControls(*model, x, 0, {angle, 0.1}, 6, 0.04, 1.0));
+  const auto straight = straightLineControls(*model, x, 0, 6, 0.04, 1.0);
+  std::vector<PbstoResult> results;
+  for (int threads : {1, 2, 3}) {
+    PlannerOptions o = loadPlannerOptions(std::string(GIC_SOURCE_DIR) + "/config/planner.yaml");
+    o.pbsto.threads = threads;
+    results.push_back(Pbsto(model, o, 0).optimize(x, straight, 3, 5, alternatives));
+  }
+  for (int i = 1; i < 3; ++i) {
+    ASSERT_EQ(results[i].plan.controls.size(), results[0].plan.controls.size()) << i;
+    for (size_t t = 0; t < results[0].plan.controls.size(); ++t)
+      EXPECT_EQ(results[i].plan.controls[t], results[0].plan.controls[t]) << i << " " << t;
+    EXPECT_EQ(results[i].plan.cost, results[0].plan.cost) << i;
+    EXPECT_EQ(results[i].rollouts, results[0].rollouts) << i;
+  }
 }
 
 PlannerOptions options(bool approaches) {
