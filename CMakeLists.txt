@@ -104,6 +104,7 @@ target_link_libraries(bench_planner grasp_in_clutter_core)
 add_library(grasp_in_clutter_nodelets
   src/ros/base_controller_nodelet.cpp
   src/ros/conversions.cpp
+  src/ros/memory_policy.cpp
   src/ros/planner_nodelet.cpp
   src/ros/ros_execution_world.cpp
   src/ros/sim_world_nodelet.cpp

@@ -36,13 +36,11 @@
   <!-- Standalone, so that it can run on the planning workstation. -->
   <node pkg="nodelet" type="nodelet" name="planner" args="standalone grasp_in_clutter/planner" output="screen"
         machine="$(arg planner_machine)" if="$(eval planner_machine != 'localhost')">
-    <env name="MALLOC_MMAP_THRESHOLD_" value="262144"/>  <!-- see launch/sim.launch -->
     <param name="scene_file" value="$(arg scene)"/>
     <param name="threads" value="$(arg threads)"/>
   </node>
   <node pkg="nodelet" type="nodelet" name="planner" args="standalone grasp_in_clutter/planner" output="screen"
         if="$(eval planner_machine == 'localhost')">
-    <env name="MALLOC_MMAP_THRESHOLD_" value="262144"/>  <!-- see launch/sim.launch -->
     <param name="scene_file" value="$(arg scene)"/>
     <param name="threads" value="$(arg threads)"/>
   </node>

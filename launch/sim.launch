@@ -20,12 +20,6 @@
     <param name="uncertainty" value="$(arg uncertainty)"/>
 
     <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" launch-prefix="$(arg manager_prefix)">
-      <!-- Each goal and each scene makes MuJoCo buffers of ~0.5-2 MB. glibc's
-           dynamic mmap threshold moves them onto the heap after the first
-           free, where they fragment: the soak's RSS then grew ~2 MB per goal
-           with no leak (heaptrack: 41 KB not freed). A fixed threshold keeps
-           them mmapped and returned on free (README, "Soak"). -->
-      <env name="MALLOC_MMAP_THRESHOLD_" value="262144"/>
     </node>
 
     <node pkg="nodelet" type="nodelet" name="sim_world" args="load grasp_in_clutter/sim_world $(arg manager)" output="screen">

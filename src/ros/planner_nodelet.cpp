@@ -23,6 +23,7 @@
 #include "grasp_in_clutter/core/planning/replanning.h"
 #include "grasp_in_clutter/ros/conversions.h"
 #include "grasp_in_clutter/ros/params.h"
+#include "grasp_in_clutter/ros/memory_policy.h"
 #include "grasp_in_clutter/ros/start_up.h"
 #include "grasp_in_clutter/ros/ros_execution_world.h"
 
@@ -42,7 +43,10 @@ class PlannerNodelet : public nodelet::Nodelet {
   }
 
  private:
-  void onInit() override { startOrExplain(getName(), [this] { start(); }); }
+  void onInit() override {
+    keepLargeBuffersMapped();  // before the first MuJoCo buffer
+    startOrExplain(getName(), [this] { start(); });
+  }
 
   void start() {
     ros::NodeHandle& nh = getNodeHandle();
@@ -100,6 +104,7 @@ class PlannerNodelet : public nodelet::Nodelet {
           world_options_, req.scene_file.empty() ? "random scene" : req.scene_file);
       std::lock_guard<std::mutex> lock(model_mutex_);
       model_ = model;
+      planner_.reset();  // built for the new scene at the next goal
       world_->setModel(model);
       res.success = true;
       res.message = "planning scene loaded";
@@ -145,10 +150,13 @@ class PlannerNodelet : public nodelet::Nodelet {
       return finish(GraspInClutterResult::NO_STATE,
                     "no world state with a tracked robot within " + std::to_string(state_wait_) + " s");
 
-    PlannerOptions options = options_;
-    if (goal->time_limit.toSec() > 0) options.replan.time_limit = goal->time_limit.toSec();
+    const double time_limit = goal->time_limit.toSec() > 0 ? goal->time_limit.toSec() : options_.replan.time_limit;
     try {
-      Pbsto planner(model_, options, target);
+      // One planner per planning scene, kept across goals: its threads and
+      // per-worker mjData are allocated when the scene changes, not per goal.
+      if (!planner_) planner_ = std::make_unique<Pbsto>(model_, options_, target);
+      planner_->setGoal(target, time_limit);
+      Pbsto& planner = *planner_;
       RunHooks hooks;
       hooks.stop_requested = [this] {
         const bool stop = shutting_down_ || !ros::ok() || estopped_ || server_->isPreemptRequested();
@@ -282,6 +290,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::string frame_;
   PlannerOptions options_;
   std::shared_ptr<const WorldModel> model_;
+  std::unique_ptr<Pbsto> planner_;  // for model_; rebuilt when the scene changes
   WorldOptions world_options_;
   std::mutex model_mutex_;  // held by a goal, so the scene changes only between goals
   ros::ServiceServer scene_srv_;

@@ -30,6 +30,7 @@
 #include "grasp_in_clutter/core/physics/world.h"
 #include "grasp_in_clutter/ros/conversions.h"
 #include "grasp_in_clutter/ros/params.h"
+#include "grasp_in_clutter/ros/memory_policy.h"
 #include "grasp_in_clutter/ros/start_up.h"
 
 namespace gic::ros_bridge {
@@ -42,7 +43,10 @@ class SimWorldNodelet : public nodelet::Nodelet {
   }
 
  private:
-  void onInit() override { startOrExplain(getName(), [this] { start(); }); }
+  void onInit() override {
+    keepLargeBuffersMapped();  // before the first MuJoCo buffer
+    startOrExplain(getName(), [this] { start(); });
+  }
 
   void start() {
     ros::NodeHandle& nh = getNodeHandle();

@@ -60,6 +60,11 @@ TEST(Soak, GoalsInARowOnOneStack) {
   Client client("grasp_in_clutter", true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(60.0)));
 
+  // The bound must hold however the manager is started: the planner keeps
+  // its planner across goals and the nodelets fix glibc's mmap threshold in
+  // code (memory_policy.h), not through the launch file's environment.
+  ASSERT_GE(gic::test::nodePid("/grasp_in_clutter_manager"), 0);
+  EXPECT_FALSE(gic::test::environmentHas("/grasp_in_clutter_manager", "MALLOC_MMAP_THRESHOLD_"));
   const int goals = ros::NodeHandle("~").param("goals", 20);  // rostest ... soak.test goals:=N
   ASSERT_GE(goals, 4);
   std::vector<double> rss;

@@ -82,25 +82,39 @@ class SceneSync {
 
 // Resident memory of a running node in MB (its pid from the node's own
 // XML-RPC API), NaN if it cannot be read.
-inline double residentMegabytes(const std::string& node) {
-  const double unknown = std::numeric_limits<double>::quiet_NaN();
+// The pid of a node's process, from its XML-RPC getPid; -1 if unknown.
+inline int nodePid(const std::string& node) {
   XmlRpc::XmlRpcValue args, reply, payload;
   args[0] = ros::this_node::getName();
   args[1] = node;
-  if (!ros::master::execute("lookupNode", args, reply, payload, false)) return unknown;
+  if (!ros::master::execute("lookupNode", args, reply, payload, false)) return -1;
   std::string host;
   uint32_t port = 0;
-  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return unknown;
+  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return -1;
   XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
   XmlRpc::XmlRpcValue pid_args, pid_reply;
   pid_args[0] = ros::this_node::getName();
   if (!client.execute("getPid", pid_args, pid_reply) || pid_reply.getType() != XmlRpc::XmlRpcValue::TypeArray ||
       pid_reply.size() < 3)
-    return unknown;
-  std::ifstream status("/proc/" + std::to_string(static_cast<int>(pid_reply[2])) + "/status");
+    return -1;
+  return static_cast<int>(pid_reply[2]);
+}
+
+inline double residentMegabytes(const std::string& node) {
+  const int pid = nodePid(node);
+  if (pid < 0) return std::numeric_limits<double>::quiet_NaN();
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
   for (std::string line; std::getline(status, line);)
     if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return unknown;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// Whether the node's process was started with the environment variable set.
+inline bool environmentHas(const std::string& node, const std::string& variable) {
+  std::ifstream environ("/proc/" + std::to_string(nodePid(node)) + "/environ");
+  for (std::string entry; std::getline(environ, entry, '\0');)
+    if (entry.rfind(variable + "=", 0) == 0) return true;
+  return false;
 }
 
 }  // namespace gic::test

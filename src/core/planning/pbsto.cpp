@@ -37,6 +37,14 @@ Pbsto::Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOpti
   control_max_[3] = 2.0 * range[7];
 }
 
+void Pbsto::setGoal(int target, double time_limit) {
+  if (target < 0 || target >= model_->objectCount())
+    throw std::invalid_argument("no object " + std::to_string(target) + " in the planning world");
+  if (!(time_limit > 0.0)) throw std::invalid_argument("the time limit must be positive");
+  cost_.setTarget(target);
+  options_.replan.time_limit = time_limit;
+}
+
 void Pbsto::addNoise(const std::vector<Control>& mean, std::uint64_t seed, int iteration,
                      int sample, std::vector<Control>& out) const {
   Rng rng(mix(seed ^ mix(static_cast<std::uint64_t>(iteration) << 20 ^ sample)));

@@ -338,3 +338,28 @@ TEST(Settling, OverlapsAreResolvedBeforeTheRolloutsCount) {
 
 }  // namespace
 }  // namespace gic
+
+namespace gic {
+namespace {
+
+// Pbsto::setGoal: a planner kept across goals plans the second goal as a
+// fresh planner would, bit for bit, and charges the new time budget.
+TEST(Pbsto, AKeptPlannerPlansANewGoalAsAFreshOne) {
+  const auto model = WorldModel::build(makeRandomScene(3), test::worldOptions());
+  const WorldState x0 = model->initialState();
+  PlannerOptions o = plannerOptions(2);
+  Pbsto kept(model, o, 0);
+  kept.optimize(x0, straightLineControls(*model, x0, 0, 6, 0.04, 1.0), 3, 1);
+  kept.setGoal(5, 42.0);
+  EXPECT_EQ(kept.cost().target(), 5);
+  EXPECT_EQ(kept.options().replan.time_limit, 42.0);
+  const auto toward5 = straightLineControls(*model, x0, 5, 6, 0.04, 1.0);
+  o.replan.time_limit = 42.0;
+  Pbsto fresh(model, o, 5);
+  expectSamePlan(kept.optimize(x0, toward5, 3, 2), fresh.optimize(x0, toward5, 3, 2));
+  EXPECT_THROW(kept.setGoal(model->objectCount(), 42.0), std::invalid_argument);
+  EXPECT_THROW(kept.setGoal(0, 0.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gic

@@ -49,6 +49,8 @@ class CostModel {
   bool inSafeZone(const Eigen::Vector3d& position) const;
   const CostWeights& weights() const { return weights_; }
   int target() const { return target_; }
+  // Another goal on the same planning world (Pbsto::setGoal).
+  void setTarget(int target) { target_ = target; }
 
  private:
   const WorldModel& model_;

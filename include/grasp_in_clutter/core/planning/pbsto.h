@@ -92,6 +92,12 @@ class Pbsto {
   void setInterrupt(std::function<bool()> interrupt) { interrupt_ = std::move(interrupt); }
 
   const CostModel& cost() const { return cost_; }
+
+  // Another goal on the same planning world: the target and the run's time
+  // budget (replan.time_limit). The threads and the per-worker mjData stay,
+  // so that a node serving many goals on one scene allocates them once (as
+  // mujoco_mpc's agent keeps its planner), not once per goal.
+  void setGoal(int target, double time_limit);
   const WorldModel& model() const { return *model_; }
   int threads() const { return pool_.size(); }
   const PlannerOptions& options() const { return options_; }
