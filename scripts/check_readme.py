@@ -118,6 +118,8 @@ SHORT_FORMS = [
      "/usr/bin/python3 scripts/plot_results.py {tmp}/two.csv {tmp}/fig4.png"),
     ("build/devel/lib/grasp_in_clutter/experiment --scenes 100",
      "{build}/devel/lib/grasp_in_clutter/experiment --summary-only --out docs/results/results.csv"),
+    ("/usr/bin/python3 scripts/run_ablation.py docs/results/ablation --table",
+     "/usr/bin/python3 scripts/run_ablation.py docs/results/ablation --table"),
 ]
 NOT_RUN = {
     "roslaunch grasp_in_clutter robot.launch": "the real robot",
@@ -126,6 +128,7 @@ NOT_RUN = {
     "build/devel/lib/grasp_in_clutter/bench_planner": "a benchmark: minutes, and only alone on the machine",
     "rostest grasp_in_clutter soak.test": "make test runs it",
     "rosrun grasp_in_clutter send_goal.py": "needs a running stack; make demo runs it",
+    "/usr/bin/python3 scripts/run_ablation.py docs/results/ablation (no --table)": "the ablation itself: about two hours; its --table line is run",
 }
 
 

@@ -28,20 +28,22 @@ EXPERIMENT = os.path.join(ROOT, "build/devel/lib/grasp_in_clutter/experiment")
 # "The levers, measured" table tried.
 VARIANTS = [
     ("paper", "the paper's PBSTO, every lever off", {}),
+    # the levers that are on by default, each alone
     ("feasibility", "unsafe rollouts never chosen; back off when none is safe",
      {"feasibility.reject_unsafe": True}),
     ("weighted", "cost-weighted mean update", {"pbsto.update": "weighted"}),
     ("w_clear", "planning term: clutter between the fingers", {"cost.w_clear": 1.0e5}),
     ("w_target", "planning term: target displacement", {"cost.w_target": 1.0e4}),
     ("attempts", "2 grasp attempts", {"replan.grasp_attempts": 2}),
-    ("clear_goal", "the goal needs clear fingers", {"goal.clear_between_fingers": True}),
-    ("robust", "robust rollouts, 3 worlds, re-rank 2, mean", {"robust.worlds": 3}),
-    ("fine", "4 fine samples of 8", {"pbsto.fine_samples": 4}),
-    ("stuck", "back off after 5 re-plans short of the goal", {"replan.stuck_replans": 5}),
     ("approach", "approach paths from 4 other sides beside the straight line",
      {"approach.angles_deg": [-30, 30, -60, 60]}),
-    ("settle", "the planning world settles 0.2 s before the rollouts", {"pbsto.settle_time": 0.2}),
+    ("stuck", "back off after 10 re-plans short of the goal", {"feasibility.stuck_replans": 10}),
     ("all_on", "the defaults (config/planner.yaml)", None),
+    # the levers that are off by default, each alone
+    ("clear_goal", "the goal needs clear fingers", {"goal.clear_between_fingers": True}),
+    ("fine", "4 fine samples of 8", {"pbsto.fine_samples": 4}),
+    ("settle", "the planning world settles 0.2 s before the rollouts", {"pbsto.settle_time": 0.2}),
+    ("robust", "robust rollouts, 3 worlds, re-rank 2, mean", {"robust.worlds": 3}),
 ]
 
 
@@ -76,8 +78,8 @@ def run(out_dir, threads, chosen, experiment, paper_config):
 
 def table(out_dir):
     print("| variant | level | runs | success | held (of successes) | drops | timeouts | errors |"
-          " re-plans p50 | rollout actions per run p50 |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+          " re-plans per run p50 | re-plan s p50 (wall) | rollout actions per run p50 |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for name, what, _ in VARIANTS:
         path = os.path.join(out_dir, name + ".csv")
         if not os.path.exists(path):
@@ -92,9 +94,12 @@ def table(out_dir):
             count = lambda outcome: sum(x["outcome"] == outcome for x in r)
             replans = statistics.median(int(x["replans"]) for x in r)
             actions = statistics.median(int(x["rollout_actions"]) for x in r)
+            # the runs' mean re-plan wall times, of the runs that re-planned
+            walls = [float(x["mean_replan_s"]) for x in r if int(x["replans"]) > 0]
+            wall = "%.3f" % statistics.median(walls) if walls else "–"
             print(f"| {name}: {what} | {level} | {len(r)} | {len(ok)} | {held} | "
                   f"{count('object_dropped')} | {count('timed_out')} | {count('error')} | "
-                  f"{replans:g} | {actions:g} |")
+                  f"{replans:g} | {wall} | {actions:g} |")
 
 
 def main():
