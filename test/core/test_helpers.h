@@ -10,6 +10,7 @@
 #include "grasp_in_clutter/core/common/errors.h"
 #include "grasp_in_clutter/core/scene/scene.h"
 #include "grasp_in_clutter/core/physics/world_options.h"
+#include "grasp_in_clutter/core/planning/pbsto.h"
 
 namespace gic::test {
 
@@ -41,6 +42,13 @@ inline ObjectSpec cylinder(const std::string& name, double x, double y, double r
   o.friction = 0.4;
   o.pose = {x, y, 0.0};
   return o;
+}
+
+// The same controls and cost, bit for bit.
+inline void expectSamePlan(const PbstoResult& a, const PbstoResult& b) {
+  ASSERT_EQ(a.plan.controls.size(), b.plan.controls.size());
+  for (size_t t = 0; t < a.plan.controls.size(); ++t) EXPECT_EQ(a.plan.controls[t], b.plan.controls[t]) << t;
+  EXPECT_EQ(a.plan.cost, b.plan.cost);
 }
 
 // Expects `body` to throw InputError whose message contains every fragment.

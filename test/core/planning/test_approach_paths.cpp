@@ -105,10 +105,7 @@ TEST(ApproachPaths, TheSamePlanOnAnyNumberOfThreads) {
     results.push_back(Pbsto(model, o, 0).optimize(x, straight, 3, 5, alternatives));
   }
   for (int i = 1; i < 3; ++i) {
-    ASSERT_EQ(results[i].plan.controls.size(), results[0].plan.controls.size()) << i;
-    for (size_t t = 0; t < results[0].plan.controls.size(); ++t)
-      EXPECT_EQ(results[i].plan.controls[t], results[0].plan.controls[t]) << i << " " << t;
-    EXPECT_EQ(results[i].plan.cost, results[0].plan.cost) << i;
+    test::expectSamePlan(results[i], results[0]);
     EXPECT_EQ(results[i].rollouts, results[0].rollouts) << i;
   }
 }

@@ -17,13 +17,6 @@ PlannerOptions plannerOptions(int threads) {
   return o;
 }
 
-// The same controls and cost, bit for bit.
-void expectSamePlan(const PbstoResult& a, const PbstoResult& b) {
-  ASSERT_EQ(a.plan.controls.size(), b.plan.controls.size());
-  for (size_t t = 0; t < a.plan.controls.size(); ++t) EXPECT_EQ(a.plan.controls[t], b.plan.controls[t]) << t;
-  EXPECT_EQ(a.plan.cost, b.plan.cost);
-}
-
 // The target off to the side; the initial controls go straight ahead, so
 // the straight line ends far from it and there is cost to remove.
 struct OffsetScene {
@@ -88,8 +81,8 @@ TEST(Pbsto, SameResultForAnyNumberOfThreads) {
   ASSERT_GT(a.iterations, 0);
   EXPECT_EQ(one.threads(), 1);
   EXPECT_EQ(two.threads(), 2);
-  expectSamePlan(a, b);
-  expectSamePlan(a, c);
+  test::expectSamePlan(a, b);
+  test::expectSamePlan(a, c);
   // And another seed explores differently.
   EXPECT_NE(one.optimize(x0, controls, 4, 12).plan.cost, a.plan.cost);
 }
@@ -271,8 +264,8 @@ TEST(RobustRollouts, SamePlanOnAnyNumberOfThreadsAndOffAtZeroWorlds) {
   };
   const PbstoResult a = plan(1, 3), b = plan(2, 3), c = plan(3, 3);
   ASSERT_GT(a.iterations, 0);
-  expectSamePlan(a, b);
-  expectSamePlan(a, c);
+  test::expectSamePlan(a, b);
+  test::expectSamePlan(a, c);
   EXPECT_EQ(a.rollouts, c.rollouts);
 
   PlannerOptions o = plannerOptions(2);
@@ -356,7 +349,7 @@ TEST(Pbsto, AKeptPlannerPlansANewGoalAsAFreshOne) {
   const auto toward5 = straightLineControls(*model, x0, 5, 6, 0.04, 1.0);
   o.replan.time_limit = 42.0;
   Pbsto fresh(model, o, 5);
-  expectSamePlan(kept.optimize(x0, toward5, 3, 2), fresh.optimize(x0, toward5, 3, 2));
+  test::expectSamePlan(kept.optimize(x0, toward5, 3, 2), fresh.optimize(x0, toward5, 3, 2));
   EXPECT_THROW(kept.setGoal(model->objectCount(), 42.0), std::invalid_argument);
   EXPECT_THROW(kept.setGoal(0, 0.0), std::invalid_argument);
 }
