@@ -20,6 +20,7 @@ feasibility:             # ours: plans that predict what the task forbids
   backoff_distance: 0.05 # m: when no candidate is safe, back off this far along the heading in one action,
   backoff_iterations: 10 #    then plan with this many iterations from a fresh straight line
   stuck_replans: 10       # OR: after this many re-plans in a row that do not reach the goal, back off and plan afresh too (0 = off)
+  push_limit: 0            # OR: m; the target moved farther in one action without reaching the pre-grasp region: back off and plan afresh too (0 = off)
 robust:                  # ours: robust rollouts (README, "Levers")
   worlds: 0              # planning worlds drawn around the estimate with the level's noise; 0 = off
   candidates: 2          # the cheapest candidates of each iteration re-scored in them

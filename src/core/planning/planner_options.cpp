@@ -68,6 +68,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   o.feasibility.backoff_distance = nonNegative(feasibility, "backoff_distance");
   o.feasibility.backoff_iterations = atLeast(feasibility, "backoff_iterations", 0);
   o.feasibility.stuck_replans = atLeast(feasibility, "stuck_replans", 0);
+  o.feasibility.push_limit = nonNegative(feasibility, "push_limit");
   feasibility.rejectUnknownKeys();
 
   const YamlFields robust = doc.map("robust");

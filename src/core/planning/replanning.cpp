@@ -49,6 +49,17 @@ bool mustBackOff(const Pbsto& planner, const PbstoResult& plan) {
   return planner.options().feasibility.reject_unsafe && !plan.safe;
 }
 
+// Ours (feasibility.push_limit): the target moved with the gripper in the
+// action just executed but is not in the pre-grasp region. The plan is
+// pushing it, most often through a neighbour caught before the palm, and
+// one-iteration re-plans only refine that push until the target reaches the
+// table's far side (the timeouts of the study).
+bool pushedTarget(const Pbsto& planner, const Eigen::Vector2d& target_before, const WorldState& now) {
+  const double limit = planner.options().feasibility.push_limit;
+  const Eigen::Vector2d moved = now.objects[planner.cost().target()].position.head<2>() - target_before;
+  return limit > 0.0 && moved.norm() > limit;
+}
+
 // Runs `body`, turning an exception into an error result: the tracker's
 // destructor has already stopped the robot when this returns. PBSTO polls the
 // run's stop request between its iterations while the body runs.
@@ -111,11 +122,17 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
         p.controls.push_back(straightStepToward(planner.model(), tracker.current(), target,
                                                 o.initial_speed, dt));
       tracker.report(Phase::kExecuting, p.cost, 0.0);
+      const Eigen::Vector2d target_before = tracker.current().objects[target].position.head<2>();
       if (auto end = tracker.execute(p.controls.front(), dt)) return tracker.finish(*end, "");  // line 4
       p.controls.erase(p.controls.begin());  // line 5
       if (p.states.size() > 1) p.states.erase(p.states.begin());  // line 6
       const WorldState& now = tracker.current();  // line 7
       if (tracker.targetInPregrasp()) continue;  // grasped at the top of the loop
+      if (pushedTarget(planner, target_before, now)) {  // ours: back off and plan afresh
+        stuck = 0;
+        afresh = true;
+        continue;
+      }
 
       const double deviation = stateDeviation(p.states.front(), now);
       const bool predicted_grasp = planner.graspReady(p.states.back());

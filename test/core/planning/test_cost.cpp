@@ -140,6 +140,8 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
                                                     std::string("angles_deg: [") + angle + ",");
     test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "approach.angles_deg[0]", "(-90, 90)"});
   }
+  std::ofstream(bad) << std::string(text).replace(text.find("push_limit: 0 "), 13, "push_limit: -1");
+  test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.push_limit", "negative"});
 }
 
 // config/planner_paper.yaml is config/planner.yaml with our levers off:
@@ -156,10 +158,12 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_EQ(paper.replan.grasp_attempts, 1);
   EXPECT_EQ(paper.pbsto.fine_samples, 0);
   EXPECT_EQ(paper.feasibility.stuck_replans, 0);
+  EXPECT_EQ(paper.feasibility.push_limit, 0.0);
   EXPECT_TRUE(paper.approach.angles.empty());
   EXPECT_EQ(paper.pbsto.settle_time, 0.0);
   const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "clear_between_fingers:", "reject_unsafe:",
-                          "worlds:", "update:", "grasp_attempts:", "fine_samples:", "stuck_replans:"};
+                          "worlds:", "update:", "grasp_attempts:", "fine_samples:", "stuck_replans:",
+                          "push_limit:"};
   auto lines = [](const std::string& path) {
     std::ifstream in(path);
     std::vector<std::string> out;

@@ -219,5 +219,45 @@ TEST(OnlineReplanning, BacksOffWhenStuckOnlyWhenAsked) {
   }
 }
 
+
+// feasibility.push_limit: with no iterations and no approach paths, OR's plan
+// is the straight line through two_objects' box, which pushes the box into
+// the target and the target ahead of the palm. With the lever on, every action
+// that moved the target farther than the limit (short of the pre-grasp
+// region) is followed by a back-off; with it off the pushing goes on.
+TEST(OnlineReplanning, BacksOffWhenPushingTheTargetOnlyWhenAsked) {
+  for (double limit : {0.0, 0.02}) {
+    PlannerOptions o = plannerOptions();
+    o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
+    o.replan.time_limit = 20.0;
+    o.feasibility.reject_unsafe = false;
+    o.feasibility.stuck_replans = 0;
+    o.feasibility.push_limit = limit;
+    o.approach.angles.clear();
+    Rig s(twoObjects(), o);
+    std::vector<Control> controls;
+    std::vector<Eigen::Vector2d> target{s.world.observe().objects[0].position.head<2>()};
+    RunHooks hooks;
+    hooks.on_step = [&](const Control& u, const WorldState& x) {
+      controls.push_back(u);
+      target.push_back(x.objects[0].position.head<2>());
+    };
+    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+    const auto isBackOff = [&](const Control& u) {  // straight back along a heading near +y
+      return std::abs(u.head<2>().norm() - o.feasibility.backoff_distance) < 1e-9 && u[kRobotY] < 0.0 &&
+             u[kRobotRotation] == 0.0;
+    };
+    int pushes = 0, backoffs = 0;
+    for (size_t t = 0; t + 1 < controls.size(); ++t) {
+      backoffs += isBackOff(controls[t]);
+      if (isBackOff(controls[t]) || (target[t + 1] - target[t]).norm() <= 0.02) continue;
+      ++pushes;
+      if (limit > 0.0) EXPECT_TRUE(isBackOff(controls[t + 1])) << "action " << t + 1 << ": " << r.message;
+    }
+    EXPECT_GE(pushes, 1) << "limit " << limit << ": the straight line never pushed the target";
+    if (limit == 0.0) EXPECT_EQ(backoffs, 0) << r.message;
+  }
+}
+
 }  // namespace
 }  // namespace gic

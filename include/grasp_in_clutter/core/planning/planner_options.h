@@ -100,6 +100,11 @@ struct FeasibilityOptions {
   // the goal, back off and plan afresh the same way (clutter caught between
   // the fingers pushes the target ahead of them for ever otherwise). 0: off.
   int stuck_replans = 0;
+  // Ours, OR: when the target moves farther than this in one executed action
+  // without reaching the pre-grasp region, the plan is pushing it (often
+  // through a neighbour caught before the palm) rather than reaching it: back
+  // off and plan afresh the same way at once [m]. 0: off.
+  double push_limit = 0.0;
 };
 
 // Ours: robust rollouts. The best few candidates of each iteration are also
