@@ -40,21 +40,27 @@ const WorldState& ExecutionTracker::observe() {
   return current_;
 }
 
+double ExecutionTracker::charged(double wall_seconds, const PbstoResult& plan) const {
+  return options_.charge_per_rollout_action > 0.0 ? plan.rollout_actions * options_.charge_per_rollout_action
+                                                  : wall_seconds;
+}
+
 void ExecutionTracker::recordPlanning(double wall_seconds, const PbstoResult& plan) {
-  const double charged = options_.charge_per_rollout_action > 0.0
-                             ? plan.rollout_actions * options_.charge_per_rollout_action
-                             : wall_seconds;
-  planning_s_ += charged;
+  const double seconds = charged(wall_seconds, plan);
+  if (planned_once_) return recordReplan(wall_seconds, plan, seconds);
+  planning_s_ += seconds;
   result_.rollout_actions += plan.rollout_actions;
-  if (!planned_once_) {
-    result_.initial_plan_s = wall_seconds;
-    result_.initial_plan_charged_s = charged;
-    planned_once_ = true;
-  } else {
-    result_.replan_s.push_back(wall_seconds);
-    result_.replan_rollouts.push_back(plan.rollouts);
-    ++result_.replans;
-  }
+  result_.initial_plan_s = wall_seconds;
+  result_.initial_plan_charged_s = seconds;
+  planned_once_ = true;
+}
+
+void ExecutionTracker::recordReplan(double wall_seconds, const PbstoResult& plan, double charged_seconds) {
+  planning_s_ += charged_seconds;
+  result_.rollout_actions += plan.rollout_actions;
+  result_.replan_s.push_back(wall_seconds);
+  result_.replan_rollouts.push_back(plan.rollouts);
+  ++result_.replans;
 }
 
 double ExecutionTracker::elapsed() const { return planning_s_ + robot_s_; }
@@ -65,9 +71,9 @@ std::optional<Outcome> ExecutionTracker::checkBudget() {
   return std::nullopt;
 }
 
-std::optional<Outcome> ExecutionTracker::execute(const Control& u, double duration) {
+// Runs u for `duration` and observes; an outcome if the run ends here.
+std::optional<Outcome> ExecutionTracker::runPart(const Control& u, double duration) {
   if (auto end = checkBudget()) return end;
-  const WorldState before = current_;
   std::string problem;
   if (!world_.execute(u, duration, problem)) {
     // An action cut short because a stop was asked for is a stop, not a fault.
@@ -76,13 +82,47 @@ std::optional<Outcome> ExecutionTracker::execute(const Control& u, double durati
     return Outcome::kError;
   }
   robot_s_ += duration;
-  ++result_.executed_actions;
   observe();
+  result_.dropped = model_.objectsOffTable(current_);
+  if (!result_.dropped.empty()) return Outcome::kObjectDropped;
+  return std::nullopt;
+}
+
+// One whole action done: its Eq. (2) running cost from the state it began in.
+void ExecutionTracker::endAction(const Control& u, const WorldState& before) {
+  ++result_.executed_actions;
   result_.execution_cost += cost_.step(previous_control_, u, before, current_);
   previous_control_ = u;
   if (hooks_.on_step) hooks_.on_step(u, current_);
-  result_.dropped = model_.objectsOffTable(current_);
-  if (!result_.dropped.empty()) return Outcome::kObjectDropped;
+}
+
+std::optional<Outcome> ExecutionTracker::execute(const Control& u, double duration) {
+  const WorldState before = current_;
+  if (auto end = runPart(u, duration)) {
+    if (*end == Outcome::kObjectDropped) endAction(u, before);  // a whole action, dropping
+    return end;
+  }
+  endAction(u, before);
+  return std::nullopt;
+}
+
+std::optional<Outcome> ExecutionTracker::executeToLead(const Control& u, double duration, double lead) {
+  lead_start_ = current_;
+  lead_control_ = u;
+  lead_rest_ = lead;
+  if (auto end = runPart(u, duration - lead)) {
+    if (*end == Outcome::kObjectDropped) endAction(u, lead_start_);
+    return end;
+  }
+  return std::nullopt;
+}
+
+std::optional<Outcome> ExecutionTracker::executeRest() {
+  if (auto end = runPart(lead_control_, lead_rest_)) {
+    if (*end == Outcome::kObjectDropped) endAction(lead_control_, lead_start_);
+    return end;
+  }
+  endAction(lead_control_, lead_start_);
   return std::nullopt;
 }
 

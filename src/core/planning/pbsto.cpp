@@ -120,6 +120,13 @@ Snapshot Pbsto::settledStart(World& world, const WorldState& x0) const {
   return world.snapshot();
 }
 
+WorldState Pbsto::predict(const WorldState& x, const Control& u, double rest) {
+  World& world = *worlds_.front();
+  world.restore(settledStart(world, x));
+  if (!world.step(u, rest).ok) return x;
+  return world.state();
+}
+
 bool Pbsto::reachesGoal(const WorldState& final_state, double cost) const {
   return cost <= options_.pbsto.cost_threshold && graspReady(final_state);
 }

@@ -125,6 +125,11 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   o.replan.close_advance_speed = nonNegative(replan, "close_advance_speed");
   o.replan.charge_per_rollout_action = nonNegative(replan, "charge_per_rollout_action");
   o.replan.grasp_attempts = atLeast(replan, "grasp_attempts", 1);
+  o.replan.overlap = replan.flag("overlap", o.replan.overlap);
+  o.replan.overlap_lead = positive(replan, "overlap_lead");
+  if (o.replan.overlap_lead >= o.pbsto.control_duration)
+    throw InputError(path, replan.fieldPath("overlap_lead"),
+                     "must be shorter than pbsto.control_duration (the lead is part of one action)");
   replan.rejectUnknownKeys();
 
   doc.rejectUnknownKeys();

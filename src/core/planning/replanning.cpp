@@ -49,6 +49,36 @@ bool mustBackOff(const Pbsto& planner, const PbstoResult& plan) {
   return planner.options().feasibility.reject_unsafe && !plan.safe;
 }
 
+// Alg. 2 lines 8-10: re-plan when the plan in force (already shifted past
+// the action just run) no longer ends in the goal, when x deviates from its
+// prediction by more than SD_thresh, or when fewer than n_min actions are left.
+bool needsReplan(const Pbsto& planner, const Trajectory& p, const WorldState& x) {
+  const PlannerOptions& o = planner.options();
+  return !planner.graspReady(p.states.back()) ||
+         stateDeviation(p.states.front(), x) > o.replan.state_deviation_threshold ||
+         static_cast<int>(p.controls.size()) < o.pbsto.min_steps;
+}
+
+// Line 11: the shifted plan and one straight step from its predicted end.
+std::vector<Control> warmStart(const Pbsto& planner, const Trajectory& p) {
+  const PlannerOptions& o = planner.options();
+  std::vector<Control> warm = p.controls;
+  warm.push_back(straightStepToward(planner.model(), p.states.back(), planner.cost().target(),
+                                    o.replan.initial_speed, o.pbsto.control_duration));
+  return warm;
+}
+
+// Ours (feasibility.stuck_replans): after a re-plan, counts the re-plans in
+// a row whose plan `p` misses the goal; true when OR should back off and plan
+// afresh (the count starts again).
+bool countStuck(const Pbsto& planner, const Trajectory& p, int& stuck) {
+  stuck = planner.graspReady(p.states.back()) ? 0 : stuck + 1;
+  const int patience = planner.options().feasibility.stuck_replans;
+  if (patience <= 0 || stuck < patience) return false;
+  stuck = 0;
+  return true;
+}
+
 // Ours (feasibility.push_limit): the target moved with the gripper in the
 // action just executed but is not in the pre-grasp region. The plan is
 // pushing it, most often through a neighbour caught before the palm, and
@@ -123,9 +153,34 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
                                                 o.initial_speed, dt));
       tracker.report(Phase::kExecuting, p.cost, 0.0);
       const Eigen::Vector2d target_before = tracker.current().objects[target].position.head<2>();
-      if (auto end = tracker.execute(p.controls.front(), dt)) return tracker.finish(*end, "");  // line 4
-      p.controls.erase(p.controls.begin());  // line 5
-      if (p.states.size() > 1) p.states.erase(p.states.begin());  // line 6
+      const Control u0 = p.controls.front();
+      // Ours (replan.overlap): observe at the lead point, predict u0's end
+      // and re-plan from the prediction while u0 runs on.
+      std::optional<WorldState> predicted;
+      std::optional<PbstoResult> overlapped;  // a re-plan ready at u0's end
+      bool on_course = false, late = false;
+      if (o.overlap) {
+        if (auto end = tracker.executeToLead(u0, dt, o.overlap_lead)) return tracker.finish(*end, "");
+        predicted = planner.predict(tracker.current(), u0, o.overlap_lead);
+        p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
+        if (p.states.size() > 1) p.states.erase(p.states.begin());
+        on_course = !needsReplan(planner, p, *predicted);  // lines 8-10 on the prediction
+        if (!on_course && !planner.graspReady(*predicted)) {
+          tracker.report(Phase::kReplanning, p.cost, stateDeviation(p.states.front(), *predicted));
+          overlapped = tracker.timeOverlappedPlanning(
+              [&] {
+                return planner.optimize(*predicted, warmStart(planner, p), o.few_iterations, seed + call++,
+                                        {initialControls(planner, *predicted)});
+              },
+              o.overlap_lead);
+          late = !overlapped;
+        }
+        if (auto end = tracker.executeRest()) return tracker.finish(*end, "");
+      } else {
+        if (auto end = tracker.execute(u0, dt)) return tracker.finish(*end, "");  // line 4
+        p.controls.erase(p.controls.begin());  // line 5
+        if (p.states.size() > 1) p.states.erase(p.states.begin());  // line 6
+      }
       const WorldState& now = tracker.current();  // line 7
       if (tracker.targetInPregrasp()) continue;  // grasped at the top of the loop
       if (pushedTarget(planner, target_before, now)) {  // ours: back off and plan afresh
@@ -133,26 +188,28 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
         afresh = true;
         continue;
       }
-
-      const double deviation = stateDeviation(p.states.front(), now);
-      const bool predicted_grasp = planner.graspReady(p.states.back());
-      const bool replan = !predicted_grasp || deviation > o.state_deviation_threshold ||  // lines 8-10
-                          static_cast<int>(p.controls.size()) < planner.options().pbsto.min_steps;
-      if (!replan) continue;  // line 14: n <- n - 1 (the erase above)
-      tracker.report(Phase::kReplanning, p.cost, deviation);
-      if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
-      std::vector<Control> warm = p.controls;  // line 11: shifted plan + a straight step
-      warm.push_back(straightStepToward(planner.model(), p.states.back(), target, o.initial_speed, dt));
-      plan = tracker.timePlanning([&] {  // line 12, with a fresh straight line beside the warm start
-        return planner.optimize(now, warm, o.few_iterations, seed + call++, {initialControls(planner, now)});
-      });
-      // Ours: stuck (feasibility.stuck_replans): back off and plan afresh.
-      stuck = planner.graspReady(p.states.back()) ? 0 : stuck + 1;
-      const int patience = planner.options().feasibility.stuck_replans;
-      if (patience > 0 && stuck >= patience) {
-        stuck = 0;
-        afresh = true;
+      // Overlapped: when the prediction held (the observed end within
+      // SD_thresh of it), take the re-plan made from it, or go on with the
+      // plan in force if none was needed or it came late (its next control
+      // runs, as on the robot). Otherwise the paper's re-plan from the
+      // observed state, below.
+      if (predicted && stateDeviation(*predicted, now) <= o.state_deviation_threshold) {
+        if (overlapped) {
+          plan = std::move(*overlapped);
+          if (countStuck(planner, p, stuck)) afresh = true;
+          continue;
+        }
+        if (on_course || late) continue;
       }
+
+      if (!needsReplan(planner, p, now)) continue;  // line 14: n <- n - 1 (the erase above)
+      tracker.report(Phase::kReplanning, p.cost, stateDeviation(p.states.front(), now));
+      if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
+      plan = tracker.timePlanning([&] {  // lines 11-12, with a fresh straight line beside the warm start
+        return planner.optimize(now, warmStart(planner, p), o.few_iterations, seed + call++,
+                                {initialControls(planner, now)});
+      });
+      if (countStuck(planner, p, stuck)) afresh = true;
     }
   });
 }

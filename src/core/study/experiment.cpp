@@ -72,15 +72,16 @@ RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world_options,
 std::string csvHeader() {
   return "scene_seed,level,planner,success,outcome,grasped,replans,execution_cost,elapsed_s,"
          "initial_plan_s,mean_replan_s,dropped,executed_actions,replan_s_sum,replan_s_sumsq,"
-         "unstable_rollouts,planning_charged_s,rollout_actions";
+         "unstable_rollouts,planning_charged_s,rollout_actions,late_replans";
 }
 
 namespace {
-// The header before planning_charged_s and rollout_actions (studies of
-// commit 5cdb0f8 and earlier); such rows read with those two as 0.
-std::string legacyCsvHeader() {
+// Older headers read too, the missing columns as 0: before late_replans
+// (issue 10; the studies of b8b4316 and e6e86f7), and before
+// planning_charged_s and rollout_actions (5cdb0f8 and earlier).
+bool legacyCsvHeader(const std::string& line) {
   const std::string h = csvHeader();
-  return h.substr(0, h.find(",planning_charged_s"));
+  return line == h.substr(0, h.find(",late_replans")) || line == h.substr(0, h.find(",planning_charged_s"));
 }
 }  // namespace
 
@@ -95,7 +96,8 @@ std::string csvRow(const RunRecord& r) {
       << formatExact(x.elapsed_s) << "," << formatExact(x.initial_plan_s) << ","
       << formatExact(mean_replan) << "," << dropped << "," << x.executed_actions << ","
       << formatExact(r.replan_s_sum) << "," << formatExact(r.replan_s_sumsq) << ","
-      << x.unstable_rollouts << "," << formatExact(x.planning_charged_s) << "," << x.rollout_actions;
+      << x.unstable_rollouts << "," << formatExact(x.planning_charged_s) << "," << x.rollout_actions << ","
+      << x.late_replans;
   return out.str();
 }
 
@@ -127,7 +129,7 @@ std::vector<RunRecord> readCsv(const std::string& path) {
   size_t columns = split(csvHeader()).size();
   for (int number = 1; std::getline(in, line); ++number) {
     if (number == 1) {
-      if (line == legacyCsvHeader()) columns = split(line).size();
+      if (legacyCsvHeader(line)) columns = split(line).size();
       else if (line != csvHeader())
         throw InputError(path, "line 1", "not a results file of this version (header differs)");
       continue;
@@ -159,6 +161,7 @@ std::vector<RunRecord> readCsv(const std::string& path) {
         r.result.planning_charged_s = std::stod(f[16]);
         r.result.rollout_actions = std::stoi(f[17]);
       }
+      if (f.size() > 18) r.result.late_replans = std::stoi(f[18]);
       records.push_back(r);
     } catch (const std::exception& e) {
       throw InputError(path, "line " + std::to_string(number), e.what());

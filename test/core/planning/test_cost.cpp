@@ -142,6 +142,9 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
   }
   std::ofstream(bad) << std::string(text).replace(text.find("push_limit: 0 "), 13, "push_limit: -1");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.push_limit", "negative"});
+  EXPECT_FALSE(o.replan.overlap);  // the study is the paper's blocking Alg. 2
+  std::ofstream(bad) << std::string(text).replace(text.find("overlap_lead: 0.3"), 17, "overlap_lead: 1.0");
+  test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "replan.overlap_lead", "control_duration"});
 }
 
 // config/planner_paper.yaml is config/planner.yaml with our levers off:

@@ -259,5 +259,66 @@ TEST(OnlineReplanning, BacksOffWhenPushingTheTargetOnlyWhenAsked) {
   }
 }
 
+
+// replan.overlap at no uncertainty: the planning world is the execution
+// world, so the re-plan made from the state predicted at the lead point is
+// the one the blocking run makes from the state observed at the action's
+// end, up to what the prediction cannot know: observations carry no
+// velocities, so it starts from rest (an object still sliding from a knock
+// ends elsewhere, and such an action falls back to a re-plan from the
+// observed state). The overlapped run executes the blocking run's controls,
+// none of its re-plans is late, and they are not charged to the budget.
+TEST(OnlineReplanning, OverlappedRunExecutesTheBlockingRunsControls) {
+  std::vector<std::vector<Control>> executed(2);
+  std::vector<RunResult> results;
+  for (bool overlap : {false, true}) {
+    PlannerOptions o = plannerOptions();
+    o.replan.overlap = overlap;
+    Rig s(twoObjects(), o);
+    RunHooks hooks;
+    hooks.on_step = [&](const Control& u, const WorldState&) { executed[overlap].push_back(u); };
+    results.push_back(runOnlineReplanning(s.planner, s.world, 1, hooks));
+  }
+  const RunResult &blocking = results[0], &overlapped = results[1];
+  ASSERT_EQ(blocking.outcome, Outcome::kSucceeded) << blocking.message;
+  EXPECT_EQ(overlapped.outcome, Outcome::kSucceeded) << overlapped.message;
+  ASSERT_EQ(executed[0].size(), executed[1].size());
+  for (size_t t = 0; t < executed[0].size(); ++t)
+    EXPECT_LT((executed[0][t] - executed[1][t]).cwiseAbs().maxCoeff(), 1e-3) << "action " << t;
+  EXPECT_GE(overlapped.replans, blocking.replans);
+  EXPECT_EQ(overlapped.late_replans, 0);
+  EXPECT_EQ(blocking.late_replans, 0);
+  EXPECT_LT(overlapped.planning_charged_s, blocking.planning_charged_s);
+}
+
+// A re-plan that does not fit in the lead (charged 2.4 ms per rollout
+// action: a lead of 10 ms fits 4) is late: it is counted, and the plan in
+// force goes on, so the run executes the initial plan's controls while they
+// last. With the paper's blocking re-plans nothing is ever late.
+TEST(OnlineReplanning, AReplanLongerThanTheLeadIsLateAndTheOldPlanRunsOn) {
+  PlannerOptions o = plannerOptions();
+  o.replan.overlap = true;
+  o.replan.overlap_lead = 0.01;
+  o.replan.charge_per_rollout_action = 0.0024;
+  Rig s(twoObjects(), o);
+  std::vector<Trajectory> plans;        // the plans taken (on_plan is not called for a late one)
+  std::vector<size_t> taken_after;      // actions executed when each was taken
+  std::vector<Control> executed;
+  RunHooks hooks;
+  hooks.on_plan = [&](const Trajectory& t) {
+    plans.push_back(t);
+    taken_after.push_back(executed.size());
+  };
+  hooks.on_step = [&](const Control& u, const WorldState&) { executed.push_back(u); };
+  const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+  ASSERT_FALSE(plans.empty());
+  EXPECT_GE(r.late_replans, 1) << r.message;
+  EXPECT_EQ(static_cast<int>(plans.size()), 1 + r.replans - r.late_replans);
+  // Until the next plan was taken, the initial plan's controls ran in order.
+  const size_t until = std::min(plans.size() > 1 ? taken_after[1] : executed.size(), plans[0].controls.size());
+  EXPECT_GE(until, 2u);
+  for (size_t t = 0; t < until; ++t) EXPECT_EQ(executed[t], plans[0].controls[t]) << "action " << t;
+}
+
 }  // namespace
 }  // namespace gic

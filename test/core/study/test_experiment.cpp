@@ -23,12 +23,24 @@ TEST(ExperimentCsv, RowsReadBackAsWritten) {
   r.result.dropped = {"object_3", "object_9"};
   r.replan_s_sum = 0.3;
   r.replan_s_sumsq = 0.05;
+  r.result.rollout_actions = 420;
+  r.result.late_replans = 2;
   const std::string path = ::testing::TempDir() + "/rows.csv";
   std::ofstream(path) << csvHeader() << "\n" << csvRow(r) << "\n" << "17,medium,OR,1,succ";  // a cut-off last row
   const auto rows = readCsv(path);
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].spec.key(), "17,medium,NR");
   EXPECT_EQ(csvRow(rows[0]), csvRow(r));
+  EXPECT_EQ(rows[0].result.late_replans, 2);
+
+  // A study from before late_replans (docs/results/results_b8b4316 and
+  // older) reads with it as 0.
+  const std::string header = csvHeader(), row = csvRow(r);
+  std::ofstream(path) << header.substr(0, header.rfind(',')) << "\n" << row.substr(0, row.rfind(',')) << "\n";
+  const auto old_rows = readCsv(path);
+  ASSERT_EQ(old_rows.size(), 1u);
+  EXPECT_EQ(old_rows[0].result.rollout_actions, 420);
+  EXPECT_EQ(old_rows[0].result.late_replans, 0);
   std::remove(path.c_str());
 }
 

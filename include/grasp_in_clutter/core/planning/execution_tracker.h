@@ -40,9 +40,34 @@ class ExecutionTracker {
     return result;
   }
 
+  // Overlapped re-planning (replan.overlap): a re-plan run while the action
+  // goes on. Counted as a re-plan, but charged nothing to the budget: the
+  // robot did not wait for it. Empty when it is late, i.e. when it would
+  // not have been ready at the action's end: charged (or, with
+  // charge_per_rollout_action 0, wall) time over `lead`; then the plan in
+  // force goes on and the result is dropped.
+  template <typename F>
+  std::optional<PbstoResult> timeOverlappedPlanning(F&& plan, double lead) {
+    const auto start = std::chrono::steady_clock::now();
+    PbstoResult result = plan();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const bool late = charged(wall, result) > lead;
+    recordReplan(wall, result, 0.0);
+    result_.late_replans += late;
+    result_.unstable_rollouts += result.unstable_rollouts;
+    if (late) return std::nullopt;
+    if (hooks_.on_plan) hooks_.on_plan(result.plan);
+    return result;
+  }
+
   // Executes u for Delta_t and observes. Returns an outcome if the run ends
   // here (an object dropped, the world failed, time ran out, a stop).
   std::optional<Outcome> execute(const Control& u, double duration);
+  // The same in two parts, for overlapped re-planning: u for duration - lead,
+  // then observe (current() is the state at the lead point); executeRest()
+  // runs the last `lead` seconds and accounts the whole action.
+  std::optional<Outcome> executeToLead(const Control& u, double duration, double lead);
+  std::optional<Outcome> executeRest();
   // Before planning or acting: time limit and stop request.
   std::optional<Outcome> checkBudget();
 
@@ -59,6 +84,10 @@ class ExecutionTracker {
 
  private:
   void recordPlanning(double wall_seconds, const PbstoResult& plan);
+  double charged(double wall_seconds, const PbstoResult& plan) const;
+  void recordReplan(double wall_seconds, const PbstoResult& plan, double charged_seconds);
+  std::optional<Outcome> runPart(const Control& u, double duration);
+  void endAction(const Control& u, const WorldState& before);
   double elapsed() const;
 
   ExecutionWorld& world_;
@@ -74,6 +103,10 @@ class ExecutionTracker {
   double robot_s_ = 0.0;
   bool planned_once_ = false;
   int grasp_attempts_ = 0;
+  // The action begun by executeToLead: its control, the rest, its start state.
+  Control lead_control_ = Control::Zero();
+  double lead_rest_ = 0.0;
+  WorldState lead_start_;
 };
 
 }  // namespace gic

@@ -68,6 +68,12 @@ class Pbsto {
   bool rollout(World& world, const Snapshot& start, Trajectory& trajectory,
                bool cut_at_threshold) const;
 
+  // Ours (replan.overlap): the state at the end of an action already under
+  // way, `rest` seconds of u rolled out in the planning world from x,
+  // observed at the lead point (poses only, so from rest, as every rollout
+  // starts). x itself if the physics breaks. Not while optimize() runs.
+  WorldState predict(const WorldState& x, const Control& u, double rest);
+
   // "Cost <= C_thresh implying success" (lines 2 and 8). Ours: the cost alone
   // cannot say that the target is in the gripper (w_phi phi^2 outweighs d^2
   // and the running terms add up on the way), so success also needs the

@@ -76,6 +76,14 @@ struct ReplanOptions {
   // study's outcomes do not depend on how busy the machine is (the value is
   // bench_planner's wall time per rollout action on this machine).
   double charge_per_rollout_action = 0.0;
+  // Ours, OR (issue 10): re-plan while the action runs. At overlap_lead
+  // seconds before an action ends, observe, predict the state at its end
+  // (Pbsto::predict) and re-plan from that while the action goes on; a
+  // re-plan that does not fit in the lead is late: the old plan's next
+  // control runs and the result is dropped. false: the paper's Alg. 2, the
+  // robot waiting for each re-plan.
+  bool overlap = false;
+  double overlap_lead = 0.3;  // s, in (0, pbsto.control_duration)
 };
 
 // Ours: what counts as "the target in the gripper" for Alg. 1 lines 2 and 8,

@@ -25,6 +25,7 @@ struct RunResult {
   std::string message;         // why, in words
   bool grasped = false;        // after closing, the target is held
   int replans = 0;             // PBSTO calls after the initial plan
+  int late_replans = 0;        // overlapped re-plans not ready at the action's end (replan.overlap)
   int executed_actions = 0;
   double execution_cost = 0;   // Eq. (2) over the executed (observed) trajectory
   double initial_plan_s = 0;   // wall time of the first PBSTO call
