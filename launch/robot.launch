@@ -12,6 +12,7 @@
   <arg name="scene" doc="the planning scene: shapes, masses and frictions of the objects on the table"/>
   <arg name="position_noise" default="0.0" doc="artificial mocap noise [m] (paper: 0.005, 0.01, 0.015)"/>
   <arg name="threads" default="0"/>
+  <arg name="overlap" default="true" doc="OR re-plans while the action runs (issue 10); false: the paper's blocking Alg. 2"/>
   <arg name="planner_machine" default="localhost"/>
   <arg name="planner_address" default="localhost"/>
   <arg name="planner_env_loader" default="/opt/ros/env.sh"/>
@@ -38,10 +39,12 @@
         machine="$(arg planner_machine)" if="$(eval planner_machine != 'localhost')">
     <param name="scene_file" value="$(arg scene)"/>
     <param name="threads" value="$(arg threads)"/>
+    <param name="overlap" value="$(arg overlap)"/>
   </node>
   <node pkg="nodelet" type="nodelet" name="planner" args="standalone grasp_in_clutter/planner" output="screen"
         if="$(eval planner_machine == 'localhost')">
     <param name="scene_file" value="$(arg scene)"/>
     <param name="threads" value="$(arg threads)"/>
+    <param name="overlap" value="$(arg overlap)"/>
   </node>
 </launch>

@@ -8,6 +8,7 @@
   <arg name="uncertainty" default="none" doc="none, low, medium or high"/>
   <arg name="rviz" default="false"/>
   <arg name="threads" default="0" doc="planner threads, 0 = one per core"/>
+  <arg name="overlap" default="true" doc="OR re-plans while the action runs (issue 10); false: the paper's blocking Alg. 2"/>
   <arg name="manager" default="grasp_in_clutter_manager"/>
   <arg name="manager_prefix" default="" doc="a launch-prefix for the manager, e.g. gdb -ex run --args"/>
   <arg name="use_sim_time" default="false" doc="the simulator publishes /clock"/>
@@ -47,6 +48,7 @@
       <param name="seed" value="$(arg seed)"/>
       <param name="uncertainty" value="$(arg uncertainty)"/>
       <param name="threads" value="$(arg threads)"/>
+      <param name="overlap" value="$(arg overlap)"/>
     </node>
   </group>
 

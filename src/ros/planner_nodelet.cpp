@@ -59,6 +59,10 @@ class PlannerNodelet : public nodelet::Nodelet {
     options_ = loadPlannerOptions(planner_config);
     // On the robot, planning costs the goal's time budget what it takes.
     options_.replan.charge_per_rollout_action = 0.0;
+    // OR re-plans while the action runs (issue 10): on the robot the base
+    // must never wait on a stale or missing command. false: the paper's
+    // blocking Alg. 2 (config/planner.yaml's replan.overlap, the study's).
+    options_.replan.overlap = param(pnh, "overlap", true);
     // Robust rollouts need the level's noise, which the robot does not know.
     if (options_.robust.worlds > 0)
       NODELET_WARN("planner: robust.worlds = %d is not used by the planner nodelet (the study only)",
@@ -168,6 +172,7 @@ class PlannerNodelet : public nodelet::Nodelet {
         f.phase = phaseName(p.phase);
         f.executed_actions = p.executed_actions;
         f.replans = p.replans;
+        f.late_replans = p.late_replans;
         f.predicted_cost = p.predicted_cost;
         f.state_deviation = p.state_deviation;
         f.last_replan_time = ros::Duration(p.last_replan_s);
@@ -183,6 +188,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       GraspInClutterResult result;
       result.grasped = r.grasped;
       result.replans = r.replans;
+      result.late_replans = r.late_replans;
       result.execution_cost = r.execution_cost;
       result.elapsed = ros::Duration(r.elapsed_s);
       result.initial_planning_time = ros::Duration(r.initial_plan_s);

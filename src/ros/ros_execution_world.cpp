@@ -18,6 +18,59 @@ RosExecutionWorld::RosExecutionWorld(ros::NodeHandle& nh, std::shared_ptr<const 
       robot_body_(std::move(robot_body)) {
   command_pub_ = nh.advertise<grasp_in_clutter::GripperVelocity>("gripper_velocity", 1);
   state_sub_ = nh.subscribe("world_state", 1, &RosExecutionWorld::onState, this);
+  streamer_ = std::thread([this] { streamWhileCoasting(); });
+}
+
+RosExecutionWorld::~RosExecutionWorld() {
+  shutdown_ = true;
+  streamer_.join();
+}
+
+// Wall-clock rate: the thread must end at shutdown even when /clock stops.
+void RosExecutionWorld::streamWhileCoasting() {
+  ros::WallRate rate(command_rate_);
+  while (!shutdown_) {
+    {
+      std::lock_guard<std::mutex> lock(command_mutex_);
+      if (coasting_) {
+        if (stop_requested_ || !ros::ok() || !robotTracked()) {
+          coasting_ = false;  // the executor stops the run at its next check
+          publish(Control::Zero());
+        } else {
+          publish(coast_command_);
+        }
+      }
+    }
+    rate.sleep();
+  }
+}
+
+bool RosExecutionWorld::startAction(const Control& u, double duration, double run_for, std::string& problem) {
+  action_end_ = ros::Time::now() + ros::Duration(duration);
+  pending_control_ = u;
+  if (!hold(u, run_for, problem)) return false;
+  std::lock_guard<std::mutex> lock(command_mutex_);
+  coast_command_ = u;
+  coasting_ = true;
+  publish(u);  // no wait for the command thread's next period
+  return true;
+}
+
+bool RosExecutionWorld::finishAction(std::string& problem) {
+  {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    coasting_ = false;
+  }
+  const double rest = (action_end_ - ros::Time::now()).toSec();
+  if (rest <= 0.0) {
+    if (stop_requested_ || !ros::ok()) {
+      stop();
+      problem = "stopped on request";
+      return false;
+    }
+    return true;
+  }
+  return hold(pending_control_, rest, problem);
 }
 
 void RosExecutionWorld::onState(const grasp_in_clutter::WorldState::ConstPtr& msg) {
@@ -79,6 +132,7 @@ void RosExecutionWorld::publish(const Control& u) {
 
 bool RosExecutionWorld::hold(const Control& u, double duration, std::string& problem) {
   ros::Rate rate(command_rate_);
+  const ros::Duration period(1.0 / command_rate_);
   ros::Time end = ros::Time::now() + ros::Duration(duration);
   while (ros::Time::now() < end) {
     if (stop_requested_ || !ros::ok()) {
@@ -110,6 +164,12 @@ bool RosExecutionWorld::hold(const Control& u, double duration, std::string& pro
       ROS_INFO("planner: rigid body '%s' tracked again: resuming", robot_body_.c_str());
     }
     publish(u);
+    // The last period ends with the action, not after it: the next command
+    // (the next action's, or the coasting stream's) follows at once.
+    if (end - ros::Time::now() < period) {
+      ros::Time::sleepUntil(end);
+      break;
+    }
     rate.sleep();
   }
   return true;
@@ -133,6 +193,10 @@ bool RosExecutionWorld::closeGripper(int object, const Control& closing, double 
          model_->inPregrasp(x, object);
 }
 
-void RosExecutionWorld::stop() { publish(Control::Zero()); }
+void RosExecutionWorld::stop() {
+  std::lock_guard<std::mutex> lock(command_mutex_);
+  coasting_ = false;
+  publish(Control::Zero());
+}
 
 }  // namespace gic::ros_bridge

@@ -11,7 +11,9 @@
 
 #include <atomic>
 #include <cmath>
+#include <iostream>
 #include <mutex>
+#include <vector>
 
 #include "test_support.h"
 
@@ -30,6 +32,10 @@ struct Stack {
       last_twist_time = ros::WallTime::now();
     });
     command_pub = nh.advertise<grasp_in_clutter::GripperVelocity>("gripper_velocity", 1);
+    command_sub = nh.subscribe<grasp_in_clutter::GripperVelocity>("gripper_velocity", 100, [this](const auto& m) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (recording) commands.push_back({ros::WallTime::now(), *m});
+    });
   }
   grasp_in_clutter::WorldState groundTruth() { return scene.groundTruth(); }
   bool waitFor(const std::function<bool()>& condition, double seconds) { return gic::test::waitFor(condition, seconds); }
@@ -50,6 +56,13 @@ struct Stack {
   Client client;
   ros::Subscriber twist_sub;
   ros::Publisher command_pub;
+  ros::Subscriber command_sub;
+  struct Command {
+    ros::WallTime arrived;
+    grasp_in_clutter::GripperVelocity velocity;
+  };
+  bool recording = false;  // the planner's command stream, while a test asks
+  std::vector<Command> commands;
   std::mutex mutex;
   geometry_msgs::Twist last_twist;
   ros::WallTime last_twist_time;
@@ -130,12 +143,74 @@ TEST(Stack, CancelStopsTheBaseWithinHalfASecond) {
   EXPECT_EQ(stack->client.getResult()->outcome, GraspInClutterResult::PREEMPTED);
 }
 
-TEST(Stack, GraspsWithOnlineReplanning) {
+bool isZero(const grasp_in_clutter::GripperVelocity& v) {
+  return v.x_dot == 0.0 && v.y_dot == 0.0 && v.rotation_dot == 0.0 && v.opening_dot == 0.0;
+}
+
+// Overlapped re-planning (the planner's ~overlap, on by default): from the
+// first move to the first closing of the fingers, the command stream never
+// pauses for a re-plan: no gap over 0.1 s, no zero command.
+TEST(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream) {
   stack->reloadScene();
+  {
+    std::lock_guard<std::mutex> l(stack->mutex);
+    stack->commands.clear();
+    stack->recording = true;
+  }
+  const ros::WallTime sent = ros::WallTime::now();
   const auto r = stack->run(GraspInClutterGoal::ONLINE_REPLANNING);
+  const double wall = (ros::WallTime::now() - sent).toSec();
+  std::vector<Stack::Command> commands;
+  {
+    std::lock_guard<std::mutex> l(stack->mutex);
+    stack->recording = false;
+    commands.swap(stack->commands);
+  }
   EXPECT_EQ(r.outcome, GraspInClutterResult::SUCCEEDED) << r.message;
   EXPECT_EQ(stack->client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
   EXPECT_EQ(offTable(stack->groundTruth()), 0);
+  EXPECT_GE(r.replans, 1u) << "no re-plan: the stream test shows nothing";
+  size_t first = 0;
+  while (first < commands.size() && isZero(commands[first].velocity)) ++first;
+  ASSERT_LT(first, commands.size()) << "the planner never moved the robot";
+  double largest_gap = 0.0;
+  int zeros = 0;
+  size_t t = first + 1;
+  for (; t < commands.size() && commands[t].velocity.opening_dot >= 0.0; ++t) {
+    largest_gap = std::max(largest_gap, (commands[t].arrived - commands[t - 1].arrived).toSec());
+    zeros += isZero(commands[t].velocity);
+  }
+  EXPECT_LT(t, commands.size()) << "the fingers never closed";
+  EXPECT_LT(largest_gap, 0.1) << "over " << t - first << " commands and " << r.replans << " re-plans ("
+                              << r.late_replans << " late)";
+  EXPECT_EQ(zeros, 0);
+  std::cout << "command stream: largest gap " << largest_gap << " s over " << t - first << " commands, "
+            << r.replans << " re-plans (" << r.late_replans << " late), goal to result " << wall
+            << " s wall" << std::endl;
+}
+
+// A cancel while an overlapped re-plan is in flight (the feedback says
+// REPLANNING after the first action) still zeroes /cmd_vel within 0.5 s.
+TEST(Stack, CancelDuringAReplanStopsTheBaseWithinHalfASecond) {
+  stack->reloadScene();
+  std::atomic<bool> replanning{false};
+  GraspInClutterGoal goal;
+  goal.target = "target";
+  stack->client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                         [&](const grasp_in_clutter::GraspInClutterFeedbackConstPtr& f) {
+                           if (f->phase == "REPLANNING" && f->executed_actions >= 1) replanning = true;
+                         });
+  ASSERT_TRUE(stack->waitFor([&] { return replanning.load(); }, 60.0)) << "no re-plan after the first move";
+  stack->client.cancelGoal();
+  const ros::WallTime cancelled = ros::WallTime::now();
+  const bool zero = stack->waitFor([&] {
+    std::lock_guard<std::mutex> l(stack->mutex);
+    return stack->last_twist_time > cancelled && stack->last_twist.linear.x == 0.0 &&
+           stack->last_twist.linear.y == 0.0 && stack->last_twist.angular.z == 0.0;
+  }, 0.5);
+  EXPECT_TRUE(zero) << "cmd_vel not zero 0.5 s after the cancel";
+  ASSERT_TRUE(stack->client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(stack->client.getState(), actionlib::SimpleClientGoalState::PREEMPTED);
 }
 
 TEST(Stack, GraspsWithNaiveReplanning) {

@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "grasp_in_clutter/core/planning/execution_world.h"
@@ -34,10 +35,20 @@ class RosExecutionWorld : public ExecutionWorld {
   // Waits up to `timeout` for a world state; false if none came.
   bool waitForState(double timeout);
 
+  ~RosExecutionWorld() override;
+
   WorldState observe() override;  // throws std::runtime_error if the state is lost
   bool execute(const Control& u, double duration, std::string& problem) override;
   bool closeGripper(int object, const Control& closing, double duration) override;
   void stop() override;
+  // Overlapped re-planning: after the first part, the command thread goes on
+  // publishing u at the command rate while the caller re-plans, so the base
+  // never waits on a stale or missing command; finishAction waits for what is
+  // left of the action (nothing when the re-plan took longer: it is late, and
+  // u has run on until then). A stop request or a lost robot zeroes the
+  // stream at once, re-plan in flight or not.
+  bool startAction(const Control& u, double duration, double run_for, std::string& problem) override;
+  bool finishAction(std::string& problem) override;
 
   // Set from the action server's thread: ends execute() early.
   void requestStop(bool stop) { stop_requested_ = stop; }
@@ -65,6 +76,16 @@ class RosExecutionWorld : public ExecutionWorld {
   grasp_in_clutter::WorldState::ConstPtr latest_;
   ros::Time latest_arrival_;
   std::atomic<bool> stop_requested_{false};
+
+  // The command thread of overlapped re-planning: publishes coast_command_
+  // while coasting_ (between startAction and finishAction).
+  void streamWhileCoasting();
+  std::mutex command_mutex_;  // a zero from stop() is never followed by a stale coast command
+  bool coasting_ = false;
+  Control coast_command_ = Control::Zero();
+  ros::Time action_end_;
+  std::atomic<bool> shutdown_{false};
+  std::thread streamer_;
 };
 
 }  // namespace gic::ros_bridge

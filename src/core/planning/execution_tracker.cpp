@@ -71,11 +71,13 @@ std::optional<Outcome> ExecutionTracker::checkBudget() {
   return std::nullopt;
 }
 
-// Runs u for `duration` and observes; an outcome if the run ends here.
-std::optional<Outcome> ExecutionTracker::runPart(const Control& u, double duration) {
+// Runs `act` (the world applying a control for `duration`) and observes; an
+// outcome if the run ends here.
+template <typename Act>
+std::optional<Outcome> ExecutionTracker::runPart(Act&& act, double duration) {
   if (auto end = checkBudget()) return end;
   std::string problem;
-  if (!world_.execute(u, duration, problem)) {
+  if (!act(problem)) {
     // An action cut short because a stop was asked for is a stop, not a fault.
     if (hooks_.stop_requested && hooks_.stop_requested()) return Outcome::kStopped;
     result_.message = problem;
@@ -98,7 +100,7 @@ void ExecutionTracker::endAction(const Control& u, const WorldState& before) {
 
 std::optional<Outcome> ExecutionTracker::execute(const Control& u, double duration) {
   const WorldState before = current_;
-  if (auto end = runPart(u, duration)) {
+  if (auto end = runPart([&](std::string& problem) { return world_.execute(u, duration, problem); }, duration)) {
     if (*end == Outcome::kObjectDropped) endAction(u, before);  // a whole action, dropping
     return end;
   }
@@ -110,7 +112,8 @@ std::optional<Outcome> ExecutionTracker::executeToLead(const Control& u, double 
   lead_start_ = current_;
   lead_control_ = u;
   lead_rest_ = lead;
-  if (auto end = runPart(u, duration - lead)) {
+  const auto start = [&](std::string& problem) { return world_.startAction(u, duration, duration - lead, problem); };
+  if (auto end = runPart(start, duration - lead)) {
     if (*end == Outcome::kObjectDropped) endAction(u, lead_start_);
     return end;
   }
@@ -118,7 +121,7 @@ std::optional<Outcome> ExecutionTracker::executeToLead(const Control& u, double 
 }
 
 std::optional<Outcome> ExecutionTracker::executeRest() {
-  if (auto end = runPart(lead_control_, lead_rest_)) {
+  if (auto end = runPart([&](std::string& problem) { return world_.finishAction(problem); }, lead_rest_)) {
     if (*end == Outcome::kObjectDropped) endAction(lead_control_, lead_start_);
     return end;
   }
@@ -189,6 +192,7 @@ void ExecutionTracker::report(Phase phase, double predicted_cost, double deviati
   p.phase = phase;
   p.executed_actions = result_.executed_actions;
   p.replans = result_.replans;
+  p.late_replans = result_.late_replans;
   p.predicted_cost = predicted_cost;
   p.state_deviation = deviation;
   p.last_replan_s = result_.replan_s.empty() ? 0.0 : result_.replan_s.back();

@@ -86,7 +86,8 @@ class ExecutionTracker {
   void recordPlanning(double wall_seconds, const PbstoResult& plan);
   double charged(double wall_seconds, const PbstoResult& plan) const;
   void recordReplan(double wall_seconds, const PbstoResult& plan, double charged_seconds);
-  std::optional<Outcome> runPart(const Control& u, double duration);
+  template <typename Act>
+  std::optional<Outcome> runPart(Act&& act, double duration);
   void endAction(const Control& u, const WorldState& before);
   double elapsed() const;
 

@@ -24,6 +24,24 @@ class ExecutionWorld {
   virtual bool closeGripper(int object, const Control& closing, double duration) = 0;
   // Commands zero velocity (every exit path of an executor calls it).
   virtual void stop() = 0;
+
+  // Overlapped re-planning (replan.overlap) runs one action in two calls,
+  // the caller re-planning between them. startAction applies u for its
+  // first `run_for` seconds and returns while u goes on; finishAction
+  // returns when `duration` seconds from the action's start are over. Here,
+  // for worlds whose time stands still while the caller plans (the
+  // in-process one), they are two execute() calls; the ROS world keeps
+  // streaming u in between and finishAction waits only for what is left.
+  virtual bool startAction(const Control& u, double duration, double run_for, std::string& problem) {
+    pending_control_ = u;
+    pending_rest_ = duration - run_for;
+    return execute(u, run_for, problem);
+  }
+  virtual bool finishAction(std::string& problem) { return execute(pending_control_, pending_rest_, problem); }
+
+ protected:
+  Control pending_control_ = Control::Zero();
+  double pending_rest_ = 0.0;
 };
 
 }  // namespace gic

@@ -49,6 +49,7 @@ struct Progress {
   Phase phase = Phase::kPlanning;
   int executed_actions = 0;
   int replans = 0;
+  int late_replans = 0;
   double predicted_cost = 0;
   double state_deviation = 0;
   double last_replan_s = 0;
