@@ -76,7 +76,8 @@ class PlannerNodelet : public nodelet::Nodelet {
     world_ = std::make_unique<RosExecutionWorld>(nh, model_, positiveParam(pnh, "command_rate", 20.0),
                                                  positiveParam(pnh, "state_timeout", 0.5),
                                                  positiveParam(pnh, "robot_grace", 3.0),
-                                                 param<std::string>(pnh, "robot_body", "ridgeback"));
+                                                 param<std::string>(pnh, "robot_body", "ridgeback"),
+                                                 positiveParam(pnh, "coast_limit", 0.5));
     estop_sub_ = nh.subscribe<std_msgs::Bool>("e_stop", 1, [this](const std_msgs::Bool::ConstPtr& m) {
       if (m->data && !estopped_) world_->requestStop(true);
       estopped_ = m->data;

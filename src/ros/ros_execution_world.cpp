@@ -10,8 +10,9 @@ namespace gic::ros_bridge {
 
 RosExecutionWorld::RosExecutionWorld(ros::NodeHandle& nh, std::shared_ptr<const WorldModel> planning_model,
                                      double command_rate, double state_timeout, double robot_grace,
-                                     std::string robot_body)
+                                     std::string robot_body, double coast_limit)
     : model_(std::move(planning_model)),
+      coast_limit_(coast_limit),
       command_rate_(command_rate),
       state_timeout_(state_timeout),
       robot_grace_(robot_grace),
@@ -33,8 +34,12 @@ void RosExecutionWorld::streamWhileCoasting() {
     {
       std::lock_guard<std::mutex> lock(command_mutex_);
       if (coasting_) {
-        if (stop_requested_ || !ros::ok() || !robotTracked()) {
-          coasting_ = false;  // the executor stops the run at its next check
+        // A stop, a lost robot, or a re-plan so late that the planner may
+        // have hung: zero now (the executor ends or pauses the run when it
+        // returns; a hung one never commands again).
+        if (stop_requested_ || !ros::ok() || !robotTracked() ||
+            ros::Time::now() > action_end_ + ros::Duration(coast_limit_)) {
+          coasting_ = false;
           publish(Control::Zero());
         } else {
           publish(coast_command_);

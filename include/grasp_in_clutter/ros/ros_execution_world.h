@@ -22,9 +22,11 @@ class RosExecutionWorld : public ExecutionWorld {
  public:
   // robot_grace: how long an action waits, robot at zero, for the robot's
   // tracking to come back before the run ends; robot_body names it.
+  // coast_limit: how long past an action's end its control streams on while
+  // a late re-plan runs, before the stream commands zero.
   RosExecutionWorld(ros::NodeHandle& nh, std::shared_ptr<const WorldModel> planning_model,
                     double command_rate, double state_timeout, double robot_grace,
-                    std::string robot_body);
+                    std::string robot_body, double coast_limit);
 
   // The planning model that observations are mapped into (between goals).
   void setModel(std::shared_ptr<const WorldModel> model) {
@@ -65,6 +67,7 @@ class RosExecutionWorld : public ExecutionWorld {
   bool hold(const Control& u, double duration, std::string& problem);
 
   std::shared_ptr<const WorldModel> model_;
+  double coast_limit_;
   ros::Publisher command_pub_;
   ros::Subscriber state_sub_;
   bool robotTracked();
