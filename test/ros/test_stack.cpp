@@ -8,6 +8,7 @@
 #include <grasp_in_clutter/WorldState.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 
 #include <atomic>
 #include <cmath>
@@ -32,6 +33,7 @@ struct Stack {
       last_twist_time = ros::WallTime::now();
     });
     command_pub = nh.advertise<grasp_in_clutter::GripperVelocity>("gripper_velocity", 1);
+    estop_pub = nh.advertise<std_msgs::Bool>("e_stop", 1, true);
     command_sub = nh.subscribe<grasp_in_clutter::GripperVelocity>("gripper_velocity", 100, [this](const auto& m) {
       std::lock_guard<std::mutex> lock(mutex);
       if (recording) commands.push_back({ros::WallTime::now(), *m});
@@ -57,6 +59,7 @@ struct Stack {
   ros::Subscriber twist_sub;
   ros::Publisher command_pub;
   ros::Subscriber command_sub;
+  ros::Publisher estop_pub;
   struct Command {
     ros::WallTime arrived;
     grasp_in_clutter::GripperVelocity velocity;
@@ -218,6 +221,45 @@ TEST(Stack, GraspsWithNaiveReplanning) {
   const auto r = stack->run(GraspInClutterGoal::NAIVE_REPLANNING);
   EXPECT_EQ(r.outcome, GraspInClutterResult::SUCCEEDED) << r.message;
   EXPECT_EQ(offTable(stack->groundTruth()), 0);
+}
+
+// The e-stop while an overlapped re-plan is in flight: /cmd_vel and the
+// planner's own command stream are zero within 0.5 s, and the goal ends
+// E_STOPPED.
+TEST(Stack, EStopDuringAReplanZeroesTheCommandStreamWithinHalfASecond) {
+  stack->reloadScene();
+  std::atomic<bool> replanning{false};
+  GraspInClutterGoal goal;
+  goal.target = "target";
+  stack->client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                         [&](const grasp_in_clutter::GraspInClutterFeedbackConstPtr& f) {
+                           if (f->phase == "REPLANNING" && f->executed_actions >= 1) replanning = true;
+                         });
+  ASSERT_TRUE(stack->waitFor([&] { return replanning.load(); }, 60.0)) << "no re-plan after the first move";
+  {
+    std::lock_guard<std::mutex> l(stack->mutex);
+    stack->commands.clear();
+    stack->recording = true;
+  }
+  std_msgs::Bool press;
+  press.data = true;
+  const ros::WallTime pressed = ros::WallTime::now();
+  stack->estop_pub.publish(press);
+  const bool zero = stack->waitFor([&] {
+    std::lock_guard<std::mutex> l(stack->mutex);
+    const bool twist_zero = stack->last_twist_time > pressed && stack->last_twist.linear.x == 0.0 &&
+                            stack->last_twist.linear.y == 0.0 && stack->last_twist.angular.z == 0.0;
+    return twist_zero && !stack->commands.empty() && isZero(stack->commands.back().velocity);
+  }, 0.5);
+  EXPECT_TRUE(zero) << "cmd_vel or the planner's gripper_velocity not zero 0.5 s after the e-stop";
+  ASSERT_TRUE(stack->client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(stack->client.getResult()->outcome, GraspInClutterResult::E_STOPPED);
+  {
+    std::lock_guard<std::mutex> l(stack->mutex);
+    stack->recording = false;
+  }
+  press.data = false;  // the last test: nothing after it needs the release to have arrived
+  stack->estop_pub.publish(press);
 }
 
 }  // namespace
