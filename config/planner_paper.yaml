@@ -54,3 +54,4 @@ replan:                  # Alg. 2 and 3
   charge_per_rollout_action: 0.0024  # ours [s]: planning charged to time_limit per simulated rollout action (bench_planner seconds_per_rollout_action), not by wall time: a study gives the same outcomes on a busy machine. The planner nodelet always charges wall time.
   overlap: false         # ours (issue 10): re-plan from the predicted end of the running action while it runs (README, "Overlapped re-planning"); false: Alg. 2, the robot waits
   overlap_lead: 0.3      # ours [s]: observe and start the re-plan this long before the action ends; a re-plan charged longer than this is late
+  overlap_velocity_window: 0.05  # ours [s]: the prediction starts with the velocities of the poses' change over this window before the lead point (0 = from rest)

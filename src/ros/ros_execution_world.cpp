@@ -51,31 +51,36 @@ void RosExecutionWorld::streamWhileCoasting() {
 }
 
 bool RosExecutionWorld::startAction(const Control& u, double duration, double run_for, std::string& problem) {
-  action_end_ = ros::Time::now() + ros::Duration(duration);
+  action_start_ = ros::Time::now();
+  action_end_ = action_start_ + ros::Duration(duration);
   pending_control_ = u;
   if (!hold(u, run_for, problem)) return false;
-  std::lock_guard<std::mutex> lock(command_mutex_);
-  coast_command_ = u;
-  coasting_ = true;
-  publish(u);  // no wait for the command thread's next period
+  coast(u);
   return true;
 }
 
-bool RosExecutionWorld::finishAction(std::string& problem) {
+bool RosExecutionWorld::continueAction(double until, std::string& problem) {
   {
     std::lock_guard<std::mutex> lock(command_mutex_);
     coasting_ = false;
   }
-  const double rest = (action_end_ - ros::Time::now()).toSec();
-  if (rest <= 0.0) {
-    if (stop_requested_ || !ros::ok()) {
-      stop();
-      problem = "stopped on request";
-      return false;
-    }
-    return true;
+  const ros::Time part_end = action_start_ + ros::Duration(until);
+  const double rest = (part_end - ros::Time::now()).toSec();
+  if (rest <= 0.0 && (stop_requested_ || !ros::ok())) {
+    stop();
+    problem = "stopped on request";
+    return false;
   }
-  return hold(pending_control_, rest, problem);
+  if (rest > 0.0 && !hold(pending_control_, rest, problem)) return false;
+  if (part_end < action_end_) coast(pending_control_);  // more parts to come
+  return true;
+}
+
+void RosExecutionWorld::coast(const Control& u) {
+  std::lock_guard<std::mutex> lock(command_mutex_);
+  coast_command_ = u;
+  coasting_ = true;
+  publish(u);  // no wait for the command thread's next period
 }
 
 void RosExecutionWorld::onState(const grasp_in_clutter::WorldState::ConstPtr& msg) {

@@ -43,14 +43,14 @@ class RosExecutionWorld : public ExecutionWorld {
   bool execute(const Control& u, double duration, std::string& problem) override;
   bool closeGripper(int object, const Control& closing, double duration) override;
   void stop() override;
-  // Overlapped re-planning: after the first part, the command thread goes on
-  // publishing u at the command rate while the caller re-plans, so the base
-  // never waits on a stale or missing command; finishAction waits for what is
-  // left of the action (nothing when the re-plan took longer: it is late, and
-  // u has run on until then). A stop request or a lost robot zeroes the
-  // stream at once, re-plan in flight or not.
+  // Overlapped re-planning: between the parts of an action, the command
+  // thread goes on publishing u at the command rate while the caller
+  // observes and re-plans, so the base never waits on a stale or missing
+  // command; continueAction waits for what is left of the part (nothing when
+  // the re-plan took longer: it is late, and u has run on until then). A stop
+  // request or a lost robot zeroes the stream at once, re-plan in flight or not.
   bool startAction(const Control& u, double duration, double run_for, std::string& problem) override;
-  bool finishAction(std::string& problem) override;
+  bool continueAction(double until, std::string& problem) override;
 
   // Set from the action server's thread: ends execute() early.
   void requestStop(bool stop) { stop_requested_ = stop; }
@@ -83,10 +83,11 @@ class RosExecutionWorld : public ExecutionWorld {
   // The command thread of overlapped re-planning: publishes coast_command_
   // while coasting_ (between startAction and finishAction).
   void streamWhileCoasting();
+  void coast(const Control& u);  // start the stream with u
   std::mutex command_mutex_;  // a zero from stop() is never followed by a stale coast command
   bool coasting_ = false;
   Control coast_command_ = Control::Zero();
-  ros::Time action_end_;
+  ros::Time action_start_, action_end_;
   std::atomic<bool> shutdown_{false};
   std::thread streamer_;
 };

@@ -76,6 +76,28 @@ void World::setState(const WorldState& state) {
   mj_forward(model(), data_);
 }
 
+void World::setVelocitiesFrom(const WorldState& earlier, const WorldState& now, double window) {
+  mjtNum* v = data_->qvel;
+  for (int j = 0; j < 2; ++j) v[model_->robotDof(j)] = (now.robot[j] - earlier.robot[j]) / window;
+  v[model_->robotDof(2)] =
+      std::remainder(now.robot[kRobotRotation] - earlier.robot[kRobotRotation], 2.0 * M_PI) / window;
+  const int n = std::min<int>({model_->objectCount(), static_cast<int>(now.objects.size()),
+                               static_cast<int>(earlier.objects.size())});
+  for (int i = 0; i < n; ++i) {
+    mjtNum* d = v + model_->objectAddress(i).dof;
+    const Eigen::Vector3d linear = (now.objects[i].position - earlier.objects[i].position) / window;
+    // A free joint's angular velocity is in the body's own frame.
+    const Eigen::Quaterniond q = now.objects[i].orientation.normalized();
+    const Eigen::AngleAxisd turn(q * earlier.objects[i].orientation.normalized().inverse());
+    const Eigen::Vector3d angular = q.inverse() * (turn.axis() * (turn.angle() / window));
+    for (int k = 0; k < 3; ++k) {
+      d[k] = linear[k];
+      d[3 + k] = std::isfinite(angular[k]) ? angular[k] : 0.0;
+    }
+  }
+  mj_forward(model(), data_);
+}
+
 Snapshot World::snapshot() const {
   Snapshot s;
   const mjModel* m = model();

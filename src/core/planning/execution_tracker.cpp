@@ -108,20 +108,30 @@ std::optional<Outcome> ExecutionTracker::execute(const Control& u, double durati
   return std::nullopt;
 }
 
-std::optional<Outcome> ExecutionTracker::executeToLead(const Control& u, double duration, double lead) {
+std::optional<Outcome> ExecutionTracker::executeToLead(const Control& u, double duration, double lead,
+                                                       double window) {
   lead_start_ = current_;
   lead_control_ = u;
   lead_rest_ = lead;
-  const auto start = [&](std::string& problem) { return world_.startAction(u, duration, duration - lead, problem); };
-  if (auto end = runPart(start, duration - lead)) {
-    if (*end == Outcome::kObjectDropped) endAction(u, lead_start_);
+  lead_duration_ = duration;
+  const auto dropped = [&](std::optional<Outcome> end) {
+    if (end == Outcome::kObjectDropped) endAction(u, lead_start_);  // a whole action, dropping
     return end;
+  };
+  const double first = duration - lead - window;
+  const auto start = [&](std::string& problem) { return world_.startAction(u, duration, first, problem); };
+  if (auto end = runPart(start, first)) return dropped(end);
+  before_lead_ = current_;
+  if (window > 0.0) {
+    const auto on = [&](std::string& problem) { return world_.continueAction(duration - lead, problem); };
+    if (auto end = runPart(on, window)) return dropped(end);
   }
   return std::nullopt;
 }
 
 std::optional<Outcome> ExecutionTracker::executeRest() {
-  if (auto end = runPart([&](std::string& problem) { return world_.finishAction(problem); }, lead_rest_)) {
+  const auto rest = [&](std::string& problem) { return world_.continueAction(lead_duration_, problem); };
+  if (auto end = runPart(rest, lead_rest_)) {
     if (*end == Outcome::kObjectDropped) endAction(lead_control_, lead_start_);
     return end;
   }

@@ -120,9 +120,11 @@ Snapshot Pbsto::settledStart(World& world, const WorldState& x0) const {
   return world.snapshot();
 }
 
-WorldState Pbsto::predict(const WorldState& x, const Control& u, double rest) {
+WorldState Pbsto::predict(const WorldState& earlier, const WorldState& x, double window, const Control& u,
+                          double rest) {
   World& world = *worlds_.front();
-  world.restore(settledStart(world, x));
+  world.setState(x);
+  if (window > 0.0) world.setVelocitiesFrom(earlier, x, window);
   if (!world.step(u, rest).ok) return x;
   return world.state();
 }

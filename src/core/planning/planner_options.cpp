@@ -130,6 +130,10 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   if (o.replan.overlap_lead >= o.pbsto.control_duration)
     throw InputError(path, replan.fieldPath("overlap_lead"),
                      "must be shorter than pbsto.control_duration (the lead is part of one action)");
+  o.replan.overlap_velocity_window = nonNegative(replan, "overlap_velocity_window");
+  if (o.replan.overlap_lead + o.replan.overlap_velocity_window >= o.pbsto.control_duration)
+    throw InputError(path, replan.fieldPath("overlap_velocity_window"),
+                     "with overlap_lead, must be shorter than pbsto.control_duration");
   replan.rejectUnknownKeys();
 
   doc.rejectUnknownKeys();

@@ -128,6 +128,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
     Trajectory& p = plan.plan;
 
     bool afresh = false;  // ours: back off, then plan from a fresh straight line
+    bool pushed = false;  // ours: ... and not along it, the target was pushed (feasibility.push_limit)
     int stuck = 0;        // re-plans in a row whose plan does not reach the goal
     while (true) {  // line 3: until grasped
       if (tracker.targetInPregrasp()) {
@@ -141,10 +142,16 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
         tracker.report(Phase::kReplanning, p.cost, 0.0);
         if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
         const WorldState& now = tracker.current();
+        std::vector<Control> first = initialControls(planner, now);
+        std::vector<std::vector<Control>> others = approachAlternatives(planner, now);
+        if (pushed && !others.empty()) {  // ours: the straight push failed; do not repeat it
+          first = std::move(others.front());
+          others.erase(others.begin());
+        }
+        pushed = false;
         plan = tracker.timePlanning([&] {
-          return planner.optimize(now, initialControls(planner, now),
-                                  planner.options().feasibility.backoff_iterations, seed + call++,
-                                  approachAlternatives(planner, now));
+          return planner.optimize(now, first, planner.options().feasibility.backoff_iterations, seed + call++,
+                                  others);
         });
         continue;
       }
@@ -160,8 +167,10 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       std::optional<PbstoResult> overlapped;  // a re-plan ready at u0's end
       bool on_course = false, late = false;
       if (o.overlap) {
-        if (auto end = tracker.executeToLead(u0, dt, o.overlap_lead)) return tracker.finish(*end, "");
-        predicted = planner.predict(tracker.current(), u0, o.overlap_lead);
+        if (auto end = tracker.executeToLead(u0, dt, o.overlap_lead, o.overlap_velocity_window))
+          return tracker.finish(*end, "");
+        predicted = planner.predict(tracker.beforeLead(), tracker.current(), o.overlap_velocity_window, u0,
+                                    o.overlap_lead);
         p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
         if (p.states.size() > 1) p.states.erase(p.states.begin());
         on_course = !needsReplan(planner, p, *predicted);  // lines 8-10 on the prediction
@@ -185,7 +194,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       if (tracker.targetInPregrasp()) continue;  // grasped at the top of the loop
       if (pushedTarget(planner, target_before, now)) {  // ours: back off and plan afresh
         stuck = 0;
-        afresh = true;
+        afresh = pushed = true;
         continue;
       }
       // Overlapped: when the prediction held (the observed end within
@@ -203,6 +212,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       }
 
       if (!needsReplan(planner, p, now)) continue;  // line 14: n <- n - 1 (the erase above)
+      if (predicted) ++tracker.result().fallback_replans;
       tracker.report(Phase::kReplanning, p.cost, stateDeviation(p.states.front(), now));
       if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
       plan = tracker.timePlanning([&] {  // lines 11-12, with a fresh straight line beside the warm start

@@ -261,13 +261,11 @@ TEST(OnlineReplanning, BacksOffWhenPushingTheTargetOnlyWhenAsked) {
 
 
 // replan.overlap at no uncertainty: the planning world is the execution
-// world, so the re-plan made from the state predicted at the lead point is
-// the one the blocking run makes from the state observed at the action's
-// end, up to what the prediction cannot know: observations carry no
-// velocities, so it starts from rest (an object still sliding from a knock
-// ends elsewhere, and such an action falls back to a re-plan from the
-// observed state). The overlapped run executes the blocking run's controls,
-// none of its re-plans is late, and they are not charged to the budget.
+// world, so the state predicted at the lead point (from the observed poses
+// and their velocities over the last 50 ms) is the one observed at the
+// action's end, up to the finite differences, and the re-plan made from it
+// is the blocking run's. The overlapped run executes the blocking run's
+// controls, none of its re-plans is late, and they are not charged.
 TEST(OnlineReplanning, OverlappedRunExecutesTheBlockingRunsControls) {
   std::vector<std::vector<Control>> executed(2);
   std::vector<RunResult> results;
@@ -285,7 +283,6 @@ TEST(OnlineReplanning, OverlappedRunExecutesTheBlockingRunsControls) {
   ASSERT_EQ(executed[0].size(), executed[1].size());
   for (size_t t = 0; t < executed[0].size(); ++t)
     EXPECT_LT((executed[0][t] - executed[1][t]).cwiseAbs().maxCoeff(), 1e-3) << "action " << t;
-  EXPECT_GE(overlapped.replans, blocking.replans);
   EXPECT_EQ(overlapped.late_replans, 0);
   EXPECT_EQ(blocking.late_replans, 0);
   EXPECT_LT(overlapped.planning_charged_s, blocking.planning_charged_s);
@@ -318,6 +315,26 @@ TEST(OnlineReplanning, AReplanLongerThanTheLeadIsLateAndTheOldPlanRunsOn) {
   const size_t until = std::min(plans.size() > 1 ? taken_after[1] : executed.size(), plans[0].controls.size());
   EXPECT_GE(until, 2u);
   for (size_t t = 0; t < until; ++t) EXPECT_EQ(executed[t], plans[0].controls[t]) << "action " << t;
+}
+
+
+// replan.overlap_velocity_window: in two_objects the gripper knocks the box,
+// which is still sliding at some lead points. Predicted from rest it stops
+// there, the observed end deviates by more than SD_thresh and OR falls back
+// to the paper's re-plan from the observed state; predicted with the
+// velocities of the last 50 ms it slides on and nothing falls back.
+TEST(OnlineReplanning, ThePredictionCarriesTheObservedVelocities) {
+  std::vector<RunResult> results;
+  for (double window : {0.0, 0.05}) {
+    PlannerOptions o = plannerOptions();
+    o.replan.overlap = true;
+    o.replan.overlap_velocity_window = window;
+    Rig s(twoObjects(), o);
+    results.push_back(runOnlineReplanning(s.planner, s.world, 1, {}));
+    EXPECT_EQ(results.back().outcome, Outcome::kSucceeded) << results.back().message;
+  }
+  EXPECT_GE(results[0].fallback_replans, 1);
+  EXPECT_EQ(results[1].fallback_replans, 0);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ TEST(ExperimentCsv, RowsReadBackAsWritten) {
   r.replan_s_sumsq = 0.05;
   r.result.rollout_actions = 420;
   r.result.late_replans = 2;
+  r.result.fallback_replans = 1;
   const std::string path = ::testing::TempDir() + "/rows.csv";
   std::ofstream(path) << csvHeader() << "\n" << csvRow(r) << "\n" << "17,medium,OR,1,succ";  // a cut-off last row
   const auto rows = readCsv(path);
@@ -32,11 +33,13 @@ TEST(ExperimentCsv, RowsReadBackAsWritten) {
   EXPECT_EQ(rows[0].spec.key(), "17,medium,NR");
   EXPECT_EQ(csvRow(rows[0]), csvRow(r));
   EXPECT_EQ(rows[0].result.late_replans, 2);
+  EXPECT_EQ(rows[0].result.fallback_replans, 1);
 
-  // A study from before late_replans (docs/results/results_b8b4316 and
-  // older) reads with it as 0.
+  // A study from before late_replans (docs/results/results.csv and older)
+  // reads with it and fallback_replans as 0.
   const std::string header = csvHeader(), row = csvRow(r);
-  std::ofstream(path) << header.substr(0, header.rfind(',')) << "\n" << row.substr(0, row.rfind(',')) << "\n";
+  const auto cut = [](const std::string& line) { return line.substr(0, line.rfind(',', line.rfind(',') - 1)); };
+  std::ofstream(path) << cut(header) << "\n" << cut(row) << "\n";
   const auto old_rows = readCsv(path);
   ASSERT_EQ(old_rows.size(), 1u);
   EXPECT_EQ(old_rows[0].result.rollout_actions, 420);

@@ -47,6 +47,10 @@ class World {
   void readState(WorldState& out) const;
   // Poses as given, all velocities zero.
   void setState(const WorldState& state);
+  // After setState(now): the velocities of the robot's x, y, rotation and of
+  // every object from the poses' change since `earlier`, `window` seconds
+  // before (the fingers stay at rest).
+  void setVelocitiesFrom(const WorldState& earlier, const WorldState& now, double window);
   Snapshot snapshot() const;
   void restore(const Snapshot& snapshot);
 

@@ -63,11 +63,13 @@ class ExecutionTracker {
   // Executes u for Delta_t and observes. Returns an outcome if the run ends
   // here (an object dropped, the world failed, time ran out, a stop).
   std::optional<Outcome> execute(const Control& u, double duration);
-  // The same in two parts, for overlapped re-planning: u for duration - lead,
-  // then observe (current() is the state at the lead point); executeRest()
-  // runs the last `lead` seconds and accounts the whole action.
-  std::optional<Outcome> executeToLead(const Control& u, double duration, double lead);
+  // The same in parts, for overlapped re-planning: u for duration - lead,
+  // observing `window` seconds before the lead point (beforeLead()) and at it
+  // (current()); executeRest() runs the last `lead` seconds and accounts the
+  // whole action.
+  std::optional<Outcome> executeToLead(const Control& u, double duration, double lead, double window);
   std::optional<Outcome> executeRest();
+  const WorldState& beforeLead() const { return before_lead_; }
   // Before planning or acting: time limit and stop request.
   std::optional<Outcome> checkBudget();
 
@@ -106,8 +108,8 @@ class ExecutionTracker {
   int grasp_attempts_ = 0;
   // The action begun by executeToLead: its control, the rest, its start state.
   Control lead_control_ = Control::Zero();
-  double lead_rest_ = 0.0;
-  WorldState lead_start_;
+  double lead_rest_ = 0.0, lead_duration_ = 0.0;
+  WorldState lead_start_, before_lead_;
 };
 
 }  // namespace gic

@@ -25,23 +25,28 @@ class ExecutionWorld {
   // Commands zero velocity (every exit path of an executor calls it).
   virtual void stop() = 0;
 
-  // Overlapped re-planning (replan.overlap) runs one action in two calls,
-  // the caller re-planning between them. startAction applies u for its
-  // first `run_for` seconds and returns while u goes on; finishAction
-  // returns when `duration` seconds from the action's start are over. Here,
-  // for worlds whose time stands still while the caller plans (the
-  // in-process one), they are two execute() calls; the ROS world keeps
-  // streaming u in between and finishAction waits only for what is left.
+  // Overlapped re-planning (replan.overlap) runs one action in parts, the
+  // caller observing and re-planning between them. startAction applies u
+  // for its first `run_for` seconds and returns while u goes on;
+  // continueAction returns when `until` seconds from the action's start are
+  // over. Here, for worlds whose time stands still while the caller plans
+  // (the in-process one), the parts are execute() calls; the ROS world keeps
+  // streaming u in between and waits only for what is left.
   virtual bool startAction(const Control& u, double duration, double run_for, std::string& problem) {
+    (void)duration;
     pending_control_ = u;
-    pending_rest_ = duration - run_for;
+    pending_done_ = run_for;
     return execute(u, run_for, problem);
   }
-  virtual bool finishAction(std::string& problem) { return execute(pending_control_, pending_rest_, problem); }
+  virtual bool continueAction(double until, std::string& problem) {
+    const double part = until - pending_done_;
+    pending_done_ = until;
+    return part <= 0.0 || execute(pending_control_, part, problem);
+  }
 
  protected:
   Control pending_control_ = Control::Zero();
-  double pending_rest_ = 0.0;
+  double pending_done_ = 0.0;  // seconds of the action applied so far
 };
 
 }  // namespace gic

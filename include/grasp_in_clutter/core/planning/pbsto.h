@@ -70,9 +70,12 @@ class Pbsto {
 
   // Ours (replan.overlap): the state at the end of an action already under
   // way, `rest` seconds of u rolled out in the planning world from x,
-  // observed at the lead point (poses only, so from rest, as every rollout
-  // starts). x itself if the physics breaks. Not while optimize() runs.
-  WorldState predict(const WorldState& x, const Control& u, double rest);
+  // observed at the lead point, with the velocities of the change from
+  // `earlier`, observed `window` seconds before (window 0: from rest, as
+  // every rollout starts). x itself if the physics breaks. Not while
+  // optimize() runs.
+  WorldState predict(const WorldState& earlier, const WorldState& x, double window, const Control& u,
+                     double rest);
 
   // "Cost <= C_thresh implying success" (lines 2 and 8). Ours: the cost alone
   // cannot say that the target is in the gripper (w_phi phi^2 outweighs d^2

@@ -84,6 +84,10 @@ struct ReplanOptions {
   // robot waiting for each re-plan.
   bool overlap = false;
   double overlap_lead = 0.3;  // s, in (0, pbsto.control_duration)
+  // The prediction starts from the poses observed at the lead point and the
+  // velocities of their change over this last window before it [s] (an
+  // object still sliding from a knock slides on); 0: from rest.
+  double overlap_velocity_window = 0.05;
 };
 
 // Ours: what counts as "the target in the gripper" for Alg. 1 lines 2 and 8,

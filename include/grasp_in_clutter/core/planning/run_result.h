@@ -26,6 +26,7 @@ struct RunResult {
   bool grasped = false;        // after closing, the target is held
   int replans = 0;             // PBSTO calls after the initial plan
   int late_replans = 0;        // overlapped re-plans not ready at the action's end (replan.overlap)
+  int fallback_replans = 0;    // overlap: the observed end deviated from the prediction; re-planned from it
   int executed_actions = 0;
   double execution_cost = 0;   // Eq. (2) over the executed (observed) trajectory
   double initial_plan_s = 0;   // wall time of the first PBSTO call
