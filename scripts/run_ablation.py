@@ -44,6 +44,7 @@ VARIANTS = [
     ("fine", "4 fine samples of 8", {"pbsto.fine_samples": 4}),
     ("settle", "the planning world settles 0.2 s before the rollouts", {"pbsto.settle_time": 0.2}),
     ("robust", "robust rollouts, 3 worlds, re-rank 2, mean", {"robust.worlds": 3}),
+    ("push", "back off when an action pushes the target 2 cm", {"feasibility.push_limit": 0.02}),
 ]
 
 
