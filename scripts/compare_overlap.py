@@ -7,8 +7,8 @@ markdown table.
 
 Only the OR runs of each level that every file has are compared. Success is
 the paper's; held is of the successes; re-plans per run are means; elapsed
-is the mean over successes (robot time plus the planning the robot waited
-for), with its 95% half-width.
+is over successes (robot time plus the planning the robot waited for), the
+mean with its 95% half-width and the median.
 """
 import argparse
 import csv
@@ -25,10 +25,13 @@ def cell(rs):
     ok = [r for r in rs if r["success"] == "1"]
     elapsed = [float(r["elapsed_s"]) for r in ok]
     half = 1.96 * statistics.stdev(elapsed) / math.sqrt(len(elapsed)) if len(elapsed) > 1 else 0.0
-    count = lambda key: sum(int(r.get(key) or 0) for r in rs)  # noqa: E731 (older files lack the column)
+    def count(key):  # "–": the file predates the column
+        return str(sum(int(r[key]) for r in rs)) if key in rs[0] else "–"
     return [str(len(rs)), str(len(ok)), str(sum(r["grasped"] == "1" for r in ok)),
-            "%.1f" % (count("replans") / len(rs)), str(count("late_replans")), str(count("fallback_replans")),
+            "%.1f" % (sum(int(r["replans"]) for r in rs) / len(rs)), count("late_replans"),
+            count("fallback_replans"),
             "%.2f ± %.2f" % (statistics.mean(elapsed), half) if elapsed else "–",
+            "%.2f" % statistics.median(elapsed) if elapsed else "–",
             "%.1f" % statistics.mean(int(r["executed_actions"]) for r in ok) if ok else "–"]
 
 
@@ -43,8 +46,8 @@ def main():
         name, path = spec.split("=", 1)
         variants.append((name, rows(path)))
     print("| level | OR | runs | success | held | re-plans per run | late re-plans | fallbacks | "
-          "elapsed s (successes) | actions (successes) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+          "elapsed s, mean (successes) | elapsed s, median | actions, mean (successes) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for level in a.levels.split(","):
         keys = set.intersection(*[{k for k in v if k[1] == level} for _, v in variants])
         if not keys:
