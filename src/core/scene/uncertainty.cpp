@@ -66,6 +66,21 @@ Scene makePlanningScene(const Scene& execution_scene, UncertaintyLevel level,
     }
     if (!placed) o = truth;
   }
+  // An object kept as in the source scene (no draw fitted) can still overlap
+  // a neighbour drawn larger before it. The source scene has no overlap, so
+  // putting both of every overlapping pair back as in the source ends with
+  // none (each pass puts at least one more back). Scenes without such a
+  // pair, every one of the study's, are unchanged.
+  for (bool again = true; again;) {
+    again = false;
+    for (size_t i = 0; i < planning.objects.size(); ++i)
+      for (size_t j = i + 1; j < planning.objects.size(); ++j)
+        if (footprintsOverlap(planning.objects[i], planning.objects[j])) {
+          planning.objects[i] = execution_scene.objects[i];
+          planning.objects[j] = execution_scene.objects[j];
+          again = true;
+        }
+  }
   return planning;
 }
 
