@@ -18,6 +18,7 @@ feasibility:
   backoff_distance: 0.05
   backoff_iterations: 10
   stuck_replans: 0
+  push_limit: 0
 robust:
   worlds: 3
   candidates: 2
@@ -51,3 +52,6 @@ replan:
   close_advance_speed: 0.0
   grasp_attempts: 1
   charge_per_rollout_action: 0.0024
+  overlap: false
+  overlap_lead: 0.3
+  overlap_velocity_window: 0.05
