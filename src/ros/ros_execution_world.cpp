@@ -42,7 +42,7 @@ void RosExecutionWorld::streamWhileCoasting() {
           coasting_ = false;
           publish(Control::Zero());
         } else {
-          publish(coast_command_);
+          publish(ros::Time::now() < action_end_ ? coast_command_ : follow_up_);
         }
       }
     }
@@ -54,6 +54,10 @@ bool RosExecutionWorld::startAction(const Control& u, double duration, double ru
   action_start_ = ros::Time::now();
   action_end_ = action_start_ + ros::Duration(duration);
   pending_control_ = u;
+  {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    follow_up_ = Control::Zero();  // until the caller says what follows
+  }
   if (!hold(u, run_for, problem)) return false;
   coast(u);
   return true;
@@ -74,6 +78,11 @@ bool RosExecutionWorld::continueAction(double until, std::string& problem) {
   if (rest > 0.0 && !hold(pending_control_, rest, problem)) return false;
   if (part_end < action_end_) coast(pending_control_);  // more parts to come
   return true;
+}
+
+void RosExecutionWorld::setFollowUp(const Control& next) {
+  std::lock_guard<std::mutex> lock(command_mutex_);
+  follow_up_ = next;
 }
 
 void RosExecutionWorld::coast(const Control& u) {

@@ -51,6 +51,9 @@ class RosExecutionWorld : public ExecutionWorld {
   // request or a lost robot zeroes the stream at once, re-plan in flight or not.
   bool startAction(const Control& u, double duration, double run_for, std::string& problem) override;
   bool continueAction(double until, std::string& problem) override;
+  // From the action's end on, the stream commands `next` (the old plan's
+  // next control) while a late re-plan is still running.
+  void setFollowUp(const Control& next) override;
 
   // Set from the action server's thread: ends execute() early.
   void requestStop(bool stop) { stop_requested_ = stop; }
@@ -87,6 +90,7 @@ class RosExecutionWorld : public ExecutionWorld {
   std::mutex command_mutex_;  // a zero from stop() is never followed by a stale coast command
   bool coasting_ = false;
   Control coast_command_ = Control::Zero();
+  Control follow_up_ = Control::Zero();  // from action_end_ on
   ros::Time action_start_, action_end_;
   std::atomic<bool> shutdown_{false};
   std::thread streamer_;

@@ -173,6 +173,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
                                     o.overlap_lead);
         p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
         if (p.states.size() > 1) p.states.erase(p.states.begin());
+        tracker.setFollowUp(p.controls.empty() ? Control::Zero() : p.controls.front());  // if late
         on_course = !needsReplan(planner, p, *predicted);  // lines 8-10 on the prediction
         if (!on_course && !planner.graspReady(*predicted)) {
           tracker.report(Phase::kReplanning, p.cost, stateDeviation(p.states.front(), *predicted));

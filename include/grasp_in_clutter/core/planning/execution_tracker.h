@@ -70,6 +70,8 @@ class ExecutionTracker {
   std::optional<Outcome> executeToLead(const Control& u, double duration, double lead, double window);
   std::optional<Outcome> executeRest();
   const WorldState& beforeLead() const { return before_lead_; }
+  // What the world commands after the action's end while a late re-plan runs.
+  void setFollowUp(const Control& next) { world_.setFollowUp(next); }
   // Before planning or acting: time limit and stop request.
   std::optional<Outcome> checkBudget();
 

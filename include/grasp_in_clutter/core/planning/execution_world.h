@@ -38,6 +38,10 @@ class ExecutionWorld {
     pending_done_ = run_for;
     return execute(u, run_for, problem);
   }
+  // What to command from the action's end on if the caller is still busy
+  // then (a late re-plan): the plan in force's next control, or zero. Only a
+  // world whose time runs while the caller plans needs it.
+  virtual void setFollowUp(const Control& next) { (void)next; }
   virtual bool continueAction(double until, std::string& problem) {
     const double part = until - pending_done_;
     pending_done_ = until;
