@@ -128,7 +128,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
     Trajectory& p = plan.plan;
 
     bool afresh = false;  // ours: back off, then plan from a fresh straight line
-    bool pushed = false;  // ours: ... and not along it, the target was pushed (feasibility.push_limit)
+    bool pushed = false;  // ours: that plan leaves the straight line out (it pushed the target; push_limit)
     int stuck = 0;        // re-plans in a row whose plan does not reach the goal
     while (true) {  // line 3: until grasped
       if (tracker.targetInPregrasp()) {
