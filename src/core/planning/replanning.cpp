@@ -90,6 +90,45 @@ bool pushedTarget(const Pbsto& planner, const Eigen::Vector2d& target_before, co
   return limit > 0.0 && moved.norm() > limit;
 }
 
+// Ours (replan.overlap): one action of the plan in force `p`, re-planning
+// while it runs. Observes `overlap_lead` before its end, predicts the end
+// (Pbsto::predict), shifts `p` (lines 5-6) and applies lines 8-10 to the
+// prediction; if they ask for a re-plan, runs line 12 from the prediction
+// before the rest of the action. What happened goes to `step`; an outcome
+// if the run ends during the action.
+struct OverlappedAction {
+  std::optional<WorldState> predicted;  // the state predicted at the action's end
+  std::optional<PbstoResult> replan;    // a re-plan ready at the action's end
+  bool on_course = false;               // the prediction needed no re-plan
+  bool late = false;                    // a re-plan was needed but would not have been ready
+};
+
+std::optional<Outcome> runOverlappedAction(Pbsto& planner, ExecutionTracker& tracker, Trajectory& p,
+                                           std::uint64_t seed, std::uint64_t& call, OverlappedAction& step) {
+  const ReplanOptions& o = planner.options().replan;
+  const Control u0 = p.controls.front();
+  if (auto end = tracker.executeToLead(u0, planner.options().pbsto.control_duration, o.overlap_lead,
+                                       o.overlap_velocity_window))
+    return end;
+  step.predicted = planner.predict(tracker.beforeLead(), tracker.current(), o.overlap_velocity_window, u0,
+                                   o.overlap_lead);
+  p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
+  if (p.states.size() > 1) p.states.erase(p.states.begin());
+  tracker.setFollowUp(p.controls.empty() ? Control::Zero() : p.controls.front());  // if late
+  step.on_course = !needsReplan(planner, p, *step.predicted);  // lines 8-10 on the prediction
+  if (!step.on_course && !planner.graspReady(*step.predicted)) {
+    tracker.report(Phase::kReplanning, p.cost, stateDeviation(p.states.front(), *step.predicted));
+    step.replan = tracker.timeOverlappedPlanning(
+        [&] {
+          return planner.optimize(*step.predicted, warmStart(planner, p), o.few_iterations, seed + call++,
+                                  {initialControls(planner, *step.predicted)});
+        },
+        o.overlap_lead);
+    step.late = !step.replan;
+  }
+  return tracker.executeRest();
+}
+
 // Runs `body`, turning an exception into an error result: the tracker's
 // destructor has already stopped the robot when this returns. PBSTO polls the
 // run's stop request between its iterations while the body runs.
@@ -160,34 +199,13 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
                                                 o.initial_speed, dt));
       tracker.report(Phase::kExecuting, p.cost, 0.0);
       const Eigen::Vector2d target_before = tracker.current().objects[target].position.head<2>();
-      const Control u0 = p.controls.front();
-      // Ours (replan.overlap): observe at the lead point, predict u0's end
-      // and re-plan from the prediction while u0 runs on.
-      std::optional<WorldState> predicted;
-      std::optional<PbstoResult> overlapped;  // a re-plan ready at u0's end
-      bool on_course = false, late = false;
+      // Ours (replan.overlap): re-plan from the predicted end while u0 runs.
+      OverlappedAction overlap;
       if (o.overlap) {
-        if (auto end = tracker.executeToLead(u0, dt, o.overlap_lead, o.overlap_velocity_window))
+        if (auto end = runOverlappedAction(planner, tracker, p, seed, call, overlap))
           return tracker.finish(*end, "");
-        predicted = planner.predict(tracker.beforeLead(), tracker.current(), o.overlap_velocity_window, u0,
-                                    o.overlap_lead);
-        p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
-        if (p.states.size() > 1) p.states.erase(p.states.begin());
-        tracker.setFollowUp(p.controls.empty() ? Control::Zero() : p.controls.front());  // if late
-        on_course = !needsReplan(planner, p, *predicted);  // lines 8-10 on the prediction
-        if (!on_course && !planner.graspReady(*predicted)) {
-          tracker.report(Phase::kReplanning, p.cost, stateDeviation(p.states.front(), *predicted));
-          overlapped = tracker.timeOverlappedPlanning(
-              [&] {
-                return planner.optimize(*predicted, warmStart(planner, p), o.few_iterations, seed + call++,
-                                        {initialControls(planner, *predicted)});
-              },
-              o.overlap_lead);
-          late = !overlapped;
-        }
-        if (auto end = tracker.executeRest()) return tracker.finish(*end, "");
       } else {
-        if (auto end = tracker.execute(u0, dt)) return tracker.finish(*end, "");  // line 4
+        if (auto end = tracker.execute(p.controls.front(), dt)) return tracker.finish(*end, "");  // line 4
         p.controls.erase(p.controls.begin());  // line 5
         if (p.states.size() > 1) p.states.erase(p.states.begin());  // line 6
       }
@@ -203,17 +221,17 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       // plan in force if none was needed or it came late (its next control
       // runs, as on the robot). Otherwise the paper's re-plan from the
       // observed state, below.
-      if (predicted && stateDeviation(*predicted, now) <= o.state_deviation_threshold) {
-        if (overlapped) {
-          plan = std::move(*overlapped);
+      if (overlap.predicted && stateDeviation(*overlap.predicted, now) <= o.state_deviation_threshold) {
+        if (overlap.replan) {
+          plan = std::move(*overlap.replan);
           if (countStuck(planner, p, stuck)) afresh = true;
           continue;
         }
-        if (on_course || late) continue;
+        if (overlap.on_course || overlap.late) continue;
       }
 
       if (!needsReplan(planner, p, now)) continue;  // line 14: n <- n - 1 (the erase above)
-      if (predicted) ++tracker.result().fallback_replans;
+      if (overlap.predicted) ++tracker.result().fallback_replans;
       tracker.report(Phase::kReplanning, p.cost, stateDeviation(p.states.front(), now));
       if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
       plan = tracker.timePlanning([&] {  // lines 11-12, with a fresh straight line beside the warm start
