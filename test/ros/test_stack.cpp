@@ -43,6 +43,29 @@ struct Stack {
   bool waitFor(const std::function<bool()>& condition, double seconds) { return gic::test::waitFor(condition, seconds); }
   // Scene 3 afresh, once the estimator reports it.
   void reloadScene() { ASSERT_EQ(scene.load(3, "none"), ""); }
+  // Sends an OR goal and waits until its feedback reports `phase` after the
+  // first executed action.
+  bool startGoalUntil(const std::string& phase) {
+    auto reached = std::make_shared<std::atomic<bool>>(false);
+    GraspInClutterGoal goal;
+    goal.target = "target";
+    client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+                    [reached, phase](const grasp_in_clutter::GraspInClutterFeedbackConstPtr& f) {
+                      if (f->phase == phase && f->executed_actions >= 1) *reached = true;
+                    });
+    return waitFor([reached] { return reached->load(); }, 60.0);
+  }
+  // The last /cmd_vel came after `since` and is zero (call with mutex held).
+  bool twistZeroSince(const ros::WallTime& since) const {
+    return last_twist_time > since && last_twist.linear.x == 0.0 && last_twist.linear.y == 0.0 &&
+           last_twist.angular.z == 0.0;
+  }
+  // Starts (clearing it) or stops recording the planner's command stream.
+  void record(bool on) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (on) commands.clear();
+    recording = on;
+  }
   GraspInClutterResult run(uint8_t strategy) {
     GraspInClutterGoal goal;
     goal.target = "target";
@@ -121,14 +144,7 @@ TEST(Stack, BaseControllerMovesTheGripperAtTheCommandedVelocity) {
 
 TEST(Stack, CancelStopsTheBaseWithinHalfASecond) {
   stack->reloadScene();
-  std::atomic<bool> executing{false};
-  GraspInClutterGoal goal;
-  goal.target = "target";
-  stack->client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
-                         [&](const grasp_in_clutter::GraspInClutterFeedbackConstPtr& f) {
-                           if (f->phase == "EXECUTING" && f->executed_actions >= 1) executing = true;
-                         });
-  ASSERT_TRUE(stack->waitFor([&] { return executing.load(); }, 60.0));
+  ASSERT_TRUE(stack->startGoalUntil("EXECUTING"));
   ASSERT_TRUE(stack->waitFor([&] {
     std::lock_guard<std::mutex> l(stack->mutex);
     return std::hypot(stack->last_twist.linear.x, stack->last_twist.linear.y) > 1e-4;
@@ -137,8 +153,7 @@ TEST(Stack, CancelStopsTheBaseWithinHalfASecond) {
   const ros::WallTime cancelled = ros::WallTime::now();
   const bool zero = stack->waitFor([&] {
     std::lock_guard<std::mutex> l(stack->mutex);
-    return stack->last_twist_time > cancelled && stack->last_twist.linear.x == 0.0 &&
-           stack->last_twist.linear.y == 0.0 && stack->last_twist.angular.z == 0.0;
+    return stack->twistZeroSince(cancelled);
   }, 0.5);
   EXPECT_TRUE(zero) << "cmd_vel not zero 0.5 s after the cancel";
   ASSERT_TRUE(stack->client.waitForResult(ros::Duration(10.0)));
@@ -155,11 +170,7 @@ bool isZero(const grasp_in_clutter::GripperVelocity& v) {
 // pauses for a re-plan: no gap over 0.1 s, no zero command.
 TEST(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream) {
   stack->reloadScene();
-  {
-    std::lock_guard<std::mutex> l(stack->mutex);
-    stack->commands.clear();
-    stack->recording = true;
-  }
+  stack->record(true);
   const ros::WallTime sent = ros::WallTime::now();
   const auto r = stack->run(GraspInClutterGoal::ONLINE_REPLANNING);
   const double wall = (ros::WallTime::now() - sent).toSec();
@@ -196,20 +207,12 @@ TEST(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream) {
 // REPLANNING after the first action) still zeroes /cmd_vel within 0.5 s.
 TEST(Stack, CancelDuringAReplanStopsTheBaseWithinHalfASecond) {
   stack->reloadScene();
-  std::atomic<bool> replanning{false};
-  GraspInClutterGoal goal;
-  goal.target = "target";
-  stack->client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
-                         [&](const grasp_in_clutter::GraspInClutterFeedbackConstPtr& f) {
-                           if (f->phase == "REPLANNING" && f->executed_actions >= 1) replanning = true;
-                         });
-  ASSERT_TRUE(stack->waitFor([&] { return replanning.load(); }, 60.0)) << "no re-plan after the first move";
+  ASSERT_TRUE(stack->startGoalUntil("REPLANNING")) << "no re-plan after the first move";
   stack->client.cancelGoal();
   const ros::WallTime cancelled = ros::WallTime::now();
   const bool zero = stack->waitFor([&] {
     std::lock_guard<std::mutex> l(stack->mutex);
-    return stack->last_twist_time > cancelled && stack->last_twist.linear.x == 0.0 &&
-           stack->last_twist.linear.y == 0.0 && stack->last_twist.angular.z == 0.0;
+    return stack->twistZeroSince(cancelled);
   }, 0.5);
   EXPECT_TRUE(zero) << "cmd_vel not zero 0.5 s after the cancel";
   ASSERT_TRUE(stack->client.waitForResult(ros::Duration(10.0)));
@@ -228,36 +231,21 @@ TEST(Stack, GraspsWithNaiveReplanning) {
 // E_STOPPED.
 TEST(Stack, EStopDuringAReplanZeroesTheCommandStreamWithinHalfASecond) {
   stack->reloadScene();
-  std::atomic<bool> replanning{false};
-  GraspInClutterGoal goal;
-  goal.target = "target";
-  stack->client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
-                         [&](const grasp_in_clutter::GraspInClutterFeedbackConstPtr& f) {
-                           if (f->phase == "REPLANNING" && f->executed_actions >= 1) replanning = true;
-                         });
-  ASSERT_TRUE(stack->waitFor([&] { return replanning.load(); }, 60.0)) << "no re-plan after the first move";
-  {
-    std::lock_guard<std::mutex> l(stack->mutex);
-    stack->commands.clear();
-    stack->recording = true;
-  }
+  ASSERT_TRUE(stack->startGoalUntil("REPLANNING")) << "no re-plan after the first move";
+  stack->record(true);
   std_msgs::Bool press;
   press.data = true;
   const ros::WallTime pressed = ros::WallTime::now();
   stack->estop_pub.publish(press);
   const bool zero = stack->waitFor([&] {
     std::lock_guard<std::mutex> l(stack->mutex);
-    const bool twist_zero = stack->last_twist_time > pressed && stack->last_twist.linear.x == 0.0 &&
-                            stack->last_twist.linear.y == 0.0 && stack->last_twist.angular.z == 0.0;
-    return twist_zero && !stack->commands.empty() && isZero(stack->commands.back().velocity);
+    return stack->twistZeroSince(pressed) && !stack->commands.empty() &&
+           isZero(stack->commands.back().velocity);
   }, 0.5);
   EXPECT_TRUE(zero) << "cmd_vel or the planner's gripper_velocity not zero 0.5 s after the e-stop";
   ASSERT_TRUE(stack->client.waitForResult(ros::Duration(10.0)));
   EXPECT_EQ(stack->client.getResult()->outcome, GraspInClutterResult::E_STOPPED);
-  {
-    std::lock_guard<std::mutex> l(stack->mutex);
-    stack->recording = false;
-  }
+  stack->record(false);
   press.data = false;  // the last test: nothing after it needs the release to have arrived
   stack->estop_pub.publish(press);
 }

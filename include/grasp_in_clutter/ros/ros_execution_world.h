@@ -84,7 +84,7 @@ class RosExecutionWorld : public ExecutionWorld {
   std::atomic<bool> stop_requested_{false};
 
   // The command thread of overlapped re-planning: publishes coast_command_
-  // while coasting_ (between startAction and finishAction).
+  // while coasting_ (between the parts of an action: startAction, continueAction).
   void streamWhileCoasting();
   void coast(const Control& u);  // start the stream with u
   std::mutex command_mutex_;  // a zero from stop() is never followed by a stale coast command
