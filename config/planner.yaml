@@ -41,6 +41,7 @@ pbsto:                   # Alg. 1
 replan:                  # Alg. 2 and 3
   many_iterations: 50
   few_iterations: 1
+  fresh_line: true       # ours: OR re-plans also roll out a fresh straight line beside the warm start (false = the paper)
   state_deviation_threshold: 0.5  # SD_thresh (see src/core/planning/state_deviation.cpp for the norm)
   initial_actions: 6
   initial_speed: 0.04    # m/s
@@ -48,6 +49,7 @@ replan:                  # Alg. 2 and 3
   close_duration: 2.0    # ours [s]: fingers at 0.05 m/s close 0.12 m onto a 3 cm box in 0.9 s
   close_rate: -0.1       # ours [m/s] of opening
   close_advance_speed: 0.0   # ours [m/s]: forward along the fingers while closing; 0.02 did not grasp more in the study (README)
+  close_turns_deg: []    # ours: before closing, predict the closing here and after turning about the target by these angles; turn to the first that holds ([] = the paper)
   grasp_attempts: 2      # ours: closings before NOT_HELD; between them: re-open, back off, plan again
   charge_per_rollout_action: 0.0024  # ours [s]: planning charged to time_limit per simulated rollout action (bench_planner seconds_per_rollout_action), not by wall time: a study gives the same outcomes on a busy machine. The planner nodelet always charges wall time.
   overlap: false         # ours (issue 10): re-plan from the predicted end of the running action while it runs (README, "Overlapped re-planning"); false: Alg. 2, the robot waits

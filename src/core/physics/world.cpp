@@ -1,5 +1,6 @@
 #include "grasp_in_clutter/core/physics/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -212,6 +213,18 @@ bool World::fingersTouch(int object) const {
     }
   }
   return touch[0] && touch[1];
+}
+
+bool World::closeGripper(int object, const Control& closing, double duration) {
+  constexpr int kWindow = 10;
+  const int steps = std::max(kWindow, model_->stepsFor(duration));
+  if (!stepPhysics(closing, steps - kWindow).ok) return false;
+  int touching = 0;
+  for (int s = 0; s < kWindow; ++s) {
+    if (!stepPhysics(closing, 1).ok) return false;
+    touching += fingersTouch(object);
+  }
+  return touching > kWindow / 2;
 }
 
 }  // namespace gic

@@ -63,6 +63,12 @@ void ExecutionTracker::recordReplan(double wall_seconds, const PbstoResult& plan
   ++result_.replans;
 }
 
+void ExecutionTracker::chargePrediction(double wall_seconds, int rollout_actions) {
+  planning_s_ += options_.charge_per_rollout_action > 0.0 ? rollout_actions * options_.charge_per_rollout_action
+                                                          : wall_seconds;
+  result_.rollout_actions += rollout_actions;
+}
+
 double ExecutionTracker::elapsed() const { return planning_s_ + robot_s_; }
 
 std::optional<Outcome> ExecutionTracker::checkBudget() {
@@ -139,15 +145,19 @@ std::optional<Outcome> ExecutionTracker::executeRest() {
   return std::nullopt;
 }
 
+Control ExecutionTracker::closingControl(double heading) const {
+  // close_advance_speed > 0: forward along the fingers while they close, to
+  // push the target against the palm (0 in config: it did not grasp more).
+  const double v = options_.close_advance_speed;
+  return Control(v * std::cos(heading), v * std::sin(heading), 0.0, options_.close_rate);
+}
+
 bool ExecutionTracker::targetInPregrasp() const { return planner_.graspReady(current_); }
 
 std::optional<RunResult> ExecutionTracker::grasp() {
   report(Phase::kGrasping, 0.0, 0.0);
-  // close_advance_speed > 0: forward along the fingers while they close, to
-  // push the target against the palm (0 in config: it did not grasp more).
-  const double heading = current_.robot[kRobotRotation], v = options_.close_advance_speed;
-  const Control closing(v * std::cos(heading), v * std::sin(heading), 0.0, options_.close_rate);
-  result_.grasped = world_.closeGripper(cost_.target(), closing, options_.close_duration);
+  result_.grasped = world_.closeGripper(cost_.target(), closingControl(current_.robot[kRobotRotation]),
+                                       options_.close_duration);
   ++grasp_attempts_;
   // An object can leave the table while the gripper closes (three runs of
   // the old study ended "succeeded" with one off the table): that is a drop.

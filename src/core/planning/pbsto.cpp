@@ -129,6 +129,16 @@ WorldState Pbsto::predict(const WorldState& earlier, const WorldState& x, double
   return world.state();
 }
 
+bool Pbsto::predictClosing(const WorldState& x, const std::vector<Control>& turn, double duration,
+                           const Control& closing, double close_duration) {
+  World& world = *worlds_.front();
+  world.setState(x);
+  for (const Control& u : turn)
+    if (!world.step(u, duration).ok || predictsFailure(world.state())) return false;
+  const bool held = world.closeGripper(cost_.target(), closing, close_duration);
+  return held && !predictsFailure(world.state());
+}
+
 bool Pbsto::reachesGoal(const WorldState& final_state, double cost) const {
   return cost <= options_.pbsto.cost_threshold && graspReady(final_state);
 }

@@ -114,6 +114,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   const YamlFields replan = doc.map("replan");
   o.replan.many_iterations = atLeast(replan, "many_iterations", 0);
   o.replan.few_iterations = atLeast(replan, "few_iterations", 0);
+  o.replan.fresh_line = replan.flag("fresh_line", o.replan.fresh_line);
   o.replan.state_deviation_threshold = nonNegative(replan, "state_deviation_threshold");
   o.replan.initial_actions = atLeast(replan, "initial_actions", 1);
   o.replan.initial_speed = positive(replan, "initial_speed");
@@ -123,6 +124,16 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   if (o.replan.close_rate >= 0.0)
     throw InputError(path, replan.fieldPath("close_rate"), "must be negative (closing)");
   o.replan.close_advance_speed = nonNegative(replan, "close_advance_speed");
+  if (replan.has("close_turns_deg")) {
+    const YAML::Node turns = replan.sequence("close_turns_deg");
+    for (size_t i = 0; i < turns.size(); ++i) {
+      double degrees = 0.0;
+      if (!YAML::convert<double>::decode(turns[i], degrees) || !(std::abs(degrees) <= 180.0) || degrees == 0.0)
+        throw InputError(path, replan.fieldPath("close_turns_deg") + "[" + std::to_string(i) + "]",
+                         "must be a number of degrees in [-180, 180], not 0 (closing in place is always tried first)");
+      o.replan.close_turns.push_back(degrees * M_PI / 180.0);
+    }
+  }
   o.replan.charge_per_rollout_action = nonNegative(replan, "charge_per_rollout_action");
   o.replan.grasp_attempts = atLeast(replan, "grasp_attempts", 1);
   o.replan.overlap = replan.flag("overlap", o.replan.overlap);

@@ -1,10 +1,13 @@
 #include "grasp_in_clutter/core/planning/replanning.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <optional>
 
 #include "grasp_in_clutter/core/planning/approach_paths.h"
+#include "grasp_in_clutter/core/planning/closing_turns.h"
 #include "grasp_in_clutter/core/planning/execution_tracker.h"
 #include "grasp_in_clutter/core/planning/state_deviation.h"
 #include "grasp_in_clutter/core/planning/straight_line.h"
@@ -33,6 +36,12 @@ std::vector<std::vector<Control>> approachAlternatives(const Pbsto& planner, con
                                      {angle, o.approach.via_distance}, o.replan.initial_actions,
                                      o.replan.initial_speed, o.pbsto.control_duration));
   return paths;
+}
+
+// Ours (replan.fresh_line): line 12's candidates beside the warm start.
+std::vector<std::vector<Control>> replanAlternatives(const Pbsto& planner, const WorldState& x) {
+  if (!planner.options().replan.fresh_line) return {};
+  return {initialControls(planner, x)};
 }
 
 // No candidate of the last PBSTO call was safe (feasibility.reject_unsafe):
@@ -121,12 +130,51 @@ std::optional<Outcome> runOverlappedAction(Pbsto& planner, ExecutionTracker& tra
     step.replan = tracker.timeOverlappedPlanning(
         [&] {
           return planner.optimize(*step.predicted, warmStart(planner, p), o.few_iterations, seed + call++,
-                                  {initialControls(planner, *step.predicted)});
+                                  replanAlternatives(planner, *step.predicted));
         },
         o.overlap_lead);
     step.late = !step.replan;
   }
   return tracker.executeRest();
+}
+
+// Ours (replan.close_turns_deg): the target is in the pre-grasp region.
+// Before the gripper closes, the planning world predicts the closing where it
+// is and, if that would not hold the target, after each turn about the
+// target; the gripper turns to the first predicted to hold (none: it stays).
+// The predictions are charged to the budget like rollouts.
+std::optional<Outcome> turnForClosing(Pbsto& planner, ExecutionTracker& tracker) {
+  const ReplanOptions& o = planner.options().replan;
+  if (o.close_turns.empty()) return std::nullopt;
+  constexpr double kStep = 0.25;                // s per control of a turn
+  constexpr double kStepAngle = M_PI / 12.0;    // 15 degrees per control: 1 rad/s, 5 cm/s at the grasp point
+  const double dt = planner.options().pbsto.control_duration;
+  const auto start = std::chrono::steady_clock::now();
+  const WorldState x = tracker.current();
+  const double heading = x.robot[kRobotRotation];
+  double simulated = o.close_duration;
+  bool turned = false;
+  std::vector<Control> turn;
+  if (!planner.predictClosing(x, {}, kStep, tracker.closingControl(heading), o.close_duration)) {
+    for (double angle : o.close_turns) {
+      const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(angle) / kStepAngle - 1e-9)));
+      turn = turnAboutObject(planner.model(), x, planner.cost().target(), angle, steps, kStep);
+      simulated += steps * kStep + o.close_duration;
+      if (planner.predictClosing(x, turn, kStep, tracker.closingControl(heading + angle), o.close_duration)) {
+        turned = true;
+        break;
+      }
+    }
+  }
+  tracker.chargePrediction(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+      static_cast<int>(std::ceil(simulated / dt - 1e-9)));
+  if (!turned) return std::nullopt;
+  ++tracker.result().closing_turns;
+  tracker.report(Phase::kGrasping, 0.0, 0.0);
+  for (const Control& u : turn)
+    if (auto end = tracker.execute(u, kStep)) return end;
+  return std::nullopt;
 }
 
 // Runs `body`, turning an exception into an error result: the tracker's
@@ -171,6 +219,8 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
     int stuck = 0;        // re-plans in a row whose plan does not reach the goal
     while (true) {  // line 3: until grasped
       if (tracker.targetInPregrasp()) {
+        if (auto end = turnForClosing(planner, tracker)) return tracker.finish(*end, "");
+        if (!tracker.targetInPregrasp()) continue;  // the turn moved it out: plan again
         if (auto done = tracker.grasp()) return *done;
         afresh = true;  // not held: the gripper is open again
       }
@@ -234,9 +284,9 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       if (overlap.predicted) ++tracker.result().fallback_replans;
       tracker.report(Phase::kReplanning, p.cost, stateDeviation(p.states.front(), now));
       if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
-      plan = tracker.timePlanning([&] {  // lines 11-12, with a fresh straight line beside the warm start
+      plan = tracker.timePlanning([&] {  // lines 11-12 (and ours: a fresh straight line beside the warm start)
         return planner.optimize(now, warmStart(planner, p), o.few_iterations, seed + call++,
-                                {initialControls(planner, now)});
+                                replanAlternatives(planner, now));
       });
       if (countStuck(planner, p, stuck)) afresh = true;
     }
@@ -252,6 +302,8 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
     tracker.observe();
     for (std::uint64_t call = 0;; ++call) {  // line 1: until grasped
       if (tracker.targetInPregrasp()) {
+        if (auto end = turnForClosing(planner, tracker)) return tracker.finish(*end, "");
+        if (!tracker.targetInPregrasp()) continue;  // the turn moved it out: plan again
         if (auto done = tracker.grasp()) return *done;
         // not held: the gripper is open again; back off and plan afresh
         if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");

@@ -72,17 +72,17 @@ RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world_options,
 std::string csvHeader() {
   return "scene_seed,level,planner,success,outcome,grasped,replans,execution_cost,elapsed_s,"
          "initial_plan_s,mean_replan_s,dropped,executed_actions,replan_s_sum,replan_s_sumsq,"
-         "unstable_rollouts,planning_charged_s,rollout_actions,late_replans,fallback_replans";
+         "unstable_rollouts,planning_charged_s,rollout_actions,late_replans,fallback_replans,closing_turns";
 }
 
 namespace {
-// Older headers read too, the missing columns as 0: before fallback_replans
-// (the first overlap study), before late_replans (issue 10; the studies of
+// Older headers read too, the missing columns as 0: before closing_turns
+// (the overlap study), before fallback_replans (the first overlap study), before late_replans (issue 10; the studies of
 // b8b4316 and e6e86f7), and before
 // planning_charged_s and rollout_actions (5cdb0f8 and earlier).
 bool legacyCsvHeader(const std::string& line) {
   const std::string h = csvHeader();
-  return line == h.substr(0, h.find(",fallback_replans")) || line == h.substr(0, h.find(",late_replans")) ||
+  return line == h.substr(0, h.find(",closing_turns")) || line == h.substr(0, h.find(",fallback_replans")) || line == h.substr(0, h.find(",late_replans")) ||
          line == h.substr(0, h.find(",planning_charged_s"));
 }
 }  // namespace
@@ -99,7 +99,7 @@ std::string csvRow(const RunRecord& r) {
       << formatExact(mean_replan) << "," << dropped << "," << x.executed_actions << ","
       << formatExact(r.replan_s_sum) << "," << formatExact(r.replan_s_sumsq) << ","
       << x.unstable_rollouts << "," << formatExact(x.planning_charged_s) << "," << x.rollout_actions << ","
-      << x.late_replans << "," << x.fallback_replans;
+      << x.late_replans << "," << x.fallback_replans << "," << x.closing_turns;
   return out.str();
 }
 
@@ -165,6 +165,7 @@ std::vector<RunRecord> readCsv(const std::string& path) {
       }
       if (f.size() > 18) r.result.late_replans = std::stoi(f[18]);
       if (f.size() > 19) r.result.fallback_replans = std::stoi(f[19]);
+      if (f.size() > 20) r.result.closing_turns = std::stoi(f[20]);
       records.push_back(r);
     } catch (const std::exception& e) {
       throw InputError(path, "line " + std::to_string(number), e.what());

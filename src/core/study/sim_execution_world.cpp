@@ -37,18 +37,7 @@ bool SimExecutionWorld::execute(const Control& u, double duration, std::string& 
 }
 
 bool SimExecutionWorld::closeGripper(int object, const Control& closing, double duration) {
-  // Held: both fingers touch the object in most of the last ten physics
-  // steps (the execution noise breaks a squeezed contact for a step now and
-  // then, so one instant says little).
-  constexpr int kWindow = 10;
-  const int steps = std::max(kWindow, world_.worldModel().stepsFor(duration));
-  if (!world_.stepPhysics(closing, steps - kWindow).ok) return false;
-  int touching = 0;
-  for (int s = 0; s < kWindow; ++s) {
-    if (!world_.stepPhysics(closing, 1).ok) return false;
-    touching += world_.fingersTouch(object);
-  }
-  return touching > kWindow / 2;
+  return world_.closeGripper(object, closing, duration);
 }
 
 }  // namespace gic

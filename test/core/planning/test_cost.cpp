@@ -142,6 +142,11 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
   }
   std::ofstream(bad) << std::string(text).replace(text.find("push_limit: 0 "), 13, "push_limit: -1");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.push_limit", "negative"});
+  for (const char* turn : {"0", "200", "round"}) {
+    std::ofstream(bad) << std::string(text).replace(text.find("close_turns_deg: []"), 19,
+                                                    std::string("close_turns_deg: [") + turn + "]");
+    test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "replan.close_turns_deg[0]", "[-180, 180]"});
+  }
   EXPECT_FALSE(o.replan.overlap);  // the study is the paper's blocking Alg. 2
   std::ofstream(bad) << std::string(text).replace(text.find("overlap_lead: 0.3"), 17, "overlap_lead: 1.0");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "replan.overlap_lead", "control_duration"});
@@ -164,7 +169,9 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_EQ(paper.feasibility.push_limit, 0.0);
   EXPECT_TRUE(paper.approach.angles.empty());
   EXPECT_EQ(paper.pbsto.settle_time, 0.0);
-  const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "clear_between_fingers:", "reject_unsafe:",
+  EXPECT_FALSE(paper.replan.fresh_line);
+  EXPECT_TRUE(paper.replan.close_turns.empty());
+  const char* levers[] = {"fresh_line:", "close_turns_deg:", "angles_deg:", "settle_time:", "w_clear:", "w_target:", "clear_between_fingers:", "reject_unsafe:",
                           "worlds:", "update:", "grasp_attempts:", "fine_samples:", "stuck_replans:",
                           "push_limit:"};
   auto lines = [](const std::string& path) {

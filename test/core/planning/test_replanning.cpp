@@ -220,6 +220,26 @@ TEST(OnlineReplanning, BacksOffWhenStuckOnlyWhenAsked) {
 }
 
 
+// replan.fresh_line, both positions: with no iterations and no samples a
+// re-plan rolls out its candidates only, the warm start (line 11) and, when
+// asked, a fresh straight line from the observed state beside it. The
+// speed is too low to reach the goal, so OR re-plans after every action.
+TEST(OnlineReplanning, RollsOutAFreshStraightLineBesideTheWarmStartOnlyWhenAsked) {
+  for (bool fresh : {false, true}) {
+    PlannerOptions o = plannerOptions();
+    o.replan.initial_speed = 0.002;
+    o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
+    o.replan.time_limit = 6.0;
+    o.replan.fresh_line = fresh;
+    o.feasibility.stuck_replans = 0;
+    o.approach.angles.clear();
+    Rig s(twoObjects(), o);
+    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, {});
+    ASSERT_GE(r.replans, 3) << r.message;
+    for (int rollouts : r.replan_rollouts) EXPECT_EQ(rollouts, fresh ? 2 : 1);
+  }
+}
+
 // feasibility.push_limit: with no iterations and no approach paths, OR's plan
 // is the straight line through two_objects' box, which pushes the box into
 // the target and the target ahead of the palm. With the lever on, every action

@@ -26,6 +26,7 @@ TEST(ExperimentCsv, RowsReadBackAsWritten) {
   r.result.rollout_actions = 420;
   r.result.late_replans = 2;
   r.result.fallback_replans = 1;
+  r.result.closing_turns = 1;
   const std::string path = ::testing::TempDir() + "/rows.csv";
   std::ofstream(path) << csvHeader() << "\n" << csvRow(r) << "\n" << "17,medium,OR,1,succ";  // a cut-off last row
   const auto rows = readCsv(path);
@@ -34,16 +35,27 @@ TEST(ExperimentCsv, RowsReadBackAsWritten) {
   EXPECT_EQ(csvRow(rows[0]), csvRow(r));
   EXPECT_EQ(rows[0].result.late_replans, 2);
   EXPECT_EQ(rows[0].result.fallback_replans, 1);
+  EXPECT_EQ(rows[0].result.closing_turns, 1);
 
   // A study from before late_replans (docs/results/results.csv and older)
-  // reads with it and fallback_replans as 0.
+  // reads with it, fallback_replans and closing_turns as 0; one from before
+  // closing_turns (the overlap study) with closing_turns as 0.
   const std::string header = csvHeader(), row = csvRow(r);
-  const auto cut = [](const std::string& line) { return line.substr(0, line.rfind(',', line.rfind(',') - 1)); };
-  std::ofstream(path) << cut(header) << "\n" << cut(row) << "\n";
+  const auto cut = [](std::string line, int columns) {
+    for (int c = 0; c < columns; ++c) line = line.substr(0, line.rfind(','));
+    return line;
+  };
+  std::ofstream(path) << cut(header, 3) << "\n" << cut(row, 3) << "\n";
   const auto old_rows = readCsv(path);
   ASSERT_EQ(old_rows.size(), 1u);
   EXPECT_EQ(old_rows[0].result.rollout_actions, 420);
   EXPECT_EQ(old_rows[0].result.late_replans, 0);
+  EXPECT_EQ(old_rows[0].result.closing_turns, 0);
+  std::ofstream(path) << cut(header, 1) << "\n" << cut(row, 1) << "\n";
+  const auto overlap_rows = readCsv(path);
+  ASSERT_EQ(overlap_rows.size(), 1u);
+  EXPECT_EQ(overlap_rows[0].result.fallback_replans, 1);
+  EXPECT_EQ(overlap_rows[0].result.closing_turns, 0);
   std::remove(path.c_str());
 }
 

@@ -67,6 +67,11 @@ class World {
 
   // True when both fingers touch the object (used after closing the gripper).
   bool fingersTouch(int object) const;
+  // Applies `closing` for `duration` (at least ten physics steps); true when
+  // both fingers touch the object in most of the last ten steps (the
+  // execution noise breaks a squeezed contact for a step now and then, so
+  // one instant says little). False if the physics breaks.
+  bool closeGripper(int object, const Control& closing, double duration);
 
  private:
   void setControl(const Control& u);

@@ -60,6 +60,12 @@ class ExecutionTracker {
     return result;
   }
 
+  // Charges a prediction that is not a plan (replan.close_turns_deg) to the
+  // budget: `rollout_actions` at the study's rate, or its wall time.
+  void chargePrediction(double wall_seconds, int rollout_actions);
+  // The control that closes the gripper with the robot at `heading`.
+  Control closingControl(double heading) const;
+
   // Executes u for Delta_t and observes. Returns an outcome if the run ends
   // here (an object dropped, the world failed, time ran out, a stop).
   std::optional<Outcome> execute(const Control& u, double duration);

@@ -76,6 +76,14 @@ class Pbsto {
   // optimize() runs.
   WorldState predict(const WorldState& earlier, const WorldState& x, double window, const Control& u,
                      double rest);
+  // Ours (replan.close_turns_deg): whether the gripper, from x, after
+  // `turn` (each control for `duration` s) and `closing` for
+  // `close_duration` s, holds the target in the planning world (as
+  // World::closeGripper decides it); false when the turn or the closing
+  // breaks the physics or predicts what the task forbids. Not while
+  // optimize() runs.
+  bool predictClosing(const WorldState& x, const std::vector<Control>& turn, double duration,
+                      const Control& closing, double close_duration);
 
   // "Cost <= C_thresh implying success" (lines 2 and 8). Ours: the cost alone
   // cannot say that the target is in the gripper (w_phi phi^2 outweighs d^2

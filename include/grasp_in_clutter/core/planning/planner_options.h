@@ -61,6 +61,10 @@ struct PbstoOptions {
 struct ReplanOptions {
   int many_iterations = 50;          // ManyIter
   int few_iterations = 1;            // FewIter (OR)
+  // Ours, OR: a fresh straight line from the observed state is rolled out
+  // beside line 11's warm start in every re-plan and replaces it when
+  // cheaper. false: the paper's line 12, the warm start alone.
+  bool fresh_line = true;
   double state_deviation_threshold = 0.5;  // SD_thresh
   int initial_actions = 6;           // initial straight line
   double initial_speed = 0.04;       // m/s
@@ -68,6 +72,11 @@ struct ReplanOptions {
   double close_duration = 2.0;       // ours: closing the gripper at the end [s]
   double close_rate = -0.1;          // ours: opening rate while closing [m/s]
   double close_advance_speed = 0.0;  // ours: forward along the fingers while closing [m/s]
+  // Ours: before closing, the planning world predicts the closing where the
+  // gripper is and after turning it about the target by each of these angles
+  // [rad], in order; the gripper turns to the first predicted to hold (none:
+  // it closes where it is). Empty: the paper (close at once).
+  std::vector<double> close_turns;
   // Ours: closings before a run ends kNotHeld; between two, the gripper
   // re-opens, backs off (feasibility.backoff_distance) and plans again.
   int grasp_attempts = 1;

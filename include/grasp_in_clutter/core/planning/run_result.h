@@ -28,6 +28,7 @@ struct RunResult {
   int late_replans = 0;        // overlapped re-plans not ready at the action's end (replan.overlap)
   int fallback_replans = 0;    // overlap: the observed end deviated from the prediction; re-planned from it
   int executed_actions = 0;
+  int closing_turns = 0;       // turns about the target before a closing (replan.close_turns_deg)
   double execution_cost = 0;   // Eq. (2) over the executed (observed) trajectory
   double initial_plan_s = 0;   // wall time of the first PBSTO call
   // After the first move: re-planning charged to the budget + robot time
