@@ -1,5 +1,6 @@
 #include "grasp_in_clutter/core/physics/world_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "grasp_in_clutter/core/common/errors.h"
@@ -125,30 +126,57 @@ bool WorldModel::onlyObjectBetweenFingers(const WorldState& state, int object) c
   return true;
 }
 
+namespace {
+
+// An object's footprint as the gripper at `robot` sees it: its centre along
+// and across the gripper's axes and its half extents on them (a box's
+// projection).
+struct GripperView {
+  double along, across, half_along, half_across;
+};
+
+GripperView viewFromGripper(const Eigen::Vector4d& robot, const ObjectSpec& spec, const ObjectPose& pose) {
+  const double theta = robot[kRobotRotation], c = std::cos(theta), s = std::sin(theta);
+  const double dx = pose.position.x() - robot[kRobotX], dy = pose.position.y() - robot[kRobotY];
+  GripperView v{c * dx + s * dy, -s * dx + c * dy, spec.radius, spec.radius};
+  if (spec.shape == Shape::kBox) {
+    const double yaw = pose.yaw() - theta;
+    const double ca = std::abs(std::cos(yaw)), sa = std::abs(std::sin(yaw));
+    v.half_along = 0.5 * (spec.extent_x * ca + spec.extent_y * sa);
+    v.half_across = 0.5 * (spec.extent_x * sa + spec.extent_y * ca);
+  }
+  return v;
+}
+
+}  // namespace
+
 double WorldModel::clutterBetweenFingers(const WorldState& state, int object) const {
-  const double theta = state.robot[kRobotRotation], c = std::cos(theta), s = std::sin(theta);
   const double half_opening = 0.5 * std::max(0.0, state.robot[kGripperOpening]);
   double sum = 0.0;
   for (int i = 0; i < objectCount(); ++i) {
     if (i == object) continue;
-    const ObjectSpec& spec = scene_.objects[i];
-    const ObjectPose& pose = state.objects[i];
-    const double dx = pose.position.x() - state.robot[kRobotX], dy = pose.position.y() - state.robot[kRobotY];
-    const double along = c * dx + s * dy, across = -s * dx + c * dy;
-    double half_along = spec.radius, half_across = spec.radius;
-    if (spec.shape == Shape::kBox) {
-      const double yaw = pose.yaw() - theta;
-      const double ca = std::abs(std::cos(yaw)), sa = std::abs(std::sin(yaw));
-      half_along = 0.5 * (spec.extent_x * ca + spec.extent_y * sa);
-      half_across = 0.5 * (spec.extent_x * sa + spec.extent_y * ca);
-    }
-    const double depth_across = std::min(half_across + half_opening - std::abs(across), 2.0 * half_opening);
-    const double depth_along = std::min(along + half_along - gripper_.palm_front,
-                                        gripper_.fingertips - (along - half_along));
+    const GripperView v = viewFromGripper(state.robot, scene_.objects[i], state.objects[i]);
+    const double depth_across = std::min(v.half_across + half_opening - std::abs(v.across), 2.0 * half_opening);
+    const double depth_along = std::min(v.along + v.half_along - gripper_.palm_front,
+                                        gripper_.fingertips - (v.along - v.half_along));
     const double depth = std::min(depth_across, depth_along);
     if (depth > 0.0) sum += depth * depth;
   }
   return sum;
+}
+
+double WorldModel::backOffToClearFingers(const WorldState& state, int object) const {
+  const double half_opening = 0.5 * std::max(0.0, state.robot[kGripperOpening]);
+  double distance = 0.0;
+  for (int i = 0; i < objectCount(); ++i) {
+    if (i == object || objectOffTable(state, i)) continue;
+    const GripperView v = viewFromGripper(state.robot, scene_.objects[i], state.objects[i]);
+    const bool between = std::abs(v.across) - v.half_across < half_opening &&
+                         v.along + v.half_along > gripper_.palm_front &&
+                         v.along - v.half_along < gripper_.fingertips;
+    if (between) distance = std::max(distance, gripper_.fingertips - (v.along - v.half_along));
+  }
+  return distance;
 }
 
 bool WorldModel::objectOffTable(const WorldState& state, int object) const {

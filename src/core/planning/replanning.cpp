@@ -47,9 +47,18 @@ std::vector<std::vector<Control>> replanAlternatives(const Pbsto& planner, const
 // No candidate of the last PBSTO call was safe (feasibility.reject_unsafe):
 // rather than execute the least bad one, move the gripper straight back along
 // its heading, as a careful operator would, and let the caller plan afresh.
+// Ours (feasibility.backoff_clear_distance): farther, when another object is
+// between the fingers, until the fingertips are past it.
 std::optional<Outcome> backOff(const Pbsto& planner, ExecutionTracker& tracker) {
+  const FeasibilityOptions& f = planner.options().feasibility;
+  double distance = f.backoff_distance;
+  constexpr double kClearance = 0.01;  // m between the fingertips and the object left behind
+  if (f.backoff_clear_distance > 0.0) {
+    const double clear = planner.model().backOffToClearFingers(tracker.current(), planner.cost().target());
+    if (clear > 0.0) distance = std::clamp(clear + kClearance, distance, std::max(distance, f.backoff_clear_distance));
+  }
+  const double speed = distance / planner.options().pbsto.control_duration;
   const double dt = planner.options().pbsto.control_duration;
-  const double speed = planner.options().feasibility.backoff_distance / dt;
   const double heading = tracker.current().robot[kRobotRotation];
   return tracker.execute(Control(-speed * std::cos(heading), -speed * std::sin(heading), 0.0, 0.0), dt);
 }

@@ -58,6 +58,18 @@ TEST_F(CostTest, PlanningTerminalAddsClutterAndTargetDrift) {
   EXPECT_NEAR(clear.planningTerminal(crowded, crowded) - clear.terminal(crowded), 100000.0 * 0.035 * 0.035, 1e-9);
 }
 
+// How far the gripper must back off until no other object is between the
+// fingers (feasibility.backoff_clear_distance): the fingertips past the
+// neighbour's near side; 0 when only the target is there.
+TEST_F(CostTest, BackOffToClearFingersPassesTheFingertipsBeyondTheNeighbour) {
+  EXPECT_EQ(model_->backOffToClearFingers(x_, 0), 0.0);  // object_1 is outside the fingers
+  WorldState crowded = x_;
+  crowded.objects[1].position.head<2>() << 0.045, 0.0;  // a 4 cm box beside the target: 3 to 7 cm along
+  EXPECT_NEAR(model_->backOffToClearFingers(crowded, 0), model_->gripper().fingertips - 0.03, 1e-12);
+  // With object_1 the target, the cylinder (3.5 cm radius, at the grasp point) is in the way.
+  EXPECT_NEAR(model_->backOffToClearFingers(crowded, 1), model_->gripper().fingertips - 0.015, 1e-12);
+}
+
 TEST_F(CostTest, GoalCountsDistanceAndAngle) {
   const CostModel cost(*model_, weights_, 0);
   WorldState x = x_;
@@ -171,6 +183,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_EQ(paper.pbsto.settle_time, 0.0);
   EXPECT_FALSE(paper.replan.fresh_line);
   EXPECT_TRUE(paper.replan.close_turns.empty());
+  EXPECT_EQ(paper.feasibility.backoff_clear_distance, 0.0);
   const char* levers[] = {"fresh_line:", "close_turns_deg:", "angles_deg:", "settle_time:", "w_clear:", "w_target:", "clear_between_fingers:", "reject_unsafe:",
                           "worlds:", "update:", "grasp_attempts:", "fine_samples:", "stuck_replans:",
                           "push_limit:"};

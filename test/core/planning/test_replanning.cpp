@@ -240,6 +240,39 @@ TEST(OnlineReplanning, RollsOutAFreshStraightLineBesideTheWarmStartOnlyWhenAsked
   }
 }
 
+// feasibility.backoff_clear_distance, both positions: after a closing that
+// does not hold, the gripper backs off with a 3 cm box beside the target
+// between its fingers (3.5 to 6.5 cm along them). Off: the usual 5 cm. On:
+// until its fingertips are 1 cm past the box, 9 - 3.5 + 1 = 6.5 cm.
+TEST(OnlineReplanning, BacksOffPastTheObjectsBetweenTheFingersOnlyWhenAsked) {
+  for (double clear : {0.0, 0.15}) {
+    Scene scene;
+    scene.robot = {0.0, -0.05, M_PI / 2, 0.12};
+    scene.objects = {test::box("target", 0.0, 0.0), test::box("object_1", 0.0355, 0.0, 0.0, 0.03)};
+    PlannerOptions o = plannerOptions();
+    o.replan.many_iterations = o.feasibility.backoff_iterations = 0;
+    o.replan.grasp_attempts = 2;
+    o.replan.time_limit = 8.0;
+    o.feasibility.backoff_clear_distance = clear;
+    Rig s(scene, o);
+    s.world.never_holds = true;
+    std::vector<Control> controls;
+    RunHooks hooks;
+    hooks.on_step = [&](const Control& u, const WorldState&) { controls.push_back(u); };
+    runOnlineReplanning(s.planner, s.world, 1, hooks);
+    ASSERT_GE(s.world.closings, 1);
+    // The re-opening, then the back-off straight back (the closing may have
+    // turned the gripper a little), in one action.
+    ASSERT_GE(controls.size(), 2u);
+    ASSERT_GT(controls[0][kGripperOpening], 0.0);
+    const Control& back = controls[1];
+    EXPECT_LT(back[kRobotY], 0.0);
+    EXPECT_EQ(back[kRobotRotation], 0.0);
+    EXPECT_NEAR(back.head<2>().norm() * o.pbsto.control_duration, clear > 0.0 ? 0.065 : 0.05, 3e-3)
+        << "clear " << clear;
+  }
+}
+
 // feasibility.push_limit: with no iterations and no approach paths, OR's plan
 // is the straight line through two_objects' box, which pushes the box into
 // the target and the target ahead of the palm. With the lever on, every action

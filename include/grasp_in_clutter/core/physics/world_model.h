@@ -57,6 +57,10 @@ class WorldModel {
   // the squared depth [m^2] by which each one's extent, as the gripper sees
   // it (a box's projection on the gripper's axes), overlaps it. 0 when clear.
   double clutterBetweenFingers(const WorldState& state, int object) const;
+  // How far the gripper must move straight back along its heading [m] until
+  // no object but `object` reaches between the fingers (the fingertips past
+  // each one's far side, as the gripper sees it); 0 when clear.
+  double backOffToClearFingers(const WorldState& state, int object) const;
   bool objectOffTable(const WorldState& state, int object) const;
   bool objectToppled(const WorldState& state, int object) const;
   // Names of the objects off the table, in scene order.

@@ -117,6 +117,11 @@ struct FeasibilityOptions {
   // with this many PBSTO iterations.
   double backoff_distance = 0.05;
   int backoff_iterations = 10;
+  // Ours: > 0: every back-off goes farther when it must, until no other
+  // object is between the fingers (WorldModel::backOffToClearFingers), at
+  // most this far [m]; an object caught before the palm is then left
+  // behind instead of caught again by the next approach. 0: off.
+  double backoff_clear_distance = 0.0;
   // Ours, OR: after this many re-plans in a row whose plan does not reach
   // the goal, back off and plan afresh the same way (clutter caught between
   // the fingers pushes the target ahead of them for ever otherwise). 0: off.
