@@ -120,6 +120,9 @@ SHORT_FORMS = [
      "{build}/devel/lib/grasp_in_clutter/experiment --summary-only --out docs/results/results.csv"),
     ("/usr/bin/python3 scripts/run_ablation.py docs/results/ablation --table",
      "/usr/bin/python3 scripts/run_ablation.py docs/results/ablation --table"),
+    ("/usr/bin/python3 scripts/compare_levers.py",
+     "/usr/bin/python3 scripts/compare_levers.py docs/results/results.csv "
+     "close_turns=docs/results/levers/close_turns_OR.csv"),
 ]
 NOT_RUN = {
     "roslaunch grasp_in_clutter robot.launch": "the real robot",

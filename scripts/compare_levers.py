@@ -6,10 +6,10 @@ changed (docs/results/levers/*.csv), as a markdown table.
     scripts/compare_levers.py BASE.csv NAME=RUNS.csv [NAME=...] [--planner OR] [--levels none,low,medium,high]
 
 Only the runs of the planner that every file has are compared, level by
-level. Success is the paper's; held is of the successes; drops, timeouts,
-errors and not-held are of the runs; "changed" counts the runs whose outcome
-or held differs from the first file's; turned counts the runs that turned
-before a closing (replan.close_turns_deg; "–" when the file predates it).
+level; every column counts runs. Success is the paper's; held: the closed
+gripper holds the target; "changed": the outcome or held differs from the
+first file's; "turned": the run turned before a closing
+(replan.close_turns_deg; "–" when the file predates the column).
 """
 import argparse
 import csv

@@ -19,6 +19,7 @@ feasibility:             # ours: plans that predict what the task forbids
   reject_unsafe: true    # a rollout predicting an object off the table or the target toppled is never chosen
   backoff_distance: 0.05 # m: when no candidate is safe, back off this far along the heading in one action,
   backoff_iterations: 10 #    then plan with this many iterations from a fresh straight line
+  backoff_clear_distance: 0  # m: > 0, a back-off goes on until no other object is between the fingers, at most this far (0 = off)
   stuck_replans: 10       # OR: after this many re-plans in a row that do not reach the goal, back off and plan afresh too (0 = off)
   push_limit: 0            # OR: m; the target moved farther in one action without reaching the pre-grasp region: back off and plan afresh too (0 = off)
 robust:                  # ours: robust rollouts (README, "Levers")
@@ -41,7 +42,7 @@ pbsto:                   # Alg. 1
 replan:                  # Alg. 2 and 3
   many_iterations: 50
   few_iterations: 1
-  fresh_line: false
+  fresh_line: false      # the lever measured
   state_deviation_threshold: 0.5  # SD_thresh (see src/core/planning/state_deviation.cpp for the norm)
   initial_actions: 6
   initial_speed: 0.04    # m/s
@@ -49,6 +50,7 @@ replan:                  # Alg. 2 and 3
   close_duration: 2.0    # ours [s]: fingers at 0.05 m/s close 0.12 m onto a 3 cm box in 0.9 s
   close_rate: -0.1       # ours [m/s] of opening
   close_advance_speed: 0.0   # ours [m/s]: forward along the fingers while closing; 0.02 did not grasp more in the study (README)
+  close_turns_deg: []    # ours: before closing, predict the closing here and after turning about the target by these angles; turn to the first that holds ([] = the paper)
   grasp_attempts: 2      # ours: closings before NOT_HELD; between them: re-open, back off, plan again
   charge_per_rollout_action: 0.0024  # ours [s]: planning charged to time_limit per simulated rollout action (bench_planner seconds_per_rollout_action), not by wall time: a study gives the same outcomes on a busy machine. The planner nodelet always charges wall time.
   overlap: false         # ours (issue 10): re-plan from the predicted end of the running action while it runs (README, "Overlapped re-planning"); false: Alg. 2, the robot waits
