@@ -13,6 +13,7 @@
   <arg name="position_noise" default="0.0" doc="artificial mocap noise [m] (paper: 0.005, 0.01, 0.015)"/>
   <arg name="threads" default="0"/>
   <arg name="overlap" default="true" doc="OR re-plans while the action runs (issue 10); false: the paper's blocking Alg. 2"/>
+  <arg name="overlap_lead" default="" doc="s before an action's end its overlapped re-plan starts (a longer one is late); empty: replan.overlap_lead of config/planner.yaml"/>
   <arg name="planner_machine" default="localhost"/>
   <arg name="planner_address" default="localhost"/>
   <arg name="planner_env_loader" default="/opt/ros/env.sh"/>
@@ -40,11 +41,13 @@
     <param name="scene_file" value="$(arg scene)"/>
     <param name="threads" value="$(arg threads)"/>
     <param name="overlap" value="$(arg overlap)"/>
+    <param name="overlap_lead" value="$(arg overlap_lead)" if="$(eval overlap_lead != '')"/>
   </node>
   <node pkg="nodelet" type="nodelet" name="planner" args="standalone grasp_in_clutter/planner" output="screen"
         if="$(eval planner_machine == 'localhost')">
     <param name="scene_file" value="$(arg scene)"/>
     <param name="threads" value="$(arg threads)"/>
     <param name="overlap" value="$(arg overlap)"/>
+    <param name="overlap_lead" value="$(arg overlap_lead)" if="$(eval overlap_lead != '')"/>
   </node>
 </launch>

@@ -9,6 +9,7 @@
   <arg name="rviz" default="false"/>
   <arg name="threads" default="0" doc="planner threads, 0 = one per core"/>
   <arg name="overlap" default="true" doc="OR re-plans while the action runs (issue 10); false: the paper's blocking Alg. 2"/>
+  <arg name="overlap_lead" default="" doc="s before an action's end its overlapped re-plan starts (a longer one is late); empty: replan.overlap_lead of config/planner.yaml"/>
   <arg name="manager" default="grasp_in_clutter_manager"/>
   <arg name="manager_prefix" default="" doc="a launch-prefix for the manager, e.g. gdb -ex run --args"/>
   <arg name="use_sim_time" default="false" doc="the simulator publishes /clock"/>
@@ -49,6 +50,7 @@
       <param name="uncertainty" value="$(arg uncertainty)"/>
       <param name="threads" value="$(arg threads)"/>
       <param name="overlap" value="$(arg overlap)"/>
+      <param name="overlap_lead" value="$(arg overlap_lead)" if="$(eval overlap_lead != '')"/>
     </node>
   </group>
 

@@ -63,6 +63,13 @@ class PlannerNodelet : public nodelet::Nodelet {
     // must never wait on a stale or missing command. false: the paper's
     // blocking Alg. 2 (config/planner.yaml's replan.overlap, the study's).
     options_.replan.overlap = param(pnh, "overlap", true);
+    // How long before an action ends its re-plan starts (replan.overlap_lead
+    // by default); a re-plan that takes longer is late and the plan in force
+    // runs on (late.test sets it too short for any re-plan).
+    options_.replan.overlap_lead = positiveParam(pnh, "overlap_lead", options_.replan.overlap_lead);
+    if (options_.replan.overlap_lead + options_.replan.overlap_velocity_window >= options_.pbsto.control_duration)
+      throw std::invalid_argument("parameter " + pnh.resolveName("overlap_lead") +
+                                  " with replan.overlap_velocity_window must be shorter than pbsto.control_duration");
     // Robust rollouts need the level's noise, which the robot does not know.
     if (options_.robust.worlds > 0)
       NODELET_WARN("planner: robust.worlds = %d is not used by the planner nodelet (the study only)",

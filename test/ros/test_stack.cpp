@@ -165,10 +165,32 @@ bool isZero(const grasp_in_clutter::GripperVelocity& v) {
   return v.x_dot == 0.0 && v.y_dot == 0.0 && v.rotation_dot == 0.0 && v.opening_dot == 0.0;
 }
 
-// Overlapped re-planning (the planner's ~overlap, on by default): from the
-// first move to the first closing of the fingers, the command stream never
-// pauses for a re-plan: no gap over 0.1 s, no zero command.
-TEST(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream) {
+// The planner's command stream from the first move to the first closing of
+// the fingers: its largest gap and its zero commands.
+struct StreamStats {
+  double largest_gap = 0.0;
+  int zeros = 0, commands = 0;
+  bool closed = false;  // the fingers closed in it
+};
+
+StreamStats streamUntilClosing(const std::vector<Stack::Command>& commands) {
+  StreamStats s;
+  size_t first = 0;
+  while (first < commands.size() && isZero(commands[first].velocity)) ++first;
+  if (first == commands.size()) return s;
+  size_t t = first + 1;
+  for (; t < commands.size() && commands[t].velocity.opening_dot >= 0.0; ++t) {
+    s.largest_gap = std::max(s.largest_gap, (commands[t].arrived - commands[t - 1].arrived).toSec());
+    s.zeros += isZero(commands[t].velocity);
+  }
+  s.commands = static_cast<int>(t - first);
+  s.closed = t < commands.size();
+  return s;
+}
+
+// One OR goal, recording the command stream; checks that it succeeded and
+// that from the first move to the closing the stream never paused.
+GraspInClutterResult graspWithoutPausing() {
   stack->reloadScene();
   stack->record(true);
   const ros::WallTime sent = ros::WallTime::now();
@@ -184,23 +206,30 @@ TEST(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream) {
   EXPECT_EQ(stack->client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
   EXPECT_EQ(offTable(stack->groundTruth()), 0);
   EXPECT_GE(r.replans, 1u) << "no re-plan: the stream test shows nothing";
-  size_t first = 0;
-  while (first < commands.size() && isZero(commands[first].velocity)) ++first;
-  ASSERT_LT(first, commands.size()) << "the planner never moved the robot";
-  double largest_gap = 0.0;
-  int zeros = 0;
-  size_t t = first + 1;
-  for (; t < commands.size() && commands[t].velocity.opening_dot >= 0.0; ++t) {
-    largest_gap = std::max(largest_gap, (commands[t].arrived - commands[t - 1].arrived).toSec());
-    zeros += isZero(commands[t].velocity);
-  }
-  EXPECT_LT(t, commands.size()) << "the fingers never closed";
-  EXPECT_LT(largest_gap, 0.1) << "over " << t - first << " commands and " << r.replans << " re-plans ("
-                              << r.late_replans << " late)";
-  EXPECT_EQ(zeros, 0);
-  std::cout << "command stream: largest gap " << largest_gap << " s over " << t - first << " commands, "
+  const StreamStats s = streamUntilClosing(commands);
+  EXPECT_GT(s.commands, 0) << "the planner never moved the robot";
+  EXPECT_TRUE(s.closed) << "the fingers never closed";
+  EXPECT_LT(s.largest_gap, 0.1) << "over " << s.commands << " commands and " << r.replans << " re-plans ("
+                                << r.late_replans << " late)";
+  EXPECT_EQ(s.zeros, 0);
+  std::cout << "command stream: largest gap " << s.largest_gap << " s over " << s.commands << " commands, "
             << r.replans << " re-plans (" << r.late_replans << " late), goal to result " << wall
             << " s wall" << std::endl;
+  return r;
+}
+
+// Overlapped re-planning (the planner's ~overlap, on by default): from the
+// first move to the first closing of the fingers, the command stream never
+// pauses for a re-plan: no gap over 0.1 s, no zero command.
+TEST(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream) { graspWithoutPausing(); }
+
+// Run by late.test only, whose planner observes 1 ms before each action's
+// end, too late for any re-plan: every overlapped re-plan is late, the old
+// plan's next control (or, none left, a straight step) follows at each
+// boundary, and the stream still never pauses or stops.
+TEST(StackLate, LateReplansLetThePlanInForceRunOnWithoutPausing) {
+  const auto r = graspWithoutPausing();
+  EXPECT_GE(r.late_replans, 1u);
 }
 
 // A cancel while an overlapped re-plan is in flight (the feedback says

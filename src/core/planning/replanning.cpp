@@ -132,7 +132,12 @@ std::optional<Outcome> runOverlappedAction(Pbsto& planner, ExecutionTracker& tra
                                    o.overlap_lead);
   p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
   if (p.states.size() > 1) p.states.erase(p.states.begin());
-  tracker.setFollowUp(p.controls.empty() ? Control::Zero() : p.controls.front());  // if late
+  // If the re-plan is late, what runs on after the boundary: the plan's next
+  // control, or (none left) the straight step the loop would take next.
+  tracker.setFollowUp(p.controls.empty()
+                          ? straightStepToward(planner.model(), *step.predicted, planner.cost().target(),
+                                               o.initial_speed, planner.options().pbsto.control_duration)
+                          : p.controls.front());
   step.on_course = !needsReplan(planner, p, *step.predicted);  // lines 8-10 on the prediction
   if (!step.on_course && !planner.graspReady(*step.predicted)) {
     tracker.report(Phase::kReplanning, p.cost, stateDeviation(p.states.front(), *step.predicted));
