@@ -19,7 +19,7 @@ feasibility:             # ours: plans that predict what the task forbids
   reject_unsafe: true    # a rollout predicting an object off the table or the target toppled is never chosen
   backoff_distance: 0.05 # m: when no candidate is safe, back off this far along the heading in one action,
   backoff_iterations: 10 #    then plan with this many iterations from a fresh straight line
-  backoff_clear_distance: 0  # m: > 0, a back-off goes on until no other object is between the fingers, at most this far (0 = off)
+  backoff_clear_distance: 0.15  # m: > 0, a back-off goes on until no other object is between the fingers, at most this far (0 = off)
   stuck_replans: 10       # OR: after this many re-plans in a row that do not reach the goal, back off and plan afresh too (0 = off)
   push_limit: 0            # OR: m; the target moved farther in one action without reaching the pre-grasp region: back off and plan afresh too (0 = off)
 robust:                  # ours: robust rollouts (README, "Levers")

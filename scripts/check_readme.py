@@ -121,7 +121,7 @@ SHORT_FORMS = [
     ("/usr/bin/python3 scripts/run_ablation.py docs/results/ablation --table",
      "/usr/bin/python3 scripts/run_ablation.py docs/results/ablation --table"),
     ("/usr/bin/python3 scripts/compare_levers.py",
-     "/usr/bin/python3 scripts/compare_levers.py docs/results/results.csv "
+     "/usr/bin/python3 scripts/compare_levers.py docs/results/results_b8b4316.csv "
      "close_turns=docs/results/levers/close_turns_OR.csv"),
 ]
 NOT_RUN = {

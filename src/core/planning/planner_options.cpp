@@ -67,7 +67,9 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   o.feasibility.reject_unsafe = feasibility.flag("reject_unsafe", o.feasibility.reject_unsafe);
   o.feasibility.backoff_distance = nonNegative(feasibility, "backoff_distance");
   o.feasibility.backoff_iterations = atLeast(feasibility, "backoff_iterations", 0);
-  o.feasibility.backoff_clear_distance = nonNegative(feasibility, "backoff_clear_distance");
+  // Optional, as the keys added since the studies' configs (docs/results/) were written: absent is off.
+  if (feasibility.has("backoff_clear_distance"))
+    o.feasibility.backoff_clear_distance = nonNegative(feasibility, "backoff_clear_distance");
   o.feasibility.stuck_replans = atLeast(feasibility, "stuck_replans", 0);
   o.feasibility.push_limit = nonNegative(feasibility, "push_limit");
   feasibility.rejectUnknownKeys();

@@ -204,6 +204,7 @@ TEST(OnlineReplanning, BacksOffWhenStuckOnlyWhenAsked) {
     o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
     o.replan.time_limit = 12.0;
     o.feasibility.stuck_replans = patience;
+    o.feasibility.backoff_clear_distance = 0.0;  // every back-off the same 5 cm
     o.approach.angles.clear();  // an approach path of 175 slow actions would reach the goal
     Rig s(twoObjects(), o);
     int backoffs = 0;
@@ -286,6 +287,7 @@ TEST(OnlineReplanning, BacksOffWhenPushingTheTargetOnlyWhenAsked) {
     o.feasibility.reject_unsafe = false;
     o.feasibility.stuck_replans = 0;
     o.feasibility.push_limit = limit;
+    o.feasibility.backoff_clear_distance = 0.0;  // every back-off the same 5 cm
     o.approach.angles.clear();
     Rig s(twoObjects(), o);
     std::vector<Control> controls;
