@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""A lever measured on whole study levels: the study's runs
-(docs/results/results.csv) beside runs of the same scenes with one lever
-changed (docs/results/levers/*.csv), as a markdown table.
+"""A lever measured on whole study levels: a study's runs (BASE.csv, e.g.
+docs/results/results_b8b4316.csv) beside runs of the same scenes with one
+lever changed (docs/results/levers/*.csv), as a markdown table.
 
     scripts/compare_levers.py BASE.csv NAME=RUNS.csv [NAME=...] [--planner OR] [--levels none,low,medium,high]
 
@@ -39,7 +39,7 @@ def main():
     p.add_argument("--planner", default="OR")
     p.add_argument("--levels", default="none,low,medium,high")
     a = p.parse_args()
-    variants = [("the study", rows(a.base, a.planner))]
+    variants = [("the study", rows(a.base, a.planner))]  # BASE
     for spec in a.variants:
         name, path = spec.split("=", 1)
         variants.append((name, rows(path, a.planner)))

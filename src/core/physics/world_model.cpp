@@ -148,6 +148,15 @@ GripperView viewFromGripper(const Eigen::Vector4d& robot, const ObjectSpec& spec
   return v;
 }
 
+// How deep the footprint `v` reaches into the space the open fingers sweep
+// (palm front to fingertips, across the opening) [m]; <= 0 when outside it.
+double depthBetweenFingers(const GripperView& v, double half_opening, const GripperGeometry& gripper) {
+  const double depth_across = std::min(v.half_across + half_opening - std::abs(v.across), 2.0 * half_opening);
+  const double depth_along = std::min(v.along + v.half_along - gripper.palm_front,
+                                      gripper.fingertips - (v.along - v.half_along));
+  return std::min(depth_across, depth_along);
+}
+
 }  // namespace
 
 double WorldModel::clutterBetweenFingers(const WorldState& state, int object) const {
@@ -155,11 +164,8 @@ double WorldModel::clutterBetweenFingers(const WorldState& state, int object) co
   double sum = 0.0;
   for (int i = 0; i < objectCount(); ++i) {
     if (i == object) continue;
-    const GripperView v = viewFromGripper(state.robot, scene_.objects[i], state.objects[i]);
-    const double depth_across = std::min(v.half_across + half_opening - std::abs(v.across), 2.0 * half_opening);
-    const double depth_along = std::min(v.along + v.half_along - gripper_.palm_front,
-                                        gripper_.fingertips - (v.along - v.half_along));
-    const double depth = std::min(depth_across, depth_along);
+    const double depth = depthBetweenFingers(viewFromGripper(state.robot, scene_.objects[i], state.objects[i]),
+                                             half_opening, gripper_);
     if (depth > 0.0) sum += depth * depth;
   }
   return sum;
@@ -171,10 +177,8 @@ double WorldModel::backOffToClearFingers(const WorldState& state, int object) co
   for (int i = 0; i < objectCount(); ++i) {
     if (i == object || objectOffTable(state, i)) continue;
     const GripperView v = viewFromGripper(state.robot, scene_.objects[i], state.objects[i]);
-    const bool between = std::abs(v.across) - v.half_across < half_opening &&
-                         v.along + v.half_along > gripper_.palm_front &&
-                         v.along - v.half_along < gripper_.fingertips;
-    if (between) distance = std::max(distance, gripper_.fingertips - (v.along - v.half_along));
+    if (depthBetweenFingers(v, half_opening, gripper_) > 0.0)
+      distance = std::max(distance, gripper_.fingertips - (v.along - v.half_along));
   }
   return distance;
 }

@@ -51,14 +51,14 @@ std::vector<std::vector<Control>> replanAlternatives(const Pbsto& planner, const
 // between the fingers, until the fingertips are past it.
 std::optional<Outcome> backOff(const Pbsto& planner, ExecutionTracker& tracker) {
   const FeasibilityOptions& f = planner.options().feasibility;
-  double distance = f.backoff_distance;
   constexpr double kClearance = 0.01;  // m between the fingertips and the object left behind
+  double distance = f.backoff_distance;
   if (f.backoff_clear_distance > 0.0) {
     const double clear = planner.model().backOffToClearFingers(tracker.current(), planner.cost().target());
-    if (clear > 0.0) distance = std::clamp(clear + kClearance, distance, std::max(distance, f.backoff_clear_distance));
+    if (clear > 0.0) distance = std::max(distance, std::min(clear + kClearance, f.backoff_clear_distance));
   }
-  const double speed = distance / planner.options().pbsto.control_duration;
   const double dt = planner.options().pbsto.control_duration;
+  const double speed = distance / dt;
   const double heading = tracker.current().robot[kRobotRotation];
   return tracker.execute(Control(-speed * std::cos(heading), -speed * std::sin(heading), 0.0, 0.0), dt);
 }

@@ -76,14 +76,15 @@ std::string csvHeader() {
 }
 
 namespace {
-// Older headers read too, the missing columns as 0: before closing_turns
-// (the overlap study), before fallback_replans (the first overlap study), before late_replans (issue 10; the studies of
-// b8b4316 and e6e86f7), and before
-// planning_charged_s and rollout_actions (5cdb0f8 and earlier).
+// Older headers read too, the missing columns as 0: the header cut before
+// closing_turns (the overlap study), fallback_replans (the first overlap
+// study), late_replans (the studies of b8b4316 and e6e86f7) or
+// planning_charged_s (5cdb0f8 and earlier).
 bool legacyCsvHeader(const std::string& line) {
   const std::string h = csvHeader();
-  return line == h.substr(0, h.find(",closing_turns")) || line == h.substr(0, h.find(",fallback_replans")) || line == h.substr(0, h.find(",late_replans")) ||
-         line == h.substr(0, h.find(",planning_charged_s"));
+  for (const char* first_missing : {",closing_turns", ",fallback_replans", ",late_replans", ",planning_charged_s"})
+    if (line == h.substr(0, h.find(first_missing))) return true;
+  return false;
 }
 }  // namespace
 

@@ -184,9 +184,10 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_FALSE(paper.replan.fresh_line);
   EXPECT_TRUE(paper.replan.close_turns.empty());
   EXPECT_EQ(paper.feasibility.backoff_clear_distance, 0.0);
-  const char* levers[] = {"fresh_line:", "close_turns_deg:", "backoff_clear_distance:", "angles_deg:", "settle_time:", "w_clear:", "w_target:", "clear_between_fingers:", "reject_unsafe:",
-                          "worlds:", "update:", "grasp_attempts:", "fine_samples:", "stuck_replans:",
-                          "push_limit:"};
+  const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "clear_between_fingers:",
+                          "reject_unsafe:", "worlds:", "update:", "grasp_attempts:", "fine_samples:",
+                          "stuck_replans:", "push_limit:", "fresh_line:", "close_turns_deg:",
+                          "backoff_clear_distance:"};
   auto lines = [](const std::string& path) {
     std::ifstream in(path);
     std::vector<std::string> out;

@@ -39,7 +39,8 @@ class ExecutionWorld {
     return execute(u, run_for, problem);
   }
   // What to command from the action's end on if the caller is still busy
-  // then (a late re-plan): the plan in force's next control, or zero. Only a
+  // then (a late re-plan): the plan in force's next control, or a straight
+  // step toward the target when none is left. Only a
   // world whose time runs while the caller plans needs it.
   virtual void setFollowUp(const Control& next) { (void)next; }
   virtual bool continueAction(double until, std::string& problem) {
