@@ -312,8 +312,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::unique_ptr<RosExecutionWorld> world_;
   std::unique_ptr<Server> server_;
   ros::Publisher path_pub_, marker_pub_;
-  ros::Subscriber estop_sub_;
   std::atomic<bool> shutting_down_{false}, estopped_{false};
+  ros::Subscriber estop_sub_;  // after estopped_, so destroyed before it
 };
 
 }  // namespace gic::ros_bridge

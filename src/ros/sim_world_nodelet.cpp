@@ -227,9 +227,10 @@ class SimWorldNodelet : public nodelet::Nodelet {
   Rng noise_rng_{12345};
   std::map<std::string, ros::Publisher> pose_pubs_;
   ros::Publisher truth_pub_, opening_pub_;
-  ros::Subscriber cmd_sub_, gripper_sub_, occlude_sub_, jam_sub_;
   bool gripper_jammed_ = false;
   std::set<std::string> occluded_;
+  // After what their callbacks write, so destroyed before it.
+  ros::Subscriber cmd_sub_, gripper_sub_, occlude_sub_, jam_sub_;
   ros::ServiceServer load_srv_;
   ros::WallTimer mocap_timer_;
   std::atomic<bool> running_{false};

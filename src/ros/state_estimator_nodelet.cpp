@@ -40,9 +40,9 @@ class StateEstimatorNodelet : public nodelet::Nodelet {
   struct Body {
     std::string rigid_body;
     PoseTracker tracker;
-    ros::Subscriber sub;
     std::string last_rejection;
     ros::WallTime last_warning;
+    ros::Subscriber sub;  // last, so destroyed before what its callback writes
   };
 
   void onInit() override {

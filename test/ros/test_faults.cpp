@@ -77,11 +77,11 @@ struct Rig {
   ros::NodeHandle nh;
   gic::test::SceneSync scene{nh};
   Client client, second;
-  ros::Subscriber twist_sub;
   ros::Publisher estop_pub, occlude_pub, command_pub, jam_pub;
   std::mutex mutex;
   std::deque<Twist> twists;
   std::atomic<bool> executing{false};
+  ros::Subscriber twist_sub;  // last, so destroyed first: its callback writes twists
 };
 
 Rig* rig = nullptr;

@@ -167,13 +167,14 @@ class Observer {
 
  private:
   std::mutex mutex_;
-  ros::Subscriber state_sub_, diag_sub_;
   grasp_in_clutter::WorldState last_state_;
   diagnostic_msgs::DiagnosticStatus diag_;
   int states_ = 0, diagnostics_ = 0;
   std::string watched_;
   geometry_msgs::Point watched_position_;
   double robot_x_ = 0, robot_y_ = 0, worst_ = 0;
+  // Last, so destroyed first: no callback writes into a destroyed member.
+  ros::Subscriber state_sub_, diag_sub_;
 };
 
 MocapStream* stream = nullptr;

@@ -79,9 +79,7 @@ struct Stack {
   ros::NodeHandle nh;
   gic::test::SceneSync scene{nh};
   Client client;
-  ros::Subscriber twist_sub;
   ros::Publisher command_pub;
-  ros::Subscriber command_sub;
   ros::Publisher estop_pub;
   struct Command {
     ros::WallTime arrived;
@@ -92,6 +90,9 @@ struct Stack {
   std::mutex mutex;
   geometry_msgs::Twist last_twist;
   ros::WallTime last_twist_time;
+  // Last, so destroyed first: no callback writes into a destroyed member.
+  ros::Subscriber twist_sub;
+  ros::Subscriber command_sub;
 };
 
 Stack* stack = nullptr;

@@ -76,8 +76,9 @@ class SceneSync {
 
  private:
   std::mutex mutex_;
-  ros::Subscriber truth_sub_, state_sub_;
   grasp_in_clutter::WorldState truth_, state_;
+  // Last, so destroyed first: no callback writes into a destroyed member.
+  ros::Subscriber truth_sub_, state_sub_;
 };
 
 // Resident memory of a running node in MB (its pid from the node's own

@@ -72,7 +72,6 @@ class RosExecutionWorld : public ExecutionWorld {
   std::shared_ptr<const WorldModel> model_;
   double coast_limit_;
   ros::Publisher command_pub_;
-  ros::Subscriber state_sub_;
   bool robotTracked();
   double command_rate_, state_timeout_, robot_grace_;
   std::string robot_body_;
@@ -94,6 +93,8 @@ class RosExecutionWorld : public ExecutionWorld {
   ros::Time action_start_, action_end_;
   std::atomic<bool> shutdown_{false};
   std::thread streamer_;
+  // Last, so destroyed first: onState never writes into a destroyed member.
+  ros::Subscriber state_sub_;
 };
 
 }  // namespace gic::ros_bridge
