@@ -22,6 +22,7 @@ feasibility:             # ours: plans that predict what the task forbids
   backoff_clear_distance: 0.15  # m: > 0, a back-off goes on until no other object is between the fingers, at most this far (0 = off)
   stuck_replans: 10       # OR: after this many re-plans in a row that do not reach the goal, back off and plan afresh too (0 = off)
   push_limit: 0            # OR: m; the target moved farther in one action without reaching the pre-grasp region: back off and plan afresh too (0 = off)
+  clear_before_target: true  # another object between the fingers in line before the target: back off past it and plan afresh (OR after each action, NR before each plan)
 robust:                  # ours: robust rollouts (README, "Levers")
   worlds: 0              # planning worlds drawn around the estimate with the level's noise; 0 = off
   candidates: 2          # the cheapest candidates of each iteration re-scored in them

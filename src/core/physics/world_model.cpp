@@ -183,6 +183,19 @@ double WorldModel::backOffToClearFingers(const WorldState& state, int object) co
   return distance;
 }
 
+bool WorldModel::clutterBeforeObject(const WorldState& state, int object) const {
+  const double half_opening = 0.5 * std::max(0.0, state.robot[kGripperOpening]);
+  const GripperView mine = viewFromGripper(state.robot, scene_.objects[object], state.objects[object]);
+  if (depthBetweenFingers(mine, half_opening, gripper_) <= 0.0) return false;
+  for (int i = 0; i < objectCount(); ++i) {
+    if (i == object || objectOffTable(state, i)) continue;
+    const GripperView v = viewFromGripper(state.robot, scene_.objects[i], state.objects[i]);
+    const bool in_line = std::abs(v.across - mine.across) < v.half_across + mine.half_across;
+    if (v.along < mine.along && in_line && depthBetweenFingers(v, half_opening, gripper_) > 0.0) return true;
+  }
+  return false;
+}
+
 bool WorldModel::objectOffTable(const WorldState& state, int object) const {
   const Eigen::Vector3d& p = state.objects[object].position;
   return std::abs(p.x()) > 0.5 * scene_.table.size_x || std::abs(p.y()) > 0.5 * scene_.table.size_y ||

@@ -72,6 +72,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
     o.feasibility.backoff_clear_distance = nonNegative(feasibility, "backoff_clear_distance");
   o.feasibility.stuck_replans = atLeast(feasibility, "stuck_replans", 0);
   o.feasibility.push_limit = nonNegative(feasibility, "push_limit");
+  o.feasibility.clear_before_target = feasibility.flag("clear_before_target", false);  // absent: off
   feasibility.rejectUnknownKeys();
 
   const YamlFields robust = doc.map("robust");

@@ -108,6 +108,15 @@ bool pushedTarget(const Pbsto& planner, const Eigen::Vector2d& target_before, co
   return limit > 0.0 && moved.norm() > limit;
 }
 
+// Ours (feasibility.clear_before_target): another object is caught between
+// the fingers in line before the target. Going on, the palm pushes it into
+// the target, and one-iteration re-plans from there wander (README, "Clutter
+// before the target").
+bool clutterBeforeTarget(const Pbsto& planner, const WorldState& now) {
+  return planner.options().feasibility.clear_before_target &&
+         planner.model().clutterBeforeObject(now, planner.cost().target());
+}
+
 // Ours (replan.overlap): one action of the plan in force `p`, re-planning
 // while it runs. Observes `overlap_lead` before its end, predicts the end
 // (Pbsto::predict), shifts `p` (lines 5-6) and applies lines 8-10 to the
@@ -229,7 +238,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
     Trajectory& p = plan.plan;
 
     bool afresh = false;  // ours: back off, then plan from a fresh straight line
-    bool pushed = false;  // ours: that plan leaves the straight line out (it pushed the target; push_limit)
+    bool pushed = false;  // ours: that plan leaves the straight line out (push_limit, clear_before_target)
     int stuck = 0;        // re-plans in a row whose plan does not reach the goal
     while (true) {  // line 3: until grasped
       if (tracker.targetInPregrasp()) {
@@ -275,8 +284,8 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       }
       const WorldState& now = tracker.current();  // line 7
       if (tracker.targetInPregrasp()) continue;  // grasped at the top of the loop
-      if (pushedTarget(planner, target_before, now)) {  // ours: back off and plan afresh
-        stuck = 0;
+      if (pushedTarget(planner, target_before, now) || clutterBeforeTarget(planner, now)) {
+        stuck = 0;  // ours: back off and plan afresh
         afresh = pushed = true;
         continue;
       }
@@ -320,6 +329,10 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
         if (!tracker.targetInPregrasp()) continue;  // the turn moved it out: plan again
         if (auto done = tracker.grasp()) return *done;
         // not held: the gripper is open again; back off and plan afresh
+        if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
+        continue;
+      }
+      if (clutterBeforeTarget(planner, tracker.current())) {  // ours: back off past it first
         if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
         continue;
       }

@@ -127,6 +127,7 @@ TEST(ApproachPaths, TheLeverDecidesWhatIsBetweenTheFingersAtTheClosing) {
     PlannerOptions o = options(approaches);
     o.replan.grasp_attempts = 1;
     o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
+    o.feasibility.clear_before_target = false;  // it would back off from the box the line pushes
     Pbsto planner(model, o, 0);
     struct Recording : SimExecutionWorld {
       using SimExecutionWorld::SimExecutionWorld;

@@ -70,6 +70,20 @@ TEST_F(CostTest, BackOffToClearFingersPassesTheFingertipsBeyondTheNeighbour) {
   EXPECT_NEAR(model_->backOffToClearFingers(crowded, 1), model_->gripper().fingertips - 0.015, 1e-12);
 }
 
+TEST_F(CostTest, ClutterBeforeObjectIsAnotherObjectInLineNearerThePalm) {
+  EXPECT_FALSE(model_->clutterBeforeObject(x_, 0));  // object_1 is outside the fingers
+  WorldState x = x_;
+  x.robot[kRobotY] = -0.09;  // the target 7.5 to 10.5 cm along the fingers, reaching between them
+  x.objects[1].position.head<2>() << 0.0, -0.045;  // a 4 cm box 2.5 to 6.5 cm along, in line
+  EXPECT_TRUE(model_->clutterBeforeObject(x, 0));
+  EXPECT_FALSE(model_->clutterBeforeObject(x, 1)) << "the target is beyond the box, not before it";
+  x.objects[1].position.x() = 0.06;  // between the fingers beside the target's line: 2 + 3.5 < 6 cm aside
+  EXPECT_FALSE(model_->clutterBeforeObject(x, 0));
+  x.objects[1].position.x() = 0.0;
+  x.robot[kRobotY] = -0.2;  // neither reaches between the fingers
+  EXPECT_FALSE(model_->clutterBeforeObject(x, 0));
+}
+
 TEST_F(CostTest, GoalCountsDistanceAndAngle) {
   const CostModel cost(*model_, weights_, 0);
   WorldState x = x_;
@@ -184,10 +198,11 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_FALSE(paper.replan.fresh_line);
   EXPECT_TRUE(paper.replan.close_turns.empty());
   EXPECT_EQ(paper.feasibility.backoff_clear_distance, 0.0);
+  EXPECT_FALSE(paper.feasibility.clear_before_target);
   const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "clear_between_fingers:",
                           "reject_unsafe:", "worlds:", "update:", "grasp_attempts:", "fine_samples:",
                           "stuck_replans:", "push_limit:", "fresh_line:", "close_turns_deg:",
-                          "backoff_clear_distance:"};
+                          "backoff_clear_distance:", "clear_before_target:"};
   auto lines = [](const std::string& path) {
     std::ifstream in(path);
     std::vector<std::string> out;

@@ -288,6 +288,7 @@ TEST(OnlineReplanning, BacksOffWhenPushingTheTargetOnlyWhenAsked) {
     o.feasibility.stuck_replans = 0;
     o.feasibility.push_limit = limit;
     o.feasibility.backoff_clear_distance = 0.0;  // every back-off the same 5 cm
+    o.feasibility.clear_before_target = false;   // it would back off from the box before it pushes
     o.approach.angles.clear();
     Rig s(twoObjects(), o);
     std::vector<Control> controls;
@@ -314,6 +315,57 @@ TEST(OnlineReplanning, BacksOffWhenPushingTheTargetOnlyWhenAsked) {
   }
 }
 
+
+// feasibility.clear_before_target, both positions: a 3 cm box is between
+// the fingers before the target (3 to 6 cm along them; the target 7 to 11).
+// The plan is the straight line at 1 cm per action (no iterations, no
+// approach paths), which pushes the box into the target. On: OR backs off
+// after its first action,
+// until the box is out of the fingers, and NR before its first plan. Off:
+// neither ever moves straight back.
+Scene boxBeforeTheTarget() {
+  Scene scene;
+  scene.robot = {0.0, -0.09, M_PI / 2, 0.12};
+  scene.objects = {test::box("target", 0.0, 0.0), test::box("object_1", 0.0, -0.045, 0.0, 0.03)};
+  return scene;
+}
+
+TEST(Replanning, BacksOffFromClutterBeforeTheTargetOnlyWhenAsked) {
+  for (Strategy strategy : {Strategy::kOnlineReplanning, Strategy::kNaiveReplanning})
+    for (bool clear : {false, true}) {
+      PlannerOptions o = plannerOptions();
+      o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
+      o.replan.initial_speed = 0.01;
+      o.replan.time_limit = 6.0;
+      o.feasibility.stuck_replans = 0;
+      o.feasibility.clear_before_target = clear;
+      o.approach.angles.clear();
+      Rig s(boxBeforeTheTarget(), o);
+      ASSERT_TRUE(s.model->clutterBeforeObject(s.world.observe(), 0));
+      std::vector<Control> controls;
+      std::vector<WorldState> after;
+      RunHooks hooks;
+      hooks.on_step = [&](const Control& u, const WorldState& x) {
+        controls.push_back(u);
+        after.push_back(x);
+      };
+      const RunResult r = runStrategy(strategy, s.planner, s.world, 1, hooks);
+      const auto isBackOff = [&](const Control& u) {  // straight back along +y's opposite
+        return u[kRobotY] < -0.9 * o.feasibility.backoff_distance && u[kRobotRotation] == 0.0;
+      };
+      const std::string name = std::string(strategyName(strategy)) + (clear ? " on" : " off");
+      ASSERT_GE(controls.size(), 2u) << name << ": " << r.message;
+      if (!clear) {
+        for (const Control& u : controls) EXPECT_FALSE(isBackOff(u)) << name;
+        continue;
+      }
+      // OR sees the box after the plan's first action; NR before its first plan.
+      const size_t first = strategy == Strategy::kOnlineReplanning ? 1 : 0;
+      if (first == 1) EXPECT_GT(controls[0][kRobotY], 0.0) << name << ": the plan's first action";
+      EXPECT_TRUE(isBackOff(controls[first])) << name;
+      EXPECT_FALSE(s.model->clutterBeforeObject(after[first], 0)) << name << ": the box is still in line";
+    }
+}
 
 // replan.overlap at no uncertainty: the planning world is the execution
 // world, so the state predicted at the lead point (from the observed poses

@@ -131,6 +131,11 @@ struct FeasibilityOptions {
   // through a neighbour caught before the palm) rather than reaching it: back
   // off and plan afresh the same way at once [m]. 0: off.
   double push_limit = 0.0;
+  // Ours: when another object is between the fingers in line before the
+  // target (WorldModel::clutterBeforeObject), back off (past it, with
+  // backoff_clear_distance) and plan afresh without the straight line, as
+  // push_limit does; OR checks after every action, NR before every plan.
+  bool clear_before_target = false;
 };
 
 // Ours: robust rollouts. The best few candidates of each iteration are also
