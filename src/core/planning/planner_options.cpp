@@ -73,6 +73,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   o.feasibility.stuck_replans = atLeast(feasibility, "stuck_replans", 0);
   o.feasibility.push_limit = nonNegative(feasibility, "push_limit");
   o.feasibility.clear_before_target = feasibility.flag("clear_before_target", false);  // absent: off
+  if (feasibility.has("clear_attempts")) o.feasibility.clear_attempts = atLeast(feasibility, "clear_attempts", 0);
   feasibility.rejectUnknownKeys();
 
   const YamlFields robust = doc.map("robust");

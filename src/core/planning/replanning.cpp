@@ -111,10 +111,16 @@ bool pushedTarget(const Pbsto& planner, const Eigen::Vector2d& target_before, co
 // Ours (feasibility.clear_before_target): another object is caught between
 // the fingers in line before the target. Going on, the palm pushes it into
 // the target, and one-iteration re-plans from there wander (README, "Clutter
-// before the target").
-bool clutterBeforeTarget(const Pbsto& planner, const WorldState& now) {
-  return planner.options().feasibility.clear_before_target &&
-         planner.model().clutterBeforeObject(now, planner.cost().target());
+// before the target"). `backoffs` counts this run's back-offs for it;
+// past feasibility.clear_attempts (> 0) the planner goes on through the
+// clutter, as without the lever, rather than back off for ever.
+bool clutterBeforeTarget(const Pbsto& planner, const WorldState& now, int& backoffs) {
+  const FeasibilityOptions& f = planner.options().feasibility;
+  if (!f.clear_before_target || (f.clear_attempts > 0 && backoffs >= f.clear_attempts) ||
+      !planner.model().clutterBeforeObject(now, planner.cost().target()))
+    return false;
+  ++backoffs;
+  return true;
 }
 
 // Ours (replan.overlap): one action of the plan in force `p`, re-planning
@@ -240,6 +246,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
     bool afresh = false;  // ours: back off, then plan from a fresh straight line
     bool pushed = false;  // ours: that plan leaves the straight line out (push_limit, clear_before_target)
     int stuck = 0;        // re-plans in a row whose plan does not reach the goal
+    int clears = 0;       // back-offs from clutter before the target
     while (true) {  // line 3: until grasped
       if (tracker.targetInPregrasp()) {
         if (auto end = turnForClosing(planner, tracker)) return tracker.finish(*end, "");
@@ -284,7 +291,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       }
       const WorldState& now = tracker.current();  // line 7
       if (tracker.targetInPregrasp()) continue;  // grasped at the top of the loop
-      if (pushedTarget(planner, target_before, now) || clutterBeforeTarget(planner, now)) {
+      if (pushedTarget(planner, target_before, now) || clutterBeforeTarget(planner, now, clears)) {
         stuck = 0;  // ours: back off and plan afresh
         afresh = pushed = true;
         continue;
@@ -323,6 +330,7 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
   ExecutionTracker tracker(world, planner, hooks);
   return guarded(planner, hooks, tracker, [&]() -> RunResult {
     tracker.observe();
+    int clears = 0;  // back-offs from clutter before the target
     for (std::uint64_t call = 0;; ++call) {  // line 1: until grasped
       if (tracker.targetInPregrasp()) {
         if (auto end = turnForClosing(planner, tracker)) return tracker.finish(*end, "");
@@ -332,7 +340,7 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
         if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
         continue;
       }
-      if (clutterBeforeTarget(planner, tracker.current())) {  // ours: back off past it first
+      if (clutterBeforeTarget(planner, tracker.current(), clears)) {  // ours: back off past it first
         if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
         continue;
       }

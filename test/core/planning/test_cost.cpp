@@ -168,6 +168,8 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
   }
   std::ofstream(bad) << std::string(text).replace(text.find("push_limit: 0 "), 13, "push_limit: -1");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.push_limit", "negative"});
+  std::ofstream(bad) << std::string(text).replace(text.find("clear_attempts: 0 "), 17, "clear_attempts: -1");
+  test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.clear_attempts", "at least 0"});
   for (const char* turn : {"0", "200", "round"}) {
     std::ofstream(bad) << std::string(text).replace(text.find("close_turns_deg: []"), 19,
                                                     std::string("close_turns_deg: [") + turn + "]");
@@ -199,6 +201,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_TRUE(paper.replan.close_turns.empty());
   EXPECT_EQ(paper.feasibility.backoff_clear_distance, 0.0);
   EXPECT_FALSE(paper.feasibility.clear_before_target);
+  EXPECT_EQ(paper.feasibility.clear_attempts, 0);
   const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "clear_between_fingers:",
                           "reject_unsafe:", "worlds:", "update:", "grasp_attempts:", "fine_samples:",
                           "stuck_replans:", "push_limit:", "fresh_line:", "close_turns_deg:",

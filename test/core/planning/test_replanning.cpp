@@ -367,6 +367,31 @@ TEST(Replanning, BacksOffFromClutterBeforeTheTargetOnlyWhenAsked) {
     }
 }
 
+// feasibility.clear_attempts: in the same scene the box stays in line after
+// after the first back-off (the straight line is the only plan), so OR backs
+// off again without a limit, and only once with a limit of one.
+TEST(OnlineReplanning, BacksOffFromClutterAtMostClearAttemptsTimes) {
+  for (int attempts : {0, 1}) {
+    PlannerOptions o = plannerOptions();
+    o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
+    o.replan.initial_speed = 0.01;
+    o.replan.time_limit = 12.0;
+    o.feasibility.stuck_replans = 0;
+    o.feasibility.clear_before_target = true;
+    o.feasibility.clear_attempts = attempts;
+    o.approach.angles.clear();
+    Rig s(boxBeforeTheTarget(), o);
+    int backoffs = 0;
+    RunHooks hooks;
+    hooks.on_step = [&](const Control& u, const WorldState&) {
+      backoffs += u[kRobotY] < -0.9 * o.feasibility.backoff_distance && u[kRobotRotation] == 0.0;
+    };
+    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+    if (attempts == 0) EXPECT_GE(backoffs, 2) << r.message;
+    else EXPECT_EQ(backoffs, attempts) << r.message;
+  }
+}
+
 // replan.overlap at no uncertainty: the planning world is the execution
 // world, so the state predicted at the lead point (from the observed poses
 // and their velocities over the last 50 ms) is the one observed at the

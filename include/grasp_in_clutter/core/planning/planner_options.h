@@ -136,6 +136,9 @@ struct FeasibilityOptions {
   // backoff_clear_distance) and plan afresh without the straight line, as
   // push_limit does; OR checks after every action, NR before every plan.
   bool clear_before_target = false;
+  // At most this many such back-offs in a run, then on through the clutter
+  // as without the lever (0: no limit).
+  int clear_attempts = 0;
 };
 
 // Ours: robust rollouts. The best few candidates of each iteration are also
