@@ -233,6 +233,38 @@ TEST(StackLate, LateReplansLetThePlanInForceRunOnWithoutPausing) {
   EXPECT_GE(r.late_replans, 1u);
 }
 
+// Run by coast.test only: every re-plan is late and outlasts the 10 ms coast
+// limit, as a hung planner would. The command stream then zeroes at once
+// (within two command periods of the last command, never silent first), and
+// when the planner comes back the goal goes on to an end.
+TEST(StackCoast, AReplanOutlastingTheCoastLimitZeroesTheStreamAtOnce) {
+  stack->reloadScene();
+  stack->record(true);
+  const ros::WallTime sent = ros::WallTime::now();
+  const auto r = stack->run(GraspInClutterGoal::ONLINE_REPLANNING);
+  std::vector<Stack::Command> commands;
+  {
+    std::lock_guard<std::mutex> l(stack->mutex);
+    stack->recording = false;
+    commands.swap(stack->commands);
+  }
+  EXPECT_NE(r.outcome, GraspInClutterResult::NO_STATE) << r.message;
+  EXPECT_GE(r.late_replans, 1u) << r.message;
+  size_t first = 0;
+  while (first < commands.size() && isZero(commands[first].velocity)) ++first;
+  int zeros = 0;
+  for (size_t t = first + 1; t < commands.size() && commands[t].velocity.opening_dot >= 0.0; ++t) {
+    if (!isZero(commands[t].velocity) || isZero(commands[t - 1].velocity)) continue;
+    ++zeros;
+    EXPECT_LT((commands[t].arrived - commands[t - 1].arrived).toSec(), 0.1)
+        << "the stream fell silent before it zeroed, " << (commands[t].arrived - sent).toSec() << " s in";
+  }
+  EXPECT_GE(zeros, 1) << "no zero command while re-plans outlasted the coast limit (" << r.replans
+                      << " re-plans, " << r.late_replans << " late)";
+  std::cout << "coast limit: " << zeros << " zeroed pauses, " << r.replans << " re-plans (" << r.late_replans
+            << " late), outcome " << int(r.outcome) << std::endl;
+}
+
 // A cancel while an overlapped re-plan is in flight (the feedback says
 // REPLANNING after the first action) still zeroes /cmd_vel within 0.5 s.
 TEST(Stack, CancelDuringAReplanStopsTheBaseWithinHalfASecond) {
