@@ -97,6 +97,16 @@ struct Stack {
 
 Stack* stack = nullptr;
 
+// One OR goal; `recorded` gets the planner's command stream during it.
+GraspInClutterResult runRecorded(std::vector<Stack::Command>& recorded) {
+  stack->record(true);
+  const GraspInClutterResult r = stack->run(GraspInClutterGoal::ONLINE_REPLANNING);
+  std::lock_guard<std::mutex> lock(stack->mutex);
+  stack->recording = false;
+  recorded.swap(stack->commands);
+  return r;
+}
+
 int offTable(const grasp_in_clutter::WorldState& s) {
   int n = 0;
   for (const auto& o : s.objects) n += o.off_table;
@@ -174,10 +184,16 @@ struct StreamStats {
   bool closed = false;  // the fingers closed in it
 };
 
-StreamStats streamUntilClosing(const std::vector<Stack::Command>& commands) {
-  StreamStats s;
+// The index of the first command that moves the robot; size() if none does.
+size_t firstMove(const std::vector<Stack::Command>& commands) {
   size_t first = 0;
   while (first < commands.size() && isZero(commands[first].velocity)) ++first;
+  return first;
+}
+
+StreamStats streamUntilClosing(const std::vector<Stack::Command>& commands) {
+  StreamStats s;
+  const size_t first = firstMove(commands);
   if (first == commands.size()) return s;
   size_t t = first + 1;
   for (; t < commands.size() && commands[t].velocity.opening_dot >= 0.0; ++t) {
@@ -193,16 +209,10 @@ StreamStats streamUntilClosing(const std::vector<Stack::Command>& commands) {
 // that from the first move to the closing the stream never paused.
 GraspInClutterResult graspWithoutPausing() {
   stack->reloadScene();
-  stack->record(true);
-  const ros::WallTime sent = ros::WallTime::now();
-  const auto r = stack->run(GraspInClutterGoal::ONLINE_REPLANNING);
-  const double wall = (ros::WallTime::now() - sent).toSec();
   std::vector<Stack::Command> commands;
-  {
-    std::lock_guard<std::mutex> l(stack->mutex);
-    stack->recording = false;
-    commands.swap(stack->commands);
-  }
+  const ros::WallTime sent = ros::WallTime::now();
+  const auto r = runRecorded(commands);
+  const double wall = (ros::WallTime::now() - sent).toSec();
   EXPECT_EQ(r.outcome, GraspInClutterResult::SUCCEEDED) << r.message;
   EXPECT_EQ(stack->client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
   EXPECT_EQ(offTable(stack->groundTruth()), 0);
@@ -239,21 +249,13 @@ TEST(StackLate, LateReplansLetThePlanInForceRunOnWithoutPausing) {
 // when the planner comes back the goal goes on to an end.
 TEST(StackCoast, AReplanOutlastingTheCoastLimitZeroesTheStreamAtOnce) {
   stack->reloadScene();
-  stack->record(true);
-  const ros::WallTime sent = ros::WallTime::now();
-  const auto r = stack->run(GraspInClutterGoal::ONLINE_REPLANNING);
   std::vector<Stack::Command> commands;
-  {
-    std::lock_guard<std::mutex> l(stack->mutex);
-    stack->recording = false;
-    commands.swap(stack->commands);
-  }
+  const ros::WallTime sent = ros::WallTime::now();
+  const auto r = runRecorded(commands);
   EXPECT_NE(r.outcome, GraspInClutterResult::NO_STATE) << r.message;
   EXPECT_GE(r.late_replans, 1u) << r.message;
-  size_t first = 0;
-  while (first < commands.size() && isZero(commands[first].velocity)) ++first;
   int zeros = 0;
-  for (size_t t = first + 1; t < commands.size() && commands[t].velocity.opening_dot >= 0.0; ++t) {
+  for (size_t t = firstMove(commands) + 1; t < commands.size() && commands[t].velocity.opening_dot >= 0.0; ++t) {
     if (!isZero(commands[t].velocity) || isZero(commands[t - 1].velocity)) continue;
     ++zeros;
     EXPECT_LT((commands[t].arrived - commands[t - 1].arrived).toSec(), 0.1)

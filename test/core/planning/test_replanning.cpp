@@ -320,9 +320,8 @@ TEST(OnlineReplanning, BacksOffWhenPushingTheTargetOnlyWhenAsked) {
 // the fingers before the target (3 to 6 cm along them; the target 7 to 11).
 // The plan is the straight line at 1 cm per action (no iterations, no
 // approach paths), which pushes the box into the target. On: OR backs off
-// after its first action,
-// until the box is out of the fingers, and NR before its first plan. Off:
-// neither ever moves straight back.
+// after its first action, until the box is out of the fingers, and NR before
+// its first plan. Off: neither ever moves straight back.
 Scene boxBeforeTheTarget() {
   Scene scene;
   scene.robot = {0.0, -0.09, M_PI / 2, 0.12};
@@ -330,16 +329,27 @@ Scene boxBeforeTheTarget() {
   return scene;
 }
 
+// Every plan the straight line at 1 cm per action; no other back-off.
+PlannerOptions straightLineOnly(bool clear_before_target, double time_limit) {
+  PlannerOptions o = plannerOptions();
+  o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
+  o.replan.initial_speed = 0.01;
+  o.replan.time_limit = time_limit;
+  o.feasibility.stuck_replans = 0;
+  o.feasibility.clear_before_target = clear_before_target;
+  o.approach.angles.clear();
+  return o;
+}
+
+// Straight back along the scene's heading (+y), at least about backoff_distance.
+bool isBackOff(const Control& u, const PlannerOptions& o) {
+  return u[kRobotY] < -0.9 * o.feasibility.backoff_distance && u[kRobotRotation] == 0.0;
+}
+
 TEST(Replanning, BacksOffFromClutterBeforeTheTargetOnlyWhenAsked) {
   for (Strategy strategy : {Strategy::kOnlineReplanning, Strategy::kNaiveReplanning})
     for (bool clear : {false, true}) {
-      PlannerOptions o = plannerOptions();
-      o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
-      o.replan.initial_speed = 0.01;
-      o.replan.time_limit = 6.0;
-      o.feasibility.stuck_replans = 0;
-      o.feasibility.clear_before_target = clear;
-      o.approach.angles.clear();
+      const PlannerOptions o = straightLineOnly(clear, 6.0);
       Rig s(boxBeforeTheTarget(), o);
       ASSERT_TRUE(s.model->clutterBeforeObject(s.world.observe(), 0));
       std::vector<Control> controls;
@@ -350,42 +360,31 @@ TEST(Replanning, BacksOffFromClutterBeforeTheTargetOnlyWhenAsked) {
         after.push_back(x);
       };
       const RunResult r = runStrategy(strategy, s.planner, s.world, 1, hooks);
-      const auto isBackOff = [&](const Control& u) {  // straight back along +y's opposite
-        return u[kRobotY] < -0.9 * o.feasibility.backoff_distance && u[kRobotRotation] == 0.0;
-      };
       const std::string name = std::string(strategyName(strategy)) + (clear ? " on" : " off");
       ASSERT_GE(controls.size(), 2u) << name << ": " << r.message;
       if (!clear) {
-        for (const Control& u : controls) EXPECT_FALSE(isBackOff(u)) << name;
+        for (const Control& u : controls) EXPECT_FALSE(isBackOff(u, o)) << name;
         continue;
       }
       // OR sees the box after the plan's first action; NR before its first plan.
       const size_t first = strategy == Strategy::kOnlineReplanning ? 1 : 0;
       if (first == 1) EXPECT_GT(controls[0][kRobotY], 0.0) << name << ": the plan's first action";
-      EXPECT_TRUE(isBackOff(controls[first])) << name;
+      EXPECT_TRUE(isBackOff(controls[first], o)) << name;
       EXPECT_FALSE(s.model->clutterBeforeObject(after[first], 0)) << name << ": the box is still in line";
     }
 }
 
 // feasibility.clear_attempts: in the same scene the box stays in line after
-// after the first back-off (the straight line is the only plan), so OR backs
+// the first back-off (the straight line is the only plan), so OR backs
 // off again without a limit, and only once with a limit of one.
 TEST(OnlineReplanning, BacksOffFromClutterAtMostClearAttemptsTimes) {
   for (int attempts : {0, 1}) {
-    PlannerOptions o = plannerOptions();
-    o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
-    o.replan.initial_speed = 0.01;
-    o.replan.time_limit = 12.0;
-    o.feasibility.stuck_replans = 0;
-    o.feasibility.clear_before_target = true;
+    PlannerOptions o = straightLineOnly(true, 12.0);
     o.feasibility.clear_attempts = attempts;
-    o.approach.angles.clear();
     Rig s(boxBeforeTheTarget(), o);
     int backoffs = 0;
     RunHooks hooks;
-    hooks.on_step = [&](const Control& u, const WorldState&) {
-      backoffs += u[kRobotY] < -0.9 * o.feasibility.backoff_distance && u[kRobotRotation] == 0.0;
-    };
+    hooks.on_step = [&](const Control& u, const WorldState&) { backoffs += isBackOff(u, o); };
     const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
     if (attempts == 0) EXPECT_GE(backoffs, 2) << r.message;
     else EXPECT_EQ(backoffs, attempts) << r.message;
