@@ -12,6 +12,7 @@ cost:                    # Eq. (2)
   safe_zone_margin: 0.05 # ours [m]: the safe zone is the table shrunk by 5 cm
   w_clear: 0        # ours: other objects reaching between the fingers at x_n, per m^2 of depth^2 (0 = the paper)
   w_target: 0        # ours: the target's squared displacement over a rollout [1/m^2] (0 = the paper)
+  w_before: 0       # ours: per predicted action end with another object in line before the target (what clear_before_target backs off from) (0 = the paper)
 approach:                # ours: initial sequences besides the paper's straight line (Alg. 2 line 2, Alg. 3 line 3, a plan afresh)
   angles_deg: []   # each arrives turned by this from the straight line, via a point behind the goal pose ([] = the paper)
   via_distance: 0.10     # m behind the goal pose, on the final heading

@@ -8,6 +8,7 @@ cost:
   safe_zone_margin: 0.05
   w_clear: 0
   w_target: 0
+  w_before: 0            # (added later; the term did not exist then)
 approach:
   angles_deg: []
   via_distance: 0.1

@@ -10,6 +10,7 @@ cost:                    # Eq. (2)
   safe_zone_margin: 0.05 # ours [m]: the safe zone is the table shrunk by 5 cm
   w_clear: 100000        # ours: other objects reaching between the fingers at x_n, per m^2 of depth^2 (0 = the paper)
   w_target: 10000        # ours: the target's squared displacement over a rollout [1/m^2] (0 = the paper)
+  w_before: 0            # (added later; the term did not exist then)
 approach:                # ours: initial sequences besides the paper's straight line (Alg. 2 line 2, Alg. 3 line 3, a plan afresh)
   angles_deg: [-30, 30, -60, 60]   # each arrives turned by this from the straight line, via a point behind the goal pose ([] = the paper)
   via_distance: 0.10     # m behind the goal pose, on the final heading

@@ -156,6 +156,10 @@ bool ExecutionTracker::targetInPregrasp() const { return planner_.graspReady(cur
 
 std::optional<RunResult> ExecutionTracker::grasp() {
   report(Phase::kGrasping, 0.0, 0.0);
+  // Eq. (2)'s x_n is the end of the executed controls; the closing moves the
+  // target within the fingers by an amount no plan decides (measured: c_g
+  // after it was 15-180 where it was 0-30 before; README, "Execution cost").
+  closing_terminal_ = cost_.terminal(current_);
   result_.grasped = world_.closeGripper(cost_.target(), closingControl(current_.robot[kRobotRotation]),
                                        options_.close_duration);
   ++grasp_attempts_;
@@ -172,6 +176,7 @@ std::optional<RunResult> ExecutionTracker::grasp() {
     return finish(Outcome::kNotHeld, "the target was in the pre-grasp region but the closed gripper "
                                      "does not hold it (" + std::to_string(grasp_attempts_) +
                                      (grasp_attempts_ == 1 ? " attempt)" : " attempts)"));
+  closing_terminal_.reset();  // the run goes on from the re-opened gripper
   // Open again at the closing rate, long enough to reach the full opening.
   const double open_time = (model_.scene().robot.gripper - current_.robot[kGripperOpening]) /
                            -options_.close_rate;
@@ -199,7 +204,7 @@ RunResult ExecutionTracker::finish(Outcome outcome, std::string message) {
     }
     result_.message = message;
   }
-  result_.execution_cost += cost_.terminal(current_);
+  result_.execution_cost += closing_terminal_ ? *closing_terminal_ : cost_.terminal(current_);
   // The paper's elapsed time: from the first move, so without the initial plan.
   result_.planning_charged_s = planning_s_;
   result_.elapsed_s = elapsed() - result_.initial_plan_charged_s;

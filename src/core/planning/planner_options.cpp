@@ -44,6 +44,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   o.cost.safe_zone_margin = nonNegative(cost, "safe_zone_margin");
   o.cost.w_clear = nonNegative(cost, "w_clear");
   o.cost.w_target = nonNegative(cost, "w_target");
+  o.cost.w_before = nonNegative(cost, "w_before");
   cost.rejectUnknownKeys();
 
   const YamlFields approach = doc.map("approach");

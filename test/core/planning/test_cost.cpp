@@ -84,6 +84,21 @@ TEST_F(CostTest, ClutterBeforeObjectIsAnotherObjectInLineNearerThePalm) {
   EXPECT_FALSE(model_->clutterBeforeObject(x, 0));
 }
 
+// cost.w_before: w_before exactly when clutterBeforeObject holds; 0 at weight 0.
+TEST_F(CostTest, BeforeTargetChargesWBeforeOnlyForClutterInLine) {
+  WorldState x = x_;
+  x.robot[kRobotY] = -0.09;
+  x.objects[1].position.head<2>() << 0.0, -0.045;  // in line before the target (the test above)
+  ASSERT_TRUE(model_->clutterBeforeObject(x, 0));
+  CostWeights w = weights_;
+  w.w_before = 1000.0;
+  EXPECT_EQ(CostModel(*model_, w, 0).beforeTarget(x), 1000.0);
+  EXPECT_EQ(CostModel(*model_, w, 0).beforeTarget(x_), 0.0) << "nothing before the target";
+  EXPECT_EQ(CostModel(*model_, w, 1).beforeTarget(x), 0.0) << "object_1 as the target: nothing before it";
+  w.w_before = 0.0;
+  EXPECT_EQ(CostModel(*model_, w, 0).beforeTarget(x), 0.0) << "the paper's cost";
+}
+
 TEST_F(CostTest, GoalCountsDistanceAndAngle) {
   const CostModel cost(*model_, weights_, 0);
   WorldState x = x_;
@@ -187,6 +202,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   const PlannerOptions paper = loadPlannerOptions(dir + "planner_paper.yaml");
   EXPECT_EQ(paper.cost.w_clear, 0.0);
   EXPECT_EQ(paper.cost.w_target, 0.0);
+  EXPECT_EQ(paper.cost.w_before, 0.0);
   EXPECT_FALSE(paper.goal.clear_between_fingers);
   EXPECT_FALSE(paper.feasibility.reject_unsafe);
   EXPECT_EQ(paper.robust.worlds, 0);
@@ -202,7 +218,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_EQ(paper.feasibility.backoff_clear_distance, 0.0);
   EXPECT_FALSE(paper.feasibility.clear_before_target);
   EXPECT_EQ(paper.feasibility.clear_attempts, 0);
-  const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "clear_between_fingers:",
+  const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "w_before:", "clear_between_fingers:",
                           "reject_unsafe:", "worlds:", "update:", "grasp_attempts:", "fine_samples:",
                           "stuck_replans:", "push_limit:", "fresh_line:", "close_turns_deg:",
                           "backoff_clear_distance:", "clear_before_target:"};

@@ -172,6 +172,40 @@ TEST(Pbsto, ClearBetweenFingersSwitchDecidesTheGoal) {
 }
 
 
+// cost.w_before, both positions: a 3 cm box between the fingers before the
+// target (the state feasibility.clear_before_target backs off from). Line 1
+// picks between pushing straight on, which keeps the box in line before the
+// target at every action end, and backing out until the box is past the
+// fingertips, which ends farther from the goal. Off (the paper's cost) the
+// push is cheaper; on, each of its action ends is charged w_before and the
+// way out wins.
+TEST(Pbsto, WBeforeMakesAPlanThroughClutterBeforeTheTargetLose) {
+  Scene s;
+  s.objects = {test::box("target", 0.0, 0.0), test::box("object_1", 0.0, -0.045, 0.0, 0.03)};
+  s.robot = {0.0, -0.09, M_PI / 2, 0.12};
+  const auto model = WorldModel::build(s, test::worldOptions());
+  const WorldState x0 = model->initialState();
+  ASSERT_TRUE(model->clutterBeforeObject(x0, 0));
+  const std::vector<Control> push(2, Control(0.0, 0.01, 0.0, 0.0));
+  const std::vector<Control> out(2, Control(0.0, -0.08, 0.0, 0.0));
+  for (double w_before : {0.0, 1000.0}) {
+    PlannerOptions o = plannerOptions(2);
+    o.cost.w_before = w_before;
+    Pbsto planner(model, o, 0);
+    const PbstoResult r = planner.optimize(x0, push, 0, 1, {out});
+    ASSERT_EQ(r.plan.states.size(), 3u);
+    const bool pushed = r.plan.controls.front()[kRobotY] > 0.0;
+    if (w_before == 0.0) {
+      EXPECT_TRUE(pushed) << "the straight push is the cheaper plan in the paper's cost";
+      for (size_t t = 1; t < r.plan.states.size(); ++t)
+        EXPECT_TRUE(model->clutterBeforeObject(r.plan.states[t], 0)) << "the push keeps the box in line, action " << t;
+    } else {
+      EXPECT_FALSE(pushed) << "charged " << w_before << " per action end in line, the push must lose";
+      EXPECT_FALSE(model->clutterBeforeObject(r.plan.states.back(), 0));
+    }
+  }
+}
+
 // The gripper faces the near (-y) edge with a box between its fingers 5 cm
 // from the edge; the controls push it off. feasibility.reject_unsafe decides
 // whether such a candidate can be the plan.

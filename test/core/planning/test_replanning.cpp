@@ -95,6 +95,37 @@ TEST(Executors, NotHeldAfterTheGraspAttempts) {
     }
 }
 
+// execution_cost is Eq. (2) over the executed controls: their running
+// terms, then c_g at the last state they reached, where the gripper began
+// the closing the run ends in (held, or not held), not where the closing
+// left the target.
+TEST(Executors, ExecutionCostIsEq2OverTheExecutedControls) {
+  for (Strategy strategy : {Strategy::kOnlineReplanning, Strategy::kNaiveReplanning})
+    for (bool holds : {true, false}) {
+      PlannerOptions o = plannerOptions();
+      o.replan.grasp_attempts = 1;  // one closing, at the end
+      Rig s(twoObjects(), o);
+      s.world.never_holds = !holds;
+      WorldState x = s.world.observe();
+      Control previous = Control::Zero();
+      double expected = 0.0;
+      RunHooks hooks;
+      hooks.on_step = [&](const Control& u, const WorldState& next) {
+        expected += s.planner.cost().step(previous, u, x, next);
+        previous = u;
+        x = next;
+      };
+      const RunResult r = runStrategy(strategy, s.planner, s.world, 1, hooks);
+      const std::string name = std::string(strategyName(strategy)) + (holds ? " held" : " not held");
+      ASSERT_EQ(r.outcome, holds ? Outcome::kSucceeded : Outcome::kNotHeld) << name << ": " << r.message;
+      EXPECT_EQ(x.robot, s.world.before_closing.robot) << name << ": the last action ends where the closing begins";
+      expected += s.planner.cost().terminal(x);
+      const double after_closing = s.planner.cost().terminal(s.world.observe());
+      ASSERT_GT(std::abs(after_closing - s.planner.cost().terminal(x)), 1e-6) << name << ": the closing moved nothing";
+      EXPECT_NEAR(r.execution_cost, expected, 1e-9 * expected) << name;
+    }
+}
+
 TEST(OnlineReplanning, GraspsTheTargetWithoutUncertainty) {
   Rig s(twoObjects());
   std::vector<Progress> progress;

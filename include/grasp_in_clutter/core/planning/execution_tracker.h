@@ -114,6 +114,9 @@ class ExecutionTracker {
   double robot_s_ = 0.0;
   bool planned_once_ = false;
   int grasp_attempts_ = 0;
+  // c_g where the gripper began the closing the run ends in; the closing is
+  // not one of the executed controls (execution_cost).
+  std::optional<double> closing_terminal_;
   // The action begun by executeToLead: its control, the rest, its start state.
   Control lead_control_ = Control::Zero();
   double lead_rest_ = 0.0, lead_duration_ = 0.0;

@@ -24,6 +24,10 @@ struct CostWeights {
   // Ours: weight of the target's squared displacement over a rollout [1/m^2]
   // (CostModel::planningTerminal); 0 is the paper's cost.
   double w_target = 0.0;
+  // Ours: charged for each predicted action end at which the executor would
+  // back off from clutter before the target (CostModel::beforeTarget);
+  // 0 is the paper's cost.
+  double w_before = 0.0;
 };
 
 // How an iteration of Alg. 1 picks its new candidate (lines 10-13).

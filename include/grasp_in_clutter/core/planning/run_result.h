@@ -29,7 +29,10 @@ struct RunResult {
   int fallback_replans = 0;    // overlap: the observed end deviated from the prediction; re-planned from it
   int executed_actions = 0;
   int closing_turns = 0;       // turns about the target before a closing (replan.close_turns_deg)
-  double execution_cost = 0;   // Eq. (2) over the executed (observed) trajectory
+  // Eq. (2) over the executed (observed) trajectory: the running terms of
+  // every action, c_g at x_n, its last state, which is where the gripper
+  // began to close when the run ends in a closing (ExecutionTracker::grasp).
+  double execution_cost = 0;
   double initial_plan_s = 0;   // wall time of the first PBSTO call
   // After the first move: re-planning charged to the budget + robot time
   // (ReplanOptions::charge_per_rollout_action says how planning is charged).
