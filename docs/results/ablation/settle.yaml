@@ -36,6 +36,7 @@ pbsto:
   fine_samples: 0
   fine_scale: 0.1
   settle_time: 0.2
+  max_speed: 0.0         # (added later; the option did not exist then)
   cost_threshold: 500
   min_steps: 2
   control_duration: 1.0

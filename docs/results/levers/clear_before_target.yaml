@@ -37,6 +37,7 @@ pbsto:                   # Alg. 1
   fine_samples: 0        # ours: of the K samples, this many perturb with sampling_stddev * fine_scale (0 = the paper)
   fine_scale: 0.1        # ours
   settle_time: 0.0       # ours [s]: the planning world settles this long from the observed state, robot still, before the rollouts (0 = the paper)
+  max_speed: 0.0         # (added later; the option did not exist then)
   cost_threshold: 500    # ours: C_thresh; success also needs the target in the pre-grasp region (src/core/planning/pbsto.cpp)
   min_steps: 2           # n_min
   control_duration: 1.0  # Delta_t [s]

@@ -52,10 +52,16 @@ void Pbsto::addNoise(const std::vector<Control>& mean, std::uint64_t seed, int i
   const Control stddev = options_.pbsto.sampling_stddev * (fine ? options_.pbsto.fine_scale : 1.0) *
                          options_.pbsto.noise_scale;
   out.resize(mean.size());
-  for (size_t t = 0; t < mean.size(); ++t)
+  const double max_speed = options_.pbsto.max_speed;
+  for (size_t t = 0; t < mean.size(); ++t) {
     for (int j = 0; j < 4; ++j)
       out[t][j] = std::clamp(mean[t][j] + (stddev[j] > 0.0 ? rng.gaussian(0.0, stddev[j]) : 0.0),
                              control_min_[j], control_max_[j]);
+    // Ours (pbsto.max_speed): objects pushed faster still move when the next
+    // rollout starts them from rest, and squeezed ones are thrown (README).
+    const double speed = out[t].head<2>().norm();
+    if (max_speed > 0.0 && speed > max_speed) out[t].head<2>() *= max_speed / speed;
+  }
 }
 
 bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,

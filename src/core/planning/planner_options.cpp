@@ -111,6 +111,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
     o.pbsto.noise_scale[i] = value;
   }
   o.pbsto.settle_time = nonNegative(pbsto, "settle_time");
+  o.pbsto.max_speed = nonNegative(pbsto, "max_speed");
   o.pbsto.cost_threshold = nonNegative(pbsto, "cost_threshold");
   o.pbsto.min_steps = atLeast(pbsto, "min_steps", 1);
   o.pbsto.control_duration = positive(pbsto, "control_duration");

@@ -213,6 +213,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_EQ(paper.feasibility.push_limit, 0.0);
   EXPECT_TRUE(paper.approach.angles.empty());
   EXPECT_EQ(paper.pbsto.settle_time, 0.0);
+  EXPECT_EQ(paper.pbsto.max_speed, 0.0);
   EXPECT_FALSE(paper.replan.fresh_line);
   EXPECT_TRUE(paper.replan.close_turns.empty());
   EXPECT_EQ(paper.feasibility.backoff_clear_distance, 0.0);

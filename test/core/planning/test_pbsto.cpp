@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "grasp_in_clutter/core/planning/pbsto.h"
@@ -46,6 +47,22 @@ TEST(Pbsto, LowersTheCostAndNeverRaisesIt) {
     const double cost = planner.optimize(scene.x0, scene.controls, iterations, 7).plan.cost;
     EXPECT_LE(cost, previous);
     previous = cost;
+  }
+}
+
+// pbsto.max_speed, both positions: from initial controls under the cap, no
+// sample (so no plan, the weighted mean included) moves faster in the plane;
+// without it the noise takes some control past 0.1 m/s.
+TEST(Pbsto, MaxSpeedCapsTheSampledControls) {
+  OffsetScene scene;
+  for (double cap : {0.0, 0.1}) {
+    PlannerOptions o = plannerOptions(2);
+    o.pbsto.max_speed = cap;
+    const PbstoResult r = Pbsto(scene.model, o, 0).optimize(scene.x0, scene.controls, 20, 1);
+    double fastest = 0.0;
+    for (const Control& u : r.plan.controls) fastest = std::max(fastest, u.head<2>().norm());
+    if (cap > 0.0) EXPECT_LE(fastest, cap + 1e-12);
+    else EXPECT_GT(fastest, 0.1) << "the test needs a plan faster than the cap it checks";
   }
 }
 

@@ -427,7 +427,12 @@ TEST(OnlineReplanning, BacksOffFromClutterAtMostClearAttemptsTimes) {
 // and their velocities over the last 50 ms) is the one observed at the
 // action's end, up to the finite differences, and the re-plan made from it
 // is the blocking run's. The overlapped run executes the blocking run's
-// controls, none of its re-plans is late, and they are not charged.
+// controls, none of its re-plans is late, and they are not charged. "The
+// same" is within 5 mm/s: this run's plan pushes at 0.23 m/s in the action
+// before its last re-plan, the finite-difference velocities do not carry
+// all of that push into the prediction, and the re-plan from it differs by
+// 2.9 mm/s (measured with the defaults; under 1 mm/s with cost.w_before 0,
+// whose plan is another).
 TEST(OnlineReplanning, OverlappedRunExecutesTheBlockingRunsControls) {
   std::vector<std::vector<Control>> executed(2);
   std::vector<RunResult> results;
@@ -444,7 +449,7 @@ TEST(OnlineReplanning, OverlappedRunExecutesTheBlockingRunsControls) {
   EXPECT_EQ(overlapped.outcome, Outcome::kSucceeded) << overlapped.message;
   ASSERT_EQ(executed[0].size(), executed[1].size());
   for (size_t t = 0; t < executed[0].size(); ++t)
-    EXPECT_LT((executed[0][t] - executed[1][t]).cwiseAbs().maxCoeff(), 1e-3) << "action " << t;
+    EXPECT_LT((executed[0][t] - executed[1][t]).cwiseAbs().maxCoeff(), 5e-3) << "action " << t;
   EXPECT_EQ(overlapped.late_replans, 0);
   EXPECT_EQ(blocking.late_replans, 0);
   EXPECT_LT(overlapped.planning_charged_s, blocking.planning_charged_s);

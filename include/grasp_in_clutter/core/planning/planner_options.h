@@ -56,6 +56,10 @@ struct PbstoOptions {
   // the observed state, robot still, before its rollouts start (objects of
   // the planning world's sizes overlap at observed poses). 0: the paper.
   double settle_time = 0.0;
+  // Ours: the sampled controls' speed in the plane is at most this [m/s]
+  // (their direction kept); 0: only the actuators' limits (0.5 m/s per axis),
+  // the paper.
+  double max_speed = 0.0;
   double cost_threshold = 500.0;  // C_thresh, ours (see Pbsto::reachesGoal)
   int min_steps = 2;              // n_min
   double control_duration = 1.0;  // Delta_t [s]
