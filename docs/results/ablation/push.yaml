@@ -57,3 +57,4 @@ replan:
   overlap: false
   overlap_lead: 0.3
   overlap_velocity_window: 0.05
+  velocity_window: 0.0      # (added later; the option did not exist then)

@@ -42,6 +42,7 @@ pbsto:
   control_duration: 1.0
   threads: 0
 replan:
+  velocity_window: 0.0      # (added later; the option did not exist then)
   many_iterations: 50
   few_iterations: 1
   state_deviation_threshold: 0.5

@@ -41,6 +41,7 @@ pbsto:                   # Alg. 1
   control_duration: 1.0  # Delta_t [s]
   threads: 0             # 0 = one per core; results do not depend on it
 replan:                  # Alg. 2 and 3
+  velocity_window: 0.0      # (added later; the option did not exist then)
   many_iterations: 50
   few_iterations: 1
   state_deviation_threshold: 0.5  # SD_thresh (see src/core/planning/state_deviation.cpp for the norm)

@@ -106,9 +106,23 @@ void ExecutionTracker::endAction(const Control& u, const WorldState& before) {
 
 std::optional<Outcome> ExecutionTracker::execute(const Control& u, double duration) {
   const WorldState before = current_;
-  if (auto end = runPart([&](std::string& problem) { return world_.execute(u, duration, problem); }, duration)) {
-    if (*end == Outcome::kObjectDropped) endAction(u, before);  // a whole action, dropping
+  motion_.reset();
+  const auto dropped = [&](std::optional<Outcome> end) {
+    if (end == Outcome::kObjectDropped) endAction(u, before);  // a whole action, dropping
     return end;
+  };
+  const double window = options_.velocity_window;
+  if (window > 0.0 && window < duration) {
+    // Observed `window` before the end too, for the next plan's velocities.
+    const auto start = [&](std::string& problem) { return world_.startAction(u, duration, duration - window, problem); };
+    if (auto end = runPart(start, duration - window)) return dropped(end);
+    const WorldState earlier = current_;
+    const auto rest = [&](std::string& problem) { return world_.continueAction(duration, problem); };
+    if (auto end = runPart(rest, window)) return dropped(end);
+    motion_ = StartMotion{earlier, window};
+  } else if (auto end = runPart([&](std::string& problem) { return world_.execute(u, duration, problem); },
+                                duration)) {
+    return dropped(end);
   }
   endAction(u, before);
   return std::nullopt;
@@ -116,6 +130,7 @@ std::optional<Outcome> ExecutionTracker::execute(const Control& u, double durati
 
 std::optional<Outcome> ExecutionTracker::executeToLead(const Control& u, double duration, double lead,
                                                        double window) {
+  motion_.reset();
   lead_start_ = current_;
   lead_control_ = u;
   lead_rest_ = lead;
@@ -160,6 +175,7 @@ std::optional<RunResult> ExecutionTracker::grasp() {
   // target within the fingers by an amount no plan decides (measured: c_g
   // after it was 15-180 where it was 0-30 before; README, "Execution cost").
   closing_terminal_ = cost_.terminal(current_);
+  motion_.reset();  // the next plan starts from the closed (or re-opened) gripper at rest
   result_.grasped = world_.closeGripper(cost_.target(), closingControl(current_.robot[kRobotRotation]),
                                        options_.close_duration);
   ++grasp_attempts_;

@@ -113,8 +113,9 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
   return false;
 }
 
-Snapshot Pbsto::settledStart(World& world, const WorldState& x0) const {
+Snapshot Pbsto::settledStart(World& world, const WorldState& x0, const StartMotion* motion) const {
   world.setState(x0);
+  if (motion && motion->window > 0.0) world.setVelocitiesFrom(motion->earlier, x0, motion->window);
   const Snapshot observed = world.snapshot();
   if (!(options_.pbsto.settle_time > 0.0)) return observed;
   // Ours (pbsto.settle_time): the observed poses of objects whose planning
@@ -248,11 +249,12 @@ bool Pbsto::reachesGoal(const Trajectory& trajectory) const {
 
 PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& initial,
                             int max_iterations, std::uint64_t seed,
-                            const std::vector<std::vector<Control>>& alternatives) {
+                            const std::vector<std::vector<Control>>& alternatives,
+                            const StartMotion* motion) {
   PbstoResult result;
   const int K = options_.pbsto.samples;
 
-  const Snapshot start = settledStart(*worlds_[0], x0);
+  const Snapshot start = settledStart(*worlds_[0], x0, motion);
   result.plan.controls = initial;
   const int A = static_cast<int>(alternatives.size());
   if (static_cast<int>(alternatives_.size()) < A) alternatives_.resize(A);

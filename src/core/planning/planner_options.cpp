@@ -152,6 +152,10 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   if (o.replan.overlap_lead + o.replan.overlap_velocity_window >= o.pbsto.control_duration)
     throw InputError(path, replan.fieldPath("overlap_velocity_window"),
                      "with overlap_lead, must be shorter than pbsto.control_duration");
+  o.replan.velocity_window = nonNegative(replan, "velocity_window");
+  if (o.replan.velocity_window >= o.pbsto.control_duration)
+    throw InputError(path, replan.fieldPath("velocity_window"),
+                     "must be shorter than pbsto.control_duration (the window is the end of one action)");
   replan.rejectUnknownKeys();
 
   doc.rejectUnknownKeys();

@@ -270,7 +270,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
         pushed = false;
         plan = tracker.timePlanning([&] {
           return planner.optimize(now, first, planner.options().feasibility.backoff_iterations, seed + call++,
-                                  others);
+                                  others, tracker.motion());
         });
         continue;
       }
@@ -316,7 +316,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
       plan = tracker.timePlanning([&] {  // lines 11-12 (and ours: a fresh straight line beside the warm start)
         return planner.optimize(now, warmStart(planner, p), o.few_iterations, seed + call++,
-                                replanAlternatives(planner, now));
+                                replanAlternatives(planner, now), tracker.motion());
       });
       if (countStuck(planner, p, stuck)) afresh = true;
     }
@@ -350,7 +350,7 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
       PbstoResult plan = tracker.timePlanning(  // lines 3-4
           [&] {
             return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call,
-                                    approachAlternatives(planner, x));
+                                    approachAlternatives(planner, x), tracker.motion());
           });
       if (mustBackOff(planner, plan)) {  // ours: no safe candidate; the next plan starts afresh
         if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");

@@ -66,6 +66,38 @@ TEST(Pbsto, MaxSpeedCapsTheSampledControls) {
   }
 }
 
+// replan.velocity_window's mechanism (Pbsto::StartMotion): the palm pushes a
+// slippery box at 0.2 m/s and stops; the box slides on. A plan from the
+// poses alone starts it at rest and predicts it still; one given the poses
+// 40 ms earlier starts it sliding and predicts where it goes.
+TEST(Pbsto, StartMotionContinuesAMovingWorld) {
+  Scene s;
+  ObjectSpec box = test::box("target", 0.0, 0.0);
+  box.friction = 0.1;
+  s.objects = {box};
+  s.robot = {0.0, -0.12, M_PI / 2, 0.12};
+  const auto model = WorldModel::build(s, test::worldOptions());
+  World truth(model);
+  truth.setState(model->initialState());
+  const Control push(0.0, 0.2, 0.0, 0.0), halt = Control::Zero();
+  ASSERT_TRUE(truth.step(push, 0.96).ok);
+  StartMotion motion{truth.state(), 0.04};  // two 20 ms physics steps
+  ASSERT_TRUE(truth.step(push, 0.04).ok);
+  const WorldState x0 = truth.state();
+  ASSERT_GT(x0.objects[0].position.y() - motion.earlier.objects[0].position.y(), 0.005) << "the box is not moving";
+  ASSERT_TRUE(truth.step(halt, 1.0).ok);
+  const Eigen::Vector3d slid_to = truth.state().objects[0].position;
+
+  Pbsto planner(model, plannerOptions(1), 0);
+  const auto error = [&](const StartMotion* m) {
+    const PbstoResult r = planner.optimize(x0, {halt}, 0, 1, {}, m);
+    return (r.plan.states.at(1).objects[0].position - slid_to).head<2>().norm();
+  };
+  const double from_rest = error(nullptr), moving = error(&motion);
+  EXPECT_GT(from_rest, 0.01) << "from rest the box should stay where it was seen";
+  EXPECT_LT(moving, 0.25 * from_rest);
+}
+
 TEST(Pbsto, PredictedStatesMatchAReplayOfTheControls) {
   OffsetScene scene;
   for (double settle : {0.0, 0.2}) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "grasp_in_clutter/core/planning/execution_tracker.h"
 #include "grasp_in_clutter/core/planning/replanning.h"
 #include "grasp_in_clutter/core/scene/scene_file.h"
 #include "grasp_in_clutter/core/study/sim_execution_world.h"
@@ -419,6 +420,38 @@ TEST(OnlineReplanning, BacksOffFromClutterAtMostClearAttemptsTimes) {
     const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
     if (attempts == 0) EXPECT_GE(backoffs, 2) << r.message;
     else EXPECT_EQ(backoffs, attempts) << r.message;
+  }
+}
+
+// replan.velocity_window, both positions: after an action the tracker has
+// the poses observed that long before its end (for the next plan's start
+// velocities, Pbsto.StartMotionContinuesAMovingWorld), the state a replay
+// of the action's first 0.96 s reaches; with 0 it has none (plans start from
+// rest, the paper), and after a closing it has none either.
+TEST(Executors, VelocityWindowKeepsThePosesBeforeTheActionsEnd) {
+  for (double window : {0.0, 0.04}) {
+    PlannerOptions o = plannerOptions();
+    o.replan.velocity_window = window;
+    o.replan.grasp_attempts = 1;  // no re-opening (an action, which would have its own window)
+    Rig s(twoObjects(), o);
+    ExecutionTracker tracker(s.world, s.planner, {});
+    const WorldState x0 = tracker.observe();
+    EXPECT_EQ(tracker.motion(), nullptr) << "nothing has moved yet";
+    const Control u(0.0, 0.05, 0.1, 0.0);
+    ASSERT_FALSE(tracker.execute(u, 1.0));
+    if (window == 0.0) {
+      EXPECT_EQ(tracker.motion(), nullptr);
+      continue;
+    }
+    ASSERT_NE(tracker.motion(), nullptr);
+    EXPECT_EQ(tracker.motion()->window, window);
+    World replay(s.model);
+    replay.setState(x0);
+    ASSERT_TRUE(replay.step(u, 1.0 - window).ok);
+    EXPECT_LT((replay.state().robot - tracker.motion()->earlier.robot).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_GT((tracker.current().robot - tracker.motion()->earlier.robot).head<2>().norm(), 0.001);
+    tracker.grasp();
+    EXPECT_EQ(tracker.motion(), nullptr) << "after a closing the next plan starts at rest";
   }
 }
 

@@ -76,6 +76,11 @@ class ExecutionTracker {
   std::optional<Outcome> executeToLead(const Control& u, double duration, double lead, double window);
   std::optional<Outcome> executeRest();
   const WorldState& beforeLead() const { return before_lead_; }
+  // Ours (replan.velocity_window > 0): the poses observed that long before
+  // the end of the action current() ended; null at the start, after a
+  // closing, and in overlapped actions (their re-plans start from a
+  // prediction). Plans from current() pass it to Pbsto::optimize.
+  const StartMotion* motion() const { return motion_ ? &*motion_ : nullptr; }
   // What the world commands after the action's end while a late re-plan runs.
   void setFollowUp(const Control& next) { world_.setFollowUp(next); }
   // Before planning or acting: time limit and stop request.
@@ -121,6 +126,7 @@ class ExecutionTracker {
   Control lead_control_ = Control::Zero();
   double lead_rest_ = 0.0, lead_duration_ = 0.0;
   WorldState lead_start_, before_lead_;
+  std::optional<StartMotion> motion_;
 };
 
 }  // namespace gic

@@ -47,6 +47,14 @@ struct PbstoResult {
   std::string last_problem;       // the last such rollout's problem
 };
 
+// Ours (replan.velocity_window): the poses observed `window` seconds before
+// x0. A plan's rollouts then start with the velocities of the change
+// (World::setVelocitiesFrom), as the execution world goes on, not from rest.
+struct StartMotion {
+  WorldState earlier;
+  double window = 0.0;
+};
+
 class Pbsto {
  public:
   Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOptions& options, int target);
@@ -57,9 +65,11 @@ class Pbsto {
   // OR's re-plans pass a fresh straight line here, so that a warm start that
   // has gone stale (the target pushed away) is not refined for ever; initial
   // plans pass the approach paths (approach_paths.h).
+  // motion (ours, may be null): x0's velocities; null: from rest (the paper).
   PbstoResult optimize(const WorldState& x0, const std::vector<Control>& initial,
                        int max_iterations, std::uint64_t seed,
-                       const std::vector<std::vector<Control>>& alternatives = {});
+                       const std::vector<std::vector<Control>>& alternatives = {},
+                       const StartMotion* motion = nullptr);
 
   // Rolls out trajectory.controls from `start` in `world` and fills its
   // states and cost. With cut_at_threshold, stops at the first t >= n_min
@@ -123,9 +133,10 @@ class Pbsto {
   void addNoise(const std::vector<Control>& mean, std::uint64_t seed, int iteration, int sample,
                 std::vector<Control>& out) const;
 
-  // The start of every rollout of a call: x0, and after settle_time with
-  // the robot held still (pbsto.settle_time; 0: x0 itself, the paper).
-  Snapshot settledStart(World& world, const WorldState& x0) const;
+  // The start of every rollout of a call: x0 (with motion's velocities, if
+  // any), and after settle_time with the robot held still
+  // (pbsto.settle_time; 0: x0 itself, the paper).
+  Snapshot settledStart(World& world, const WorldState& x0, const StartMotion* motion = nullptr) const;
 
   std::shared_ptr<const WorldModel> model_;
   PlannerOptions options_;

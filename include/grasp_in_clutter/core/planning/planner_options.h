@@ -105,6 +105,13 @@ struct ReplanOptions {
   // velocities of their change over this last window before it [s] (an
   // object still sliding from a knock slides on); 0: from rest.
   double overlap_velocity_window = 0.05;
+  // Ours, OR and NR: every plan made from an observed state starts its
+  // rollouts with the velocities of the poses' change over this last
+  // window of the action just executed [s] (Pbsto::StartMotion), not from
+  // rest: at no uncertainty the planning world then continues what the
+  // execution world does (README, "Plans that start moving"). 0: from rest,
+  // the paper's observed state of poses.
+  double velocity_window = 0.0;
 };
 
 // Ours: what counts as "the target in the gripper" for Alg. 1 lines 2 and 8,
