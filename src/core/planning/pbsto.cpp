@@ -129,10 +129,18 @@ Snapshot Pbsto::settledStart(World& world, const WorldState& x0, const StartMoti
 }
 
 WorldState Pbsto::predict(const WorldState& earlier, const WorldState& x, double window, const Control& u,
-                          double rest) {
+                          double rest, std::optional<StartMotion>* end_motion) {
   World& world = *worlds_.front();
   world.setState(x);
   if (window > 0.0) world.setVelocitiesFrom(earlier, x, window);
+  const double end_window = options_.replan.velocity_window;
+  if (end_motion && end_window > 0.0 && end_window < rest) {
+    if (!world.step(u, rest - end_window).ok) return x;
+    const WorldState before_end = world.state();
+    if (!world.step(u, end_window).ok) return x;
+    *end_motion = StartMotion{before_end, end_window};
+    return world.state();
+  }
   if (!world.step(u, rest).ok) return x;
   return world.state();
 }

@@ -131,6 +131,7 @@ bool clutterBeforeTarget(const Pbsto& planner, const WorldState& now, int& backo
 // if the run ends during the action.
 struct OverlappedAction {
   std::optional<WorldState> predicted;  // the state predicted at the action's end
+  std::optional<StartMotion> motion;    // and just before it (replan.velocity_window)
   std::optional<PbstoResult> replan;    // a re-plan ready at the action's end
   bool on_course = false;               // the prediction needed no re-plan
   bool late = false;                    // a re-plan was needed but would not have been ready
@@ -144,7 +145,7 @@ std::optional<Outcome> runOverlappedAction(Pbsto& planner, ExecutionTracker& tra
                                        o.overlap_velocity_window))
     return end;
   step.predicted = planner.predict(tracker.beforeLead(), tracker.current(), o.overlap_velocity_window, u0,
-                                   o.overlap_lead);
+                                   o.overlap_lead, &step.motion);
   p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
   if (p.states.size() > 1) p.states.erase(p.states.begin());
   // If the re-plan is late, what runs on after the boundary: the plan's next
@@ -159,7 +160,8 @@ std::optional<Outcome> runOverlappedAction(Pbsto& planner, ExecutionTracker& tra
     step.replan = tracker.timeOverlappedPlanning(
         [&] {
           return planner.optimize(*step.predicted, warmStart(planner, p), o.few_iterations, seed + call++,
-                                  replanAlternatives(planner, *step.predicted));
+                                  replanAlternatives(planner, *step.predicted),
+                                  step.motion ? &*step.motion : nullptr);
         },
         o.overlap_lead);
     step.late = !step.replan;

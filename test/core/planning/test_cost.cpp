@@ -214,6 +214,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_TRUE(paper.approach.angles.empty());
   EXPECT_EQ(paper.pbsto.settle_time, 0.0);
   EXPECT_EQ(paper.pbsto.max_speed, 0.0);
+  EXPECT_EQ(paper.replan.velocity_window, 0.0);
   EXPECT_FALSE(paper.replan.fresh_line);
   EXPECT_TRUE(paper.replan.close_turns.empty());
   EXPECT_EQ(paper.feasibility.backoff_clear_distance, 0.0);
@@ -222,7 +223,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "w_before:", "clear_between_fingers:",
                           "reject_unsafe:", "worlds:", "update:", "grasp_attempts:", "fine_samples:",
                           "stuck_replans:", "push_limit:", "fresh_line:", "close_turns_deg:",
-                          "backoff_clear_distance:", "clear_before_target:"};
+                          "backoff_clear_distance:", "clear_before_target:", "  velocity_window:"};
   auto lines = [](const std::string& path) {
     std::ifstream in(path);
     std::vector<std::string> out;

@@ -13,6 +13,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,9 +84,11 @@ class Pbsto {
   // observed at the lead point, with the velocities of the change from
   // `earlier`, observed `window` seconds before (window 0: from rest, as
   // every rollout starts). x itself if the physics breaks. Not while
-  // optimize() runs.
+  // optimize() runs. With end_motion and replan.velocity_window > 0, also
+  // the state predicted that long before the end, so that the re-plan from
+  // the prediction starts moving as the blocking one from the observation.
   WorldState predict(const WorldState& earlier, const WorldState& x, double window, const Control& u,
-                     double rest);
+                     double rest, std::optional<StartMotion>* end_motion = nullptr);
   // Ours (replan.close_turns_deg): whether the gripper, from x, after
   // `turn` (each control for `duration` s) and `closing` for
   // `close_duration` s, holds the target in the planning world (as
