@@ -464,14 +464,18 @@ TEST(Executors, VelocityWindowKeepsThePosesBeforeTheActionsEnd) {
 // same" is within 5 mm/s: this run's plan pushes at 0.23 m/s in the action
 // before its last re-plan, the finite-difference velocities do not carry
 // all of that push into the prediction, and the re-plan from it differs by
-// 2.9 mm/s (measured with the defaults; under 1 mm/s with cost.w_before 0,
-// whose plan is another).
+// 2.9 mm/s (under 1 mm/s with cost.w_before 0, whose plan is another). Both
+// runs plan from rest (replan.velocity_window 0), so that the re-plans differ
+// only in where they start; with the window on, the blocking re-plan starts
+// with velocities differenced from two observations and the overlapped one
+// from two predicted states, and after that push they differ by 1-2 cm/s.
 TEST(OnlineReplanning, OverlappedRunExecutesTheBlockingRunsControls) {
   std::vector<std::vector<Control>> executed(2);
   std::vector<RunResult> results;
   for (bool overlap : {false, true}) {
     PlannerOptions o = plannerOptions();
     o.replan.overlap = overlap;
+    o.replan.velocity_window = 0.0;
     Rig s(twoObjects(), o);
     RunHooks hooks;
     hooks.on_step = [&](const Control& u, const WorldState&) { executed[overlap].push_back(u); };
