@@ -38,6 +38,12 @@ VARIANTS = [
     ("approach", "approach paths from 4 other sides beside the straight line",
      {"approach.angles_deg": [-30, 30, -60, 60]}),
     ("stuck", "back off after 10 re-plans short of the goal", {"feasibility.stuck_replans": 10}),
+    ("fresh_line", "re-plans also roll out a fresh straight line", {"replan.fresh_line": True}),
+    ("backoff_clear", "back-offs go on past the objects between the fingers (15 cm at most)",
+     {"feasibility.backoff_clear_distance": 0.15}),
+    ("clear_before", "back off from clutter before the target", {"feasibility.clear_before_target": True}),
+    ("w_before", "planning term: clutter before the target at an action end", {"cost.w_before": 1000}),
+    ("velocity", "plans start with the velocities of the action's last 40 ms", {"replan.velocity_window": 0.04}),
     ("all_on", "the defaults (config/planner.yaml)", None),
     # the levers that are off by default, each alone
     ("clear_goal", "the goal needs clear fingers", {"goal.clear_between_fingers": True}),
@@ -45,6 +51,7 @@ VARIANTS = [
     ("settle", "the planning world settles 0.2 s before the rollouts", {"pbsto.settle_time": 0.2}),
     ("robust", "robust rollouts, 3 worlds, re-rank 2, mean", {"robust.worlds": 3}),
     ("push", "back off when an action pushes the target 2 cm", {"feasibility.push_limit": 0.02}),
+    ("max_speed", "sampled controls at most 0.1 m/s", {"pbsto.max_speed": 0.1}),
 ]
 
 
