@@ -8,6 +8,10 @@
 //   replan_p50_s, replan_p95_s, initial_plan_p50_s
 //                       over OR runs on --runs scenes at high uncertainty
 //   rollouts_per_replan median trajectories rolled out by one re-plan
+//   line12_replan_p50_s, line12_replan_p95_s
+//                       the same over Alg. 2 line 12's re-plans alone
+//   fresh_plan_p50_s    over the fresh plans after a back-off (ours,
+//                       feasibility.backoff_iterations); replan_* counts both
 //   seconds_per_rollout_action
 //                       iteration_ms / (K * actions): the wall time one
 //                       simulated action costs on the pool; the study charges
@@ -100,7 +104,7 @@ int main(int argc, char** argv) {
   }
 
   // Whole OR runs for the planning times the paper reports.
-  std::vector<double> replans, initial, replan_rollouts;
+  std::vector<double> replans, initial, replan_rollouts, line12, fresh;
   for (int s = 0; s < runs; ++s) {
     const gic::RunRecord record = gic::runExperiment(
         {static_cast<std::uint64_t>(s), gic::UncertaintyLevel::kHigh, gic::Strategy::kOnlineReplanning},
@@ -109,6 +113,8 @@ int main(int argc, char** argv) {
     replans.insert(replans.end(), record.result.replan_s.begin(), record.result.replan_s.end());
     replan_rollouts.insert(replan_rollouts.end(), record.result.replan_rollouts.begin(),
                            record.result.replan_rollouts.end());
+    for (size_t i = 0; i < record.result.replan_s.size(); ++i)
+      (record.result.replan_fresh[i] ? fresh : line12).push_back(record.result.replan_s[i]);
   }
 
   const double mj = quantile(step_us, 0.5), roll = quantile(rollout_ms, 0.5),
@@ -119,11 +125,14 @@ int main(int argc, char** argv) {
       "\"rollout_ms\": %.2f, \"iteration_ms\": %.2f, \"parallel_efficiency\": %.3f, "
       "\"rollout_overhead\": %.3f, \"replans_measured\": %zu, \"replan_p50_s\": %.4f, "
       "\"replan_p95_s\": %.4f, \"initial_plan_p50_s\": %.3f, \"or_runs\": %d, "
-      "\"rollouts_per_replan\": %.0f, \"seconds_per_rollout_action\": %.6f}\n",
+      "\"rollouts_per_replan\": %.0f, \"seconds_per_rollout_action\": %.6f, "
+      "\"line12_replans\": %zu, \"line12_replan_p50_s\": %.4f, \"line12_replan_p95_s\": %.4f, "
+      "\"fresh_plans\": %zu, \"fresh_plan_p50_s\": %.4f}\n",
       planner.threads(), K, steps, mj, roll, iter, K * roll / (planner.threads() * iter),
       roll / (steps * mj / 1000.0), replans.size(), quantile(replans, 0.5), quantile(replans, 0.95),
       quantile(initial, 0.5), runs, quantile(replan_rollouts, 0.5),
-      iter / 1000.0 / (K * static_cast<double>(controls.size())));
+      iter / 1000.0 / (K * static_cast<double>(controls.size())), line12.size(), quantile(line12, 0.5),
+      quantile(line12, 0.95), fresh.size(), quantile(fresh, 0.5));
   (void)json;  // the output is always JSON; the flag is accepted for scripts
   return 0;
 }

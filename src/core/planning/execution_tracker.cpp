@@ -45,9 +45,9 @@ double ExecutionTracker::charged(double wall_seconds, const PbstoResult& plan) c
                                                   : wall_seconds;
 }
 
-void ExecutionTracker::recordPlanning(double wall_seconds, const PbstoResult& plan) {
+void ExecutionTracker::recordPlanning(double wall_seconds, const PbstoResult& plan, bool fresh) {
   const double seconds = charged(wall_seconds, plan);
-  if (planned_once_) return recordReplan(wall_seconds, plan, seconds);
+  if (planned_once_) return recordReplan(wall_seconds, plan, seconds, fresh);
   planning_s_ += seconds;
   result_.rollout_actions += plan.rollout_actions;
   result_.initial_plan_s = wall_seconds;
@@ -55,11 +55,13 @@ void ExecutionTracker::recordPlanning(double wall_seconds, const PbstoResult& pl
   planned_once_ = true;
 }
 
-void ExecutionTracker::recordReplan(double wall_seconds, const PbstoResult& plan, double charged_seconds) {
+void ExecutionTracker::recordReplan(double wall_seconds, const PbstoResult& plan, double charged_seconds,
+                                    bool fresh) {
   planning_s_ += charged_seconds;
   result_.rollout_actions += plan.rollout_actions;
   result_.replan_s.push_back(wall_seconds);
   result_.replan_rollouts.push_back(plan.rollouts);
+  result_.replan_fresh.push_back(fresh);
   ++result_.replans;
 }
 

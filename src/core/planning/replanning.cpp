@@ -273,7 +273,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
         plan = tracker.timePlanning([&] {
           return planner.optimize(now, first, planner.options().feasibility.backoff_iterations, seed + call++,
                                   others, tracker.motion());
-        });
+        }, /*fresh=*/true);
         continue;
       }
       if (p.controls.empty())  // cannot happen after a re-plan; keeps the loop safe

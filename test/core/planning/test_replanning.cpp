@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "grasp_in_clutter/core/planning/execution_tracker.h"
@@ -394,10 +395,15 @@ TEST(Replanning, BacksOffFromClutterBeforeTheTargetOnlyWhenAsked) {
       const RunResult r = runStrategy(strategy, s.planner, s.world, 1, hooks);
       const std::string name = std::string(strategyName(strategy)) + (clear ? " on" : " off");
       ASSERT_GE(controls.size(), 2u) << name << ": " << r.message;
+      ASSERT_EQ(r.replan_fresh.size(), r.replan_s.size()) << name;
+      const bool planned_afresh = std::count(r.replan_fresh.begin(), r.replan_fresh.end(), true) > 0;
       if (!clear) {
         for (const Control& u : controls) EXPECT_FALSE(isBackOff(u, o)) << name;
+        EXPECT_FALSE(planned_afresh) << name << ": no back-off, so no fresh plan after one";
         continue;
       }
+      // OR's plan after the back-off is a fresh one; NR's plans are all alike.
+      EXPECT_EQ(planned_afresh, strategy == Strategy::kOnlineReplanning) << name;
       // OR sees the box after the plan's first action; NR before its first plan.
       const size_t first = strategy == Strategy::kOnlineReplanning ? 1 : 0;
       if (first == 1) EXPECT_GT(controls[0][kRobotY], 0.0) << name << ": the plan's first action";

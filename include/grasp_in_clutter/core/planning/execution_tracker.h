@@ -27,13 +27,14 @@ class ExecutionTracker {
   const WorldState& current() const { return current_; }
 
   // Times a planning call: counts it against the budget; the first call is
-  // the initial plan, the others re-plans.
+  // the initial plan, the others re-plans (`fresh`: a fresh plan after a
+  // back-off, RunResult::replan_fresh).
   template <typename F>
-  PbstoResult timePlanning(F&& plan) {
+  PbstoResult timePlanning(F&& plan, bool fresh = false) {
     const auto start = std::chrono::steady_clock::now();
     PbstoResult result = plan();
     recordPlanning(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-                   result);
+                   result, fresh);
     result_.unstable_rollouts += result.unstable_rollouts;
     if (!result.last_problem.empty()) result_.last_unstable_problem = result.last_problem;
     if (hooks_.on_plan) hooks_.on_plan(result.plan);
@@ -52,7 +53,7 @@ class ExecutionTracker {
     PbstoResult result = plan();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const bool late = charged(wall, result) > lead;
-    recordReplan(wall, result, 0.0);
+    recordReplan(wall, result, 0.0, false);
     result_.late_replans += late;
     result_.unstable_rollouts += result.unstable_rollouts;
     if (late) return std::nullopt;
@@ -98,9 +99,9 @@ class ExecutionTracker {
   RunResult& result() { return result_; }
 
  private:
-  void recordPlanning(double wall_seconds, const PbstoResult& plan);
+  void recordPlanning(double wall_seconds, const PbstoResult& plan, bool fresh);
   double charged(double wall_seconds, const PbstoResult& plan) const;
-  void recordReplan(double wall_seconds, const PbstoResult& plan, double charged_seconds);
+  void recordReplan(double wall_seconds, const PbstoResult& plan, double charged_seconds, bool fresh);
   template <typename Act>
   std::optional<Outcome> runPart(Act&& act, double duration);
   void endAction(const Control& u, const WorldState& before);
