@@ -10,7 +10,7 @@ cost:                    # Eq. (2)
   safe_zone_margin: 0.05 # ours [m]: the safe zone is the table shrunk by 5 cm
   w_clear: 100000        # ours: other objects reaching between the fingers at x_n, per m^2 of depth^2 (0 = the paper)
   w_target: 10000        # ours: the target's squared displacement over a rollout [1/m^2] (0 = the paper)
-  w_before: 1000       # ours: per predicted action end with another object in line before the target (what clear_before_target backs off from) (0 = the paper)
+  w_before: 0          # ours: per predicted action end with another object in line before the target (what clear_before_target backs off from) (0 = the paper)
 approach:                # ours: initial sequences besides the paper's straight line (Alg. 2 line 2, Alg. 3 line 3, a plan afresh)
   angles_deg: [-30, 30, -60, 60]   # each arrives turned by this from the straight line, via a point behind the goal pose ([] = the paper)
   via_distance: 0.10     # m behind the goal pose, on the final heading
@@ -60,4 +60,4 @@ replan:                  # Alg. 2 and 3
   overlap: false         # ours (issue 10): re-plan from the predicted end of the running action while it runs (README, "Overlapped re-planning"); false: Alg. 2, the robot waits
   overlap_lead: 0.3      # ours [s]: observe and start the re-plan this long before the action ends; a re-plan charged longer than this is late
   overlap_velocity_window: 0.05  # ours [s]: the prediction starts with the velocities of the poses' change over this window before the lead point (0 = from rest)
-  velocity_window: 0.04   # ours [s], OR and NR: every plan from an observed state starts with the velocities of the poses' change over this last window of the action, a whole number of 20 ms physics steps (0 = from rest, the paper)
+  velocity_window: 0.0    # ours [s], OR and NR: every plan from an observed state starts with the velocities of the poses' change over this last window of the action, a whole number of 20 ms physics steps (0 = from rest, the paper)
