@@ -174,8 +174,9 @@ bool ExecutionTracker::targetInPregrasp() const { return planner_.graspReady(cur
 std::optional<RunResult> ExecutionTracker::grasp() {
   report(Phase::kGrasping, 0.0, 0.0);
   // Eq. (2)'s x_n is the end of the executed controls; the closing moves the
-  // target within the fingers by an amount no plan decides (measured: c_g
-  // after it was 15-180 where it was 0-30 before; README, "Execution cost").
+  // target within the fingers by an amount no plan decides (measured on 14
+  // medium scenes: median c_g 18-23 after it, 0.3-2.7 before; README,
+  // "Execution cost, before and after the closing").
   closing_terminal_ = cost_.terminal(current_);
   motion_.reset();  // the next plan starts from the closed (or re-opened) gripper at rest
   result_.grasped = world_.closeGripper(cost_.target(), closingControl(current_.robot[kRobotRotation]),
