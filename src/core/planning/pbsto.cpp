@@ -97,7 +97,8 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
       return false;
     }
     running += cost_.step(previous, u, trajectory.states[t], trajectory.states[t + 1]);
-    if (!graspReady(trajectory.states[t + 1])) running += cost_.beforeTarget(trajectory.states[t + 1]);
+    if (options_.cost.w_before > 0.0 && !graspReady(trajectory.states[t + 1]))  // off: no extra work per step
+      running += cost_.beforeTarget(trajectory.states[t + 1]);
     previous = u;
     const double total = running + cost_.planningTerminal(trajectory.states[0], trajectory.states[t + 1]);
     if (cut_at_threshold && t + 1 >= options_.pbsto.min_steps && t + 1 < n &&
