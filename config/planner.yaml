@@ -59,5 +59,5 @@ replan:                  # Alg. 2 and 3
   charge_per_rollout_action: 0.0024  # ours [s]: planning charged to time_limit per simulated rollout action (bench_planner seconds_per_rollout_action), not by wall time: a study gives the same outcomes on a busy machine. The planner nodelet always charges wall time.
   overlap: false         # ours (issue 10): re-plan from the predicted end of the running action while it runs (README, "Overlapped re-planning"); false: Alg. 2, the robot waits
   overlap_lead: 0.3      # ours [s]: observe and start the re-plan this long before the action ends; a re-plan charged longer than this is late
-  overlap_velocity_window: 0.05  # ours [s]: the prediction starts with the velocities of the poses' change over this window before the lead point (0 = from rest)
-  velocity_window: 0.0    # ours [s], OR and NR: every plan from an observed state starts with the velocities of the poses' change over this last window of the action, a whole number of 20 ms physics steps (0 = from rest, the paper)
+  overlap_velocity_window: 0.05  # ours [s]: the prediction starts with the velocities of the poses' change over this window before the lead point, as the world ran it (the study: whole 20 ms steps, 60 ms here) (0 = from rest)
+  velocity_window: 0.0    # ours [s], OR and NR: every plan from an observed state starts with the velocities of the poses' change over this last window of the action, as the world ran it (the study: whole 20 ms steps) (0 = from rest, the paper)

@@ -54,6 +54,7 @@ bool RosExecutionWorld::startAction(const Control& u, double duration, double ru
   action_start_ = ros::Time::now();
   action_end_ = action_start_ + ros::Duration(duration);
   pending_control_ = u;
+  pending_done_ = run_for;  // actionTime(): the nominal times; the stream runs on wall time
   {
     std::lock_guard<std::mutex> lock(command_mutex_);
     follow_up_ = Control::Zero();  // until the caller says what follows
@@ -69,6 +70,7 @@ bool RosExecutionWorld::continueAction(double until, std::string& problem) {
     coasting_ = false;
   }
   const ros::Time part_end = action_start_ + ros::Duration(until);
+  pending_done_ = until;
   const double rest = (part_end - ros::Time::now()).toSec();
   if (rest <= 0.0 && (stop_requested_ || !ros::ok())) {
     stop();

@@ -119,9 +119,10 @@ std::optional<Outcome> ExecutionTracker::execute(const Control& u, double durati
     const auto start = [&](std::string& problem) { return world_.startAction(u, duration, duration - window, problem); };
     if (auto end = runPart(start, duration - window)) return dropped(end);
     const WorldState earlier = current_;
+    const double earlier_time = world_.actionTime();
     const auto rest = [&](std::string& problem) { return world_.continueAction(duration, problem); };
     if (auto end = runPart(rest, window)) return dropped(end);
-    motion_ = StartMotion{earlier, window};
+    motion_ = StartMotion{earlier, world_.actionTime() - earlier_time};
   } else if (auto end = runPart([&](std::string& problem) { return world_.execute(u, duration, problem); },
                                 duration)) {
     return dropped(end);
@@ -135,7 +136,6 @@ std::optional<Outcome> ExecutionTracker::executeToLead(const Control& u, double 
   motion_.reset();
   lead_start_ = current_;
   lead_control_ = u;
-  lead_rest_ = lead;
   lead_duration_ = duration;
   const auto dropped = [&](std::optional<Outcome> end) {
     if (end == Outcome::kObjectDropped) endAction(u, lead_start_);  // a whole action, dropping
@@ -145,10 +145,15 @@ std::optional<Outcome> ExecutionTracker::executeToLead(const Control& u, double 
   const auto start = [&](std::string& problem) { return world_.startAction(u, duration, first, problem); };
   if (auto end = runPart(start, first)) return dropped(end);
   before_lead_ = current_;
+  const double before_lead_time = world_.actionTime();
   if (window > 0.0) {
     const auto on = [&](std::string& problem) { return world_.continueAction(duration - lead, problem); };
     if (auto end = runPart(on, window)) return dropped(end);
   }
+  // As the world ran them: the window between the two observations, and
+  // what is left of the action (the whole lead, on the robot).
+  lead_window_ = world_.actionTime() - before_lead_time;
+  lead_rest_ = duration - world_.actionTime();
   return std::nullopt;
 }
 

@@ -134,15 +134,19 @@ WorldState Pbsto::predict(const WorldState& earlier, const WorldState& x, double
   World& world = *worlds_.front();
   world.setState(x);
   if (window > 0.0) world.setVelocitiesFrom(earlier, x, window);
-  const double end_window = options_.replan.velocity_window;
-  if (end_motion && end_window > 0.0 && end_window < rest) {
-    if (!world.step(u, rest - end_window).ok) return x;
+  // In whole physics steps, the end window too, so that the predicted
+  // velocities divide by the time the two predicted states are apart.
+  const WorldModel& m = world.worldModel();
+  const int steps = m.stepsFor(rest);
+  const int end_steps = options_.replan.velocity_window > 0.0 ? m.stepsFor(options_.replan.velocity_window) : 0;
+  if (end_motion && end_steps > 0 && end_steps < steps) {
+    if (!world.stepPhysics(u, steps - end_steps).ok) return x;
     const WorldState before_end = world.state();
-    if (!world.step(u, end_window).ok) return x;
-    *end_motion = StartMotion{before_end, end_window};
+    if (!world.stepPhysics(u, end_steps).ok) return x;
+    *end_motion = StartMotion{before_end, end_steps * m.model()->opt.timestep};
     return world.state();
   }
-  if (!world.step(u, rest).ok) return x;
+  if (!world.stepPhysics(u, steps).ok) return x;
   return world.state();
 }
 

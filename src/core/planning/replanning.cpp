@@ -144,8 +144,8 @@ std::optional<Outcome> runOverlappedAction(Pbsto& planner, ExecutionTracker& tra
   if (auto end = tracker.executeToLead(u0, planner.options().pbsto.control_duration, o.overlap_lead,
                                        o.overlap_velocity_window))
     return end;
-  step.predicted = planner.predict(tracker.beforeLead(), tracker.current(), o.overlap_velocity_window, u0,
-                                   o.overlap_lead, &step.motion);
+  step.predicted = planner.predict(tracker.beforeLead(), tracker.current(), tracker.leadWindow(), u0,
+                                   tracker.leadRest(), &step.motion);
   p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
   if (p.states.size() > 1) p.states.erase(p.states.begin());
   // If the re-plan is late, what runs on after the boundary: the plan's next

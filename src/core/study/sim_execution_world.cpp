@@ -36,6 +36,27 @@ bool SimExecutionWorld::execute(const Control& u, double duration, std::string& 
   return r.ok;
 }
 
+bool SimExecutionWorld::startAction(const Control& u, double duration, double run_for, std::string& problem) {
+  (void)duration;
+  pending_control_ = u;
+  action_steps_ = 0;
+  return continueAction(run_for, problem);
+}
+
+bool SimExecutionWorld::continueAction(double until, std::string& problem) {
+  const int until_step = until > 0.0 ? world_.worldModel().stepsFor(until) : 0;
+  const int steps = until_step - action_steps_;
+  if (steps <= 0) return true;
+  action_steps_ = until_step;
+  const StepResult r = world_.stepPhysics(pending_control_, steps);
+  if (!r.ok) problem = "execution world: " + r.problem;
+  return r.ok;
+}
+
+double SimExecutionWorld::actionTime() const {
+  return action_steps_ * world_.worldModel().model()->opt.timestep;
+}
+
 bool SimExecutionWorld::closeGripper(int object, const Control& closing, double duration) {
   return world_.closeGripper(object, closing, duration);
 }

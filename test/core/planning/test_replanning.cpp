@@ -434,8 +434,11 @@ TEST(OnlineReplanning, BacksOffFromClutterAtMostClearAttemptsTimes) {
 // velocities, Pbsto.StartMotionContinuesAMovingWorld), the state a replay
 // of the action's first 0.96 s reaches; with 0 it has none (plans start from
 // rest, the paper), and after a closing it has none either.
+// The window is what the world ran: whole 20 ms physics steps here, the
+// earlier observation on the step nearest 1 s - window, so 0.05 s becomes
+// 40 or 60 ms, and the motion says which.
 TEST(Executors, VelocityWindowKeepsThePosesBeforeTheActionsEnd) {
-  for (double window : {0.0, 0.04}) {
+  for (double window : {0.0, 0.04, 0.05}) {
     PlannerOptions o = plannerOptions();
     o.replan.velocity_window = window;
     o.replan.grasp_attempts = 1;  // no re-opening (an action, which would have its own window)
@@ -450,15 +453,38 @@ TEST(Executors, VelocityWindowKeepsThePosesBeforeTheActionsEnd) {
       continue;
     }
     ASSERT_NE(tracker.motion(), nullptr);
-    EXPECT_EQ(tracker.motion()->window, window);
+    const double ran = tracker.motion()->window, dt = s.model->model()->opt.timestep;
+    EXPECT_NEAR(ran, (s.model->stepsFor(1.0) - s.model->stepsFor(1.0 - window)) * dt, 1e-12);
+    EXPECT_LE(std::abs(ran - window), 0.5 * dt + 1e-12);
     World replay(s.model);
     replay.setState(x0);
-    ASSERT_TRUE(replay.step(u, 1.0 - window).ok);
+    ASSERT_TRUE(replay.step(u, 1.0 - ran).ok);
     EXPECT_LT((replay.state().robot - tracker.motion()->earlier.robot).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_GT((tracker.current().robot - tracker.motion()->earlier.robot).head<2>().norm(), 0.001);
     tracker.grasp();
     EXPECT_EQ(tracker.motion(), nullptr) << "after a closing the next plan starts at rest";
   }
+}
+
+// An overlapped action runs in three parts (to the window, to the lead
+// point, to the end). On its own grid of physics steps they add up to the
+// action run whole, and actionTime() says when each observation was taken;
+// rounded part by part, 0.65 + 0.05 + 0.3 s were 32 + 2 + 15 = 49 steps.
+TEST(SimExecutionWorld, AnActionInPartsRunsTheWholeActionsSteps) {
+  Rig whole(twoObjects()), parts(twoObjects());
+  const Control u(0.0, 0.05, 0.1, 0.0);
+  std::string problem;
+  ASSERT_TRUE(whole.world.execute(u, 1.0, problem)) << problem;
+  const double dt = parts.model->model()->opt.timestep;
+  ASSERT_TRUE(parts.world.startAction(u, 1.0, 0.65, problem)) << problem;
+  EXPECT_NEAR(parts.world.actionTime(), parts.model->stepsFor(0.65) * dt, 1e-12);
+  ASSERT_TRUE(parts.world.continueAction(0.7, problem)) << problem;
+  EXPECT_NEAR(parts.world.actionTime(), 0.7, 1e-12);
+  ASSERT_TRUE(parts.world.continueAction(1.0, problem)) << problem;
+  EXPECT_NEAR(parts.world.actionTime(), 1.0, 1e-12);
+  const WorldState a = whole.world.trueState(), b = parts.world.trueState();
+  EXPECT_LT((a.robot - b.robot).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT((a.robot - whole.model->initialState().robot).head<2>().norm(), 0.04) << "the robot moved";
 }
 
 // replan.overlap at no uncertainty: the planning world is the execution
@@ -467,10 +493,11 @@ TEST(Executors, VelocityWindowKeepsThePosesBeforeTheActionsEnd) {
 // action's end, up to the finite differences, and the re-plan made from it
 // is the blocking run's. The overlapped run executes the blocking run's
 // controls, none of its re-plans is late, and they are not charged. "The
-// same" is within 5 mm/s: this run's plan pushes at 0.23 m/s in the action
+// same" is within 1 mm/s: this run's plan pushes at 0.23 m/s in the action
 // before its last re-plan, the finite-difference velocities do not carry
 // all of that push into the prediction, and the re-plan from it differs by
-// 2.9 mm/s (under 1 mm/s with cost.w_before 0, whose plan is another). Both
+// 0.28 mm/s (2.9 mm/s while the in-process world rounded each part of an
+// action alone, so that the 50 ms window was 40 ms and the action 49 steps). Both
 // runs plan from rest (replan.velocity_window 0), so that the re-plans differ
 // only in where they start; with the window on, the blocking re-plan starts
 // with velocities differenced from two observations and the overlapped one
@@ -492,7 +519,7 @@ TEST(OnlineReplanning, OverlappedRunExecutesTheBlockingRunsControls) {
   EXPECT_EQ(overlapped.outcome, Outcome::kSucceeded) << overlapped.message;
   ASSERT_EQ(executed[0].size(), executed[1].size());
   for (size_t t = 0; t < executed[0].size(); ++t)
-    EXPECT_LT((executed[0][t] - executed[1][t]).cwiseAbs().maxCoeff(), 5e-3) << "action " << t;
+    EXPECT_LT((executed[0][t] - executed[1][t]).cwiseAbs().maxCoeff(), 1e-3) << "action " << t;
   EXPECT_EQ(overlapped.late_replans, 0);
   EXPECT_EQ(blocking.late_replans, 0);
   EXPECT_LT(overlapped.planning_charged_s, blocking.planning_charged_s);

@@ -72,11 +72,15 @@ class ExecutionTracker {
   std::optional<Outcome> execute(const Control& u, double duration);
   // The same in parts, for overlapped re-planning: u for duration - lead,
   // observing `window` seconds before the lead point (beforeLead()) and at it
-  // (current()); executeRest() runs the last `lead` seconds and accounts the
-  // whole action.
+  // (current()); executeRest() runs the rest of the action and accounts the
+  // whole action. leadWindow() and leadRest() are the window and the rest as
+  // the world ran them (ExecutionWorld::actionTime: whole physics steps in
+  // the in-process world), which the prediction must use.
   std::optional<Outcome> executeToLead(const Control& u, double duration, double lead, double window);
   std::optional<Outcome> executeRest();
   const WorldState& beforeLead() const { return before_lead_; }
+  double leadWindow() const { return lead_window_; }
+  double leadRest() const { return lead_rest_; }
   // Ours (replan.velocity_window > 0): the poses observed that long before
   // the end of the action current() ended; null at the start, after a
   // closing, and in overlapped actions (their re-plans start from a
@@ -125,7 +129,7 @@ class ExecutionTracker {
   std::optional<double> closing_terminal_;
   // The action begun by executeToLead: its control, the rest, its start state.
   Control lead_control_ = Control::Zero();
-  double lead_rest_ = 0.0, lead_duration_ = 0.0;
+  double lead_rest_ = 0.0, lead_duration_ = 0.0, lead_window_ = 0.0;
   WorldState lead_start_, before_lead_;
   std::optional<StartMotion> motion_;
 };

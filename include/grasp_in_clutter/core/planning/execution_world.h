@@ -48,6 +48,11 @@ class ExecutionWorld {
     pending_done_ = until;
     return part <= 0.0 || execute(pending_control_, part, problem);
   }
+  // Seconds of the current action applied so far, as the world ran them.
+  // The in-process world runs whole physics steps, so its parts end on the
+  // step nearest the time asked for; velocities differenced from two
+  // observations within an action divide by the difference of these.
+  virtual double actionTime() const { return pending_done_; }
 
  protected:
   Control pending_control_ = Control::Zero();

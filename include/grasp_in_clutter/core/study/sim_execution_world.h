@@ -25,6 +25,14 @@ class SimExecutionWorld : public ExecutionWorld {
   bool execute(const Control& u, double duration, std::string& problem) override;
   bool closeGripper(int object, const Control& closing, double duration) override;
   void stop() override {}
+  // An action in parts runs on its own grid of physics steps: each part ends
+  // on the step nearest its time from the action's start, so the parts add
+  // up to the whole action's steps and actionTime() is when an observation
+  // was really taken (rounding each part alone made an overlapped action
+  // 49 steps long and its 50 ms velocity window 40 ms).
+  bool startAction(const Control& u, double duration, double run_for, std::string& problem) override;
+  bool continueAction(double until, std::string& problem) override;
+  double actionTime() const override;
 
   World& world() { return world_; }
   WorldState trueState() const { return world_.state(); }
@@ -32,6 +40,7 @@ class SimExecutionWorld : public ExecutionWorld {
  private:
   World world_;
   std::vector<double> height_offset_;  // planning half-height minus true half-height
+  int action_steps_ = 0;               // physics steps of the action in parts so far
 };
 
 }  // namespace gic
