@@ -22,8 +22,13 @@ namespace {
 
 std::vector<Control> initialControls(const Pbsto& planner, const WorldState& x) {
   const ReplanOptions& o = planner.options().replan;
-  return straightLineControls(planner.model(), x, planner.cost().target(), o.initial_actions,
-                              o.initial_speed, planner.options().pbsto.control_duration);
+  const double dt = planner.options().pbsto.control_duration;
+  const int target = planner.cost().target();
+  // Ours (replan.line_to_goal): long enough to reach the target.
+  const int n = o.line_to_goal
+                    ? std::max(o.initial_actions, actionsToReach(planner.model(), x, target, o.initial_speed, dt))
+                    : o.initial_actions;
+  return straightLineControls(planner.model(), x, target, n, o.initial_speed, dt);
 }
 
 // Ours (approach.angles_deg): the approaches from other sides, rolled out

@@ -31,6 +31,25 @@ Eigen::Vector3d endPose(const WorldState& x, const std::vector<Control>& control
   return pose;
 }
 
+// replan.line_to_goal: the gripper's grasp point starts 35 cm from the
+// target; the paper's six actions at 4 cm/s end 11 cm short of it, the line
+// of actionsToReach actions on it.
+TEST(StraightLine, ActionsToReachMakeALineLongEnough) {
+  const auto model = boxInTheWay();
+  const WorldState x = model->initialState();
+  const int n = actionsToReach(*model, x, 0, 0.04, 1.0);
+  EXPECT_EQ(n, 9);  // ceil(0.35 / 0.04)
+  const double reach = model->gripper().grasp_point;
+  const auto missing = [&](const std::vector<Control>& controls) {
+    const Eigen::Vector3d pose = endPose(x, controls, 1.0);
+    const Eigen::Vector2d grasp = pose.head<2>() + reach * Eigen::Vector2d(std::cos(pose.z()), std::sin(pose.z()));
+    return (x.objects[0].position.head<2>() - grasp).norm();
+  };
+  EXPECT_NEAR(missing(straightLineControls(*model, x, 0, 6, 0.04, 1.0)), 0.11, 1e-6);
+  EXPECT_LT(missing(straightLineControls(*model, x, 0, n, 0.04, 1.0)), 1e-9);
+  EXPECT_GT(missing(straightLineControls(*model, x, 0, n - 1, 0.04, 1.0)), 0.02);
+}
+
 TEST(ApproachPaths, AngleZeroIsThePapersStraightLine) {
   const auto model = boxInTheWay();
   const WorldState x = model->initialState();

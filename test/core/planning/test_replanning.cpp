@@ -434,6 +434,26 @@ TEST(OnlineReplanning, BacksOffFromClutterAtMostClearAttemptsTimes) {
 // velocities, Pbsto.StartMotionContinuesAMovingWorld), the state a replay
 // of the action's first 0.96 s reaches; with 0 it has none (plans start from
 // rest, the paper), and after a closing it has none either.
+// replan.line_to_goal in both positions: OR's initial plan (line 1 alone,
+// no iterations, no approach paths) is the paper's six actions, or the nine
+// that reach the target 35 cm away in two_objects.
+TEST(OnlineReplanning, LineToGoalSwitchesTheInitialLinesLength) {
+  for (bool on : {false, true}) {
+    PlannerOptions o = plannerOptions();
+    o.replan.line_to_goal = on;
+    o.replan.many_iterations = 0;
+    o.approach.angles.clear();
+    Rig s(twoObjects(), o);
+    std::vector<Trajectory> plans;
+    RunHooks hooks;
+    hooks.on_plan = [&](const Trajectory& t) { plans.push_back(t); };
+    hooks.stop_requested = [&] { return !plans.empty(); };
+    runOnlineReplanning(s.planner, s.world, 1, hooks);
+    ASSERT_FALSE(plans.empty());
+    EXPECT_EQ(plans.front().controls.size(), on ? 9u : 6u);
+  }
+}
+
 // The window is what the world ran: whole 20 ms physics steps here, the
 // earlier observation on the step nearest 1 s - window, so 0.05 s becomes
 // 40 or 60 ms, and the motion says which.

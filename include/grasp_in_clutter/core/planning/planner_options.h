@@ -76,6 +76,12 @@ struct ReplanOptions {
   double state_deviation_threshold = 0.5;  // SD_thresh
   int initial_actions = 6;           // initial straight line
   double initial_speed = 0.04;       // m/s
+  // Ours: the straight line (Alg. 2 line 2, Alg. 3 line 3, a plan afresh)
+  // has as many actions as it needs to bring the grasp point to the target
+  // at initial_speed, at least initial_actions: the paper's "long enough
+  // control sequence". false: the paper's six actions, 24 cm, which end short
+  // of a target farther away (about half the random scenes' targets).
+  bool line_to_goal = false;
   double time_limit = 900.0;         // s of planning wall time + executed robot time
   double close_duration = 2.0;       // ours: closing the gripper at the end [s]
   double close_rate = -0.1;          // ours: opening rate while closing [m/s]
