@@ -31,7 +31,11 @@ WorldState SimExecutionWorld::observe() {
 }
 
 bool SimExecutionWorld::execute(const Control& u, double duration, std::string& problem) {
-  const StepResult r = world_.step(u, duration);
+  return runSteps(u, world_.worldModel().stepsFor(duration), problem);
+}
+
+bool SimExecutionWorld::runSteps(const Control& u, int steps, std::string& problem) {
+  const StepResult r = world_.stepPhysics(u, steps);
   if (!r.ok) problem = "execution world: " + r.problem;
   return r.ok;
 }
@@ -48,9 +52,7 @@ bool SimExecutionWorld::continueAction(double until, std::string& problem) {
   const int steps = until_step - action_steps_;
   if (steps <= 0) return true;
   action_steps_ = until_step;
-  const StepResult r = world_.stepPhysics(pending_control_, steps);
-  if (!r.ok) problem = "execution world: " + r.problem;
-  return r.ok;
+  return runSteps(pending_control_, steps, problem);
 }
 
 double SimExecutionWorld::actionTime() const {

@@ -38,6 +38,8 @@ class SimExecutionWorld : public ExecutionWorld {
   WorldState trueState() const { return world_.state(); }
 
  private:
+  bool runSteps(const Control& u, int steps, std::string& problem);
+
   World world_;
   std::vector<double> height_offset_;  // planning half-height minus true half-height
   int action_steps_ = 0;               // physics steps of the action in parts so far
