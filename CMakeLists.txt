@@ -70,6 +70,7 @@ add_library(grasp_in_clutter_core
   src/core/planning/state_deviation.cpp
   src/core/planning/straight_line.cpp
   src/core/planning/approach_paths.cpp
+  src/core/planning/fresh_start.cpp
   src/core/planning/closing_turns.cpp
   src/core/planning/thread_pool.cpp
   # study/: the simulation study

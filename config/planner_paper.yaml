@@ -16,6 +16,7 @@ cost:                    # Eq. (2)
 approach:                # ours: initial sequences besides the paper's straight line (Alg. 2 line 2, Alg. 3 line 3, a plan afresh)
   angles_deg: []   # each arrives turned by this from the straight line, via a point behind the goal pose ([] = the paper)
   via_distance: 0.10     # m behind the goal pose, on the final heading
+  avoid_failed_deg: 0    # ours: a plan afresh leaves out sequences arriving this close to where the run backed off from clutter before the target; all left out: go through it (0 = off)
 goal:                    # ours: "the target in the gripper" (Alg. 1 lines 2, 8; Alg. 2 line 8; a run's end)
   clear_between_fingers: false  # also no other object between the fingers (README, "Diagnosis")
 feasibility:             # ours: plans that predict what the task forbids

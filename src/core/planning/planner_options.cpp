@@ -58,6 +58,10 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
     o.approach.angles.push_back(degrees * M_PI / 180.0);
   }
   o.approach.via_distance = nonNegative(approach, "via_distance");
+  const double avoid_deg = approach.number("avoid_failed_deg", 0.0);
+  if (!(avoid_deg >= 0.0 && avoid_deg < 90.0))
+    throw InputError(path, approach.fieldPath("avoid_failed_deg"), "must be degrees in [0, 90)");
+  o.approach.avoid_failed = avoid_deg * M_PI / 180.0;
   approach.rejectUnknownKeys();
 
   const YamlFields goal = doc.map("goal");

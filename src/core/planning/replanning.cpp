@@ -6,9 +6,9 @@
 #include <exception>
 #include <optional>
 
-#include "grasp_in_clutter/core/planning/approach_paths.h"
 #include "grasp_in_clutter/core/planning/closing_turns.h"
 #include "grasp_in_clutter/core/planning/execution_tracker.h"
+#include "grasp_in_clutter/core/planning/fresh_start.h"
 #include "grasp_in_clutter/core/planning/state_deviation.h"
 #include "grasp_in_clutter/core/planning/straight_line.h"
 
@@ -20,33 +20,10 @@ const char* strategyName(Strategy strategy) {
 
 namespace {
 
-std::vector<Control> initialControls(const Pbsto& planner, const WorldState& x) {
-  const ReplanOptions& o = planner.options().replan;
-  const double dt = planner.options().pbsto.control_duration;
-  const int target = planner.cost().target();
-  // Ours (replan.line_to_goal): long enough to reach the target.
-  const int n = o.line_to_goal
-                    ? std::max(o.initial_actions, actionsToReach(planner.model(), x, target, o.initial_speed, dt))
-                    : o.initial_actions;
-  return straightLineControls(planner.model(), x, target, n, o.initial_speed, dt);
-}
-
-// Ours (approach.angles_deg): the approaches from other sides, rolled out
-// beside the straight line when a plan starts afresh.
-std::vector<std::vector<Control>> approachAlternatives(const Pbsto& planner, const WorldState& x) {
-  const PlannerOptions& o = planner.options();
-  std::vector<std::vector<Control>> paths;
-  for (double angle : o.approach.angles)
-    paths.push_back(approachControls(planner.model(), x, planner.cost().target(),
-                                     {angle, o.approach.via_distance}, o.replan.initial_actions,
-                                     o.replan.initial_speed, o.pbsto.control_duration));
-  return paths;
-}
-
 // Ours (replan.fresh_line): line 12's candidates beside the warm start.
 std::vector<std::vector<Control>> replanAlternatives(const Pbsto& planner, const WorldState& x) {
   if (!planner.options().replan.fresh_line) return {};
-  return {initialControls(planner, x)};
+  return {initialLine(planner.model(), x, planner.cost().target(), planner.options())};
 }
 
 // No candidate of the last PBSTO call was safe (feasibility.reject_unsafe):
@@ -117,11 +94,13 @@ bool pushedTarget(const Pbsto& planner, const Eigen::Vector2d& target_before, co
 // the fingers in line before the target. Going on, the palm pushes it into
 // the target, and one-iteration re-plans from there wander (README, "Clutter
 // before the target"). `backoffs` counts this run's back-offs for it;
-// past feasibility.clear_attempts (> 0) the planner goes on through the
-// clutter, as without the lever, rather than back off for ever.
-bool clutterBeforeTarget(const Pbsto& planner, const WorldState& now, int& backoffs) {
+// past feasibility.clear_attempts (> 0), or once every side has failed
+// (approach.avoid_failed_deg), the planner goes on through the clutter, as
+// without the lever, rather than back off for ever.
+bool clutterBeforeTarget(const Pbsto& planner, const WorldState& now, int& backoffs,
+                         const FailedApproaches& failed) {
   const FeasibilityOptions& f = planner.options().feasibility;
-  if (!f.clear_before_target || (f.clear_attempts > 0 && backoffs >= f.clear_attempts) ||
+  if (!f.clear_before_target || (f.clear_attempts > 0 && backoffs >= f.clear_attempts) || failed.exhausted() ||
       !planner.model().clutterBeforeObject(now, planner.cost().target()))
     return false;
   ++backoffs;
@@ -243,10 +222,11 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
     const WorldState& x = tracker.observe();  // line 1
     tracker.report(Phase::kPlanning, 0.0, 0.0);
     if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
+    FailedApproaches failed(planner.options().approach.avoid_failed);  // ours
     PbstoResult plan = tracker.timePlanning(  // line 2
         [&] {
-          return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call++,
-                                  approachAlternatives(planner, x));
+          FreshStart start = freshStart(planner.model(), x, target, planner.options(), false, failed);
+          return planner.optimize(x, start.first, o.many_iterations, seed + call++, start.others);
         });
     Trajectory& p = plan.plan;
 
@@ -268,16 +248,13 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
         tracker.report(Phase::kReplanning, p.cost, 0.0);
         if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
         const WorldState& now = tracker.current();
-        std::vector<Control> first = initialControls(planner, now);
-        std::vector<std::vector<Control>> others = approachAlternatives(planner, now);
-        if (pushed && !others.empty()) {  // ours: the straight push failed; do not repeat it
-          first = std::move(others.front());
-          others.erase(others.begin());
-        }
+        // Ours: after a push, not the straight line again (the push that
+        // failed), nor (approach.avoid_failed_deg) a side that failed before.
+        FreshStart start = freshStart(planner.model(), now, target, planner.options(), pushed, failed);
         pushed = false;
         plan = tracker.timePlanning([&] {
-          return planner.optimize(now, first, planner.options().feasibility.backoff_iterations, seed + call++,
-                                  others, tracker.motion());
+          return planner.optimize(now, start.first, planner.options().feasibility.backoff_iterations,
+                                  seed + call++, start.others, tracker.motion());
         }, /*fresh=*/true);
         continue;
       }
@@ -298,7 +275,8 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       }
       const WorldState& now = tracker.current();  // line 7
       if (tracker.targetInPregrasp()) continue;  // grasped at the top of the loop
-      if (pushedTarget(planner, target_before, now) || clutterBeforeTarget(planner, now, clears)) {
+      if (pushedTarget(planner, target_before, now) || clutterBeforeTarget(planner, now, clears, failed)) {
+        failed.remember(now.robot[kRobotRotation]);  // the side that met it
         stuck = 0;  // ours: back off and plan afresh
         afresh = pushed = true;
         continue;
@@ -337,7 +315,9 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
   ExecutionTracker tracker(world, planner, hooks);
   return guarded(planner, hooks, tracker, [&]() -> RunResult {
     tracker.observe();
+    const int target = planner.cost().target();
     int clears = 0;  // back-offs from clutter before the target
+    FailedApproaches failed(planner.options().approach.avoid_failed);  // ours
     for (std::uint64_t call = 0;; ++call) {  // line 1: until grasped
       if (tracker.targetInPregrasp()) {
         if (auto end = turnForClosing(planner, tracker)) return tracker.finish(*end, "");
@@ -347,7 +327,8 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
         if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
         continue;
       }
-      if (clutterBeforeTarget(planner, tracker.current(), clears)) {  // ours: back off past it first
+      if (clutterBeforeTarget(planner, tracker.current(), clears, failed)) {  // ours: back off past it first
+        failed.remember(tracker.current().robot[kRobotRotation]);
         if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
         continue;
       }
@@ -356,8 +337,9 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
       if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
       PbstoResult plan = tracker.timePlanning(  // lines 3-4
           [&] {
-            return planner.optimize(x, initialControls(planner, x), o.many_iterations, seed + call,
-                                    approachAlternatives(planner, x), tracker.motion());
+            FreshStart start = freshStart(planner.model(), x, target, planner.options(), false, failed);
+            return planner.optimize(x, start.first, o.many_iterations, seed + call, start.others,
+                                    tracker.motion());
           });
       if (mustBackOff(planner, plan)) {  // ours: no safe candidate; the next plan starts afresh
         if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
@@ -367,8 +349,7 @@ RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_
       // start from this state): act on one straight step rather than plan
       // again from the same state for ever.
       if (plan.plan.controls.empty())
-        plan.plan.controls.push_back(straightStepToward(planner.model(), x, planner.cost().target(),
-                                                        o.initial_speed, dt));
+        plan.plan.controls.push_back(straightStepToward(planner.model(), x, target, o.initial_speed, dt));
       for (const Control& u : plan.plan.controls) {  // line 5: open loop
         tracker.report(Phase::kExecuting, plan.plan.cost, 0.0);
         if (auto end = tracker.execute(u, dt)) return tracker.finish(*end, "");

@@ -212,6 +212,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_EQ(paper.feasibility.stuck_replans, 0);
   EXPECT_EQ(paper.feasibility.push_limit, 0.0);
   EXPECT_TRUE(paper.approach.angles.empty());
+  EXPECT_EQ(paper.approach.avoid_failed, 0.0);
   EXPECT_EQ(paper.pbsto.settle_time, 0.0);
   EXPECT_EQ(paper.pbsto.max_speed, 0.0);
   EXPECT_EQ(paper.replan.velocity_window, 0.0);
@@ -223,7 +224,8 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "w_before:", "clear_between_fingers:",
                           "reject_unsafe:", "worlds:", "update:", "grasp_attempts:", "fine_samples:",
                           "stuck_replans:", "push_limit:", "fresh_line:", "close_turns_deg:",
-                          "backoff_clear_distance:", "clear_before_target:", "  velocity_window:"};
+                          "backoff_clear_distance:", "clear_before_target:", "  velocity_window:",
+                          "avoid_failed_deg:"};
   auto lines = [](const std::string& path) {
     std::ifstream in(path);
     std::vector<std::string> out;

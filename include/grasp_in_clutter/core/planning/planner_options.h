@@ -181,6 +181,11 @@ struct RobustOptions {
 struct ApproachOptions {
   std::vector<double> angles;  // [rad]
   double via_distance = 0.10;  // [m] behind the goal pose, on the final heading
+  // [rad] a plan made afresh leaves out the sequences arriving this close to
+  // a heading at which the run backed off from clutter before the target or
+  // a pushed target; all left out: it goes through the clutter from then on
+  // (fresh_start.h). 0: off.
+  double avoid_failed = 0.0;
 };
 
 struct PlannerOptions {

@@ -1,0 +1,65 @@
+#include "grasp_in_clutter/core/planning/fresh_start.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grasp_in_clutter/core/planning/approach_paths.h"
+#include "grasp_in_clutter/core/planning/straight_line.h"
+
+namespace gic {
+
+void FailedApproaches::remember(double heading) {
+  if (enabled() && !exhausted_) headings_.push_back(heading);
+}
+
+bool FailedApproaches::blocks(double heading) const {
+  for (double failed : headings_)
+    if (std::abs(std::remainder(heading - failed, 2.0 * M_PI)) < window_) return true;
+  return false;
+}
+
+void FailedApproaches::exhaust() {
+  headings_.clear();
+  exhausted_ = true;
+}
+
+std::vector<Control> initialLine(const WorldModel& model, const WorldState& x, int target,
+                                 const PlannerOptions& o) {
+  const ReplanOptions& r = o.replan;
+  const double dt = o.pbsto.control_duration;
+  const int n = r.line_to_goal ? std::max(r.initial_actions, actionsToReach(model, x, target, r.initial_speed, dt))
+                               : r.initial_actions;
+  return straightLineControls(model, x, target, n, r.initial_speed, dt);
+}
+
+FreshStart freshStart(const WorldModel& model, const WorldState& x, int target, const PlannerOptions& o,
+                      bool skip_straight, FailedApproaches& failed) {
+  // The arrival headings on offer: the straight line's (0) and each path's.
+  std::vector<double> angles;
+  if (!skip_straight || o.approach.angles.empty()) angles.push_back(0.0);
+  angles.insert(angles.end(), o.approach.angles.begin(), o.approach.angles.end());
+  const Eigen::Vector2d to_target = x.objects[target].position.head<2>() - x.robot.head<2>();
+  const double bearing = std::atan2(to_target.y(), to_target.x());  // the straight line's arrival
+  std::vector<double> open;
+  for (double angle : angles)
+    if (!failed.blocks(bearing + angle)) open.push_back(angle);
+  if (open.empty()) {  // every side has failed
+    failed.exhaust();
+    open = angles;
+  }
+  FreshStart start;
+  for (double angle : open) {
+    std::vector<Control> controls =
+        angle == 0.0 ? initialLine(model, x, target, o)
+                     : approachControls(model, x, target, {angle, o.approach.via_distance},
+                                        o.replan.initial_actions, o.replan.initial_speed,
+                                        o.pbsto.control_duration);
+    if (start.first.empty())
+      start.first = std::move(controls);
+    else
+      start.others.push_back(std::move(controls));
+  }
+  return start;
+}
+
+}  // namespace gic
