@@ -138,6 +138,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/physics/test_physics.cpp
     test/core/planning/test_cost.cpp
     test/core/planning/test_approach_paths.cpp
+    test/core/planning/test_fresh_start.cpp
     test/core/planning/test_closing_turns.cpp
     test/core/planning/test_pbsto.cpp
     test/core/planning/test_replanning.cpp

@@ -371,6 +371,7 @@ PlannerOptions straightLineOnly(bool clear_before_target, double time_limit) {
   o.feasibility.stuck_replans = 0;
   o.feasibility.clear_before_target = clear_before_target;
   o.approach.angles.clear();
+  o.approach.avoid_failed = 0.0;  // the straight line may be tried again
   return o;
 }
 
@@ -427,6 +428,33 @@ TEST(OnlineReplanning, BacksOffFromClutterAtMostClearAttemptsTimes) {
     if (attempts == 0) EXPECT_GE(backoffs, 2) << r.message;
     else EXPECT_EQ(backoffs, attempts) << r.message;
   }
+}
+
+// approach.avoid_failed_deg, both positions, OR and NR: in the same scene
+// the straight line is the only sequence, so after the first back-off from
+// the box every side on offer has failed. On, the run goes through the
+// clutter: one back-off. Off, it backs off again and again.
+TEST(Replanning, GoesThroughTheClutterOnceEverySideHasFailedOnlyWhenAsked) {
+  for (Strategy strategy : {Strategy::kOnlineReplanning, Strategy::kNaiveReplanning})
+    for (bool avoid : {false, true}) {
+      PlannerOptions o = straightLineOnly(true, 12.0);
+      o.approach.avoid_failed = avoid ? 20.0 * M_PI / 180.0 : 0.0;
+      Rig s(boxBeforeTheTarget(), o);
+      int backoffs = 0, actions = 0;
+      RunHooks hooks;
+      hooks.on_step = [&](const Control& u, const WorldState&) {
+        backoffs += isBackOff(u, o);
+        ++actions;
+      };
+      const RunResult r = runStrategy(strategy, s.planner, s.world, 1, hooks);
+      const std::string name = std::string(strategyName(strategy)) + (avoid ? " on" : " off");
+      if (avoid) {
+        EXPECT_EQ(backoffs, 1) << name << ": " << r.message;
+        EXPECT_GE(actions, 4) << name << ": it went on after the back-off";
+      } else {
+        EXPECT_GE(backoffs, 2) << name << ": " << r.message;
+      }
+    }
 }
 
 // replan.velocity_window, both positions: after an action the tracker has
