@@ -23,18 +23,34 @@ Scene twoObjects() {
 }
 
 // The in-process world, counting the zero-velocity commands an executor gives.
+// fail_after >= 0: the driver goes away after that many actions, whether an
+// action runs whole (execute) or in parts (startAction, continueAction:
+// replan.overlap, velocity_window); with fail_mid_action, during the
+// fail_after-th action, after its first part.
 class CountingWorld : public SimExecutionWorld {
  public:
   using SimExecutionWorld::SimExecutionWorld;
   void stop() override { ++stops; }
   bool execute(const Control& u, double duration, std::string& problem) override {
-    if (fail_after >= 0 && executed >= fail_after) {
-      problem = "the robot driver went away";
-      return false;
-    }
+    if (failing(problem)) return false;
     ++executed;
     return SimExecutionWorld::execute(u, duration, problem);
   }
+  bool startAction(const Control& u, double duration, double run_for, std::string& problem) override {
+    if (failing(problem)) return false;
+    ++executed;
+    return SimExecutionWorld::startAction(u, duration, run_for, problem);
+  }
+  bool continueAction(double until, std::string& problem) override {
+    if (fail_mid_action && failing(problem)) return false;
+    return SimExecutionWorld::continueAction(until, problem);
+  }
+  bool failing(std::string& problem) const {
+    if (fail_after < 0 || executed < fail_after) return false;
+    problem = "the robot driver went away";
+    return true;
+  }
+  bool fail_mid_action = false;
   bool closeGripper(int object, const Control& closing, double duration) override {
     before_closing = trueState();
     last_closing = closing;
@@ -180,6 +196,22 @@ TEST(Executors, StopTheRobotOnEveryWayOut) {
       const RunResult r = runStrategy(strategy, s.planner, s.world, 1);
       EXPECT_EQ(r.outcome, Outcome::kError);
       EXPECT_NE(r.message.find("driver went away"), std::string::npos) << r.message;
+      EXPECT_GE(s.world.stops, 1);
+    }
+    // OR with its actions run in parts (overlapped): the world fails after
+    // one action, and in the middle of the first.
+    for (bool mid_action : {false, true}) {
+      if (strategy != Strategy::kOnlineReplanning) break;
+      PlannerOptions o = plannerOptions();
+      o.replan.overlap = true;
+      Rig s(twoObjects(), o);
+      s.world.fail_after = 1;
+      s.world.fail_mid_action = mid_action;
+      const RunResult r = runStrategy(strategy, s.planner, s.world, 1);
+      EXPECT_EQ(r.outcome, Outcome::kError) << (mid_action ? "mid-action" : "after one");
+      EXPECT_NE(r.message.find("driver went away"), std::string::npos) << r.message;
+      EXPECT_EQ(s.world.executed, 1);
+      EXPECT_EQ(r.executed_actions, mid_action ? 0 : 1);
       EXPECT_GE(s.world.stops, 1);
     }
     {  // a time limit shorter than the way to the target
