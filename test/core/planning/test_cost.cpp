@@ -181,6 +181,13 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
                                                     std::string("angles_deg: [") + angle + ",");
     test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "approach.angles_deg[0]", "(-90, 90)"});
   }
+  EXPECT_NEAR(o.approach.avoid_failed, 20.0 * M_PI / 180.0, 1e-12);
+  for (const char* window : {"-5", "90", "wide"}) {
+    std::ofstream(bad) << std::string(text).replace(text.find("avoid_failed_deg: 20"), 20,
+                                                    std::string("avoid_failed_deg: ") + window);
+    test::expectInputError([&] { loadPlannerOptions(bad); },
+                           {bad, "approach.avoid_failed_deg", window[0] == 'w' ? "number" : "[0, 90)"});
+  }
   std::ofstream(bad) << std::string(text).replace(text.find("push_limit: 0 "), 13, "push_limit: -1");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.push_limit", "negative"});
   std::ofstream(bad) << std::string(text).replace(text.find("clear_attempts: 0 "), 17, "clear_attempts: -1");
