@@ -17,6 +17,7 @@ approach:                # ours: initial sequences besides the paper's straight 
   angles_deg: []   # each arrives turned by this from the straight line, via a point behind the goal pose ([] = the paper)
   via_distance: 0.10     # m behind the goal pose, on the final heading
   avoid_failed_deg: 0    # ours: a plan afresh leaves out sequences arriving this close to where the run backed off from clutter before the target; all left out: go through it (0 = off)
+  prefer_clear: false    # ours: once the run has backed off from clutter before the target, a plan afresh also leaves out the sides whose goal pose, nothing moved, has another object in line before the target; none clear: as without (false = off)
 goal:                    # ours: "the target in the gripper" (Alg. 1 lines 2, 8; Alg. 2 line 8; a run's end)
   clear_between_fingers: false  # also no other object between the fingers (README, "Diagnosis")
 feasibility:             # ours: plans that predict what the task forbids

@@ -8,6 +8,22 @@
 
 namespace gic {
 
+namespace {
+
+// `x` with the gripper at the goal pose of an approach arriving at `heading`
+// (the target at the grasp point) and nothing else moved.
+WorldState arrivedFrom(const WorldModel& model, const WorldState& x, int target, double heading) {
+  WorldState arrived = x;
+  const Eigen::Vector2d along(std::cos(heading), std::sin(heading));
+  const Eigen::Vector2d palm = x.objects[target].position.head<2>() - model.gripper().grasp_point * along;
+  arrived.robot[kRobotX] = palm.x();
+  arrived.robot[kRobotY] = palm.y();
+  arrived.robot[kRobotRotation] = heading;
+  return arrived;
+}
+
+}  // namespace
+
 void FailedApproaches::remember(double heading) {
   if (enabled() && !exhausted_) headings_.push_back(heading);
 }
@@ -46,6 +62,12 @@ FreshStart freshStart(const WorldModel& model, const WorldState& x, int target, 
   if (open.empty()) {  // every side has failed
     failed.exhaust();
     open = angles;
+  }
+  if (o.approach.prefer_clear && !failed.headings().empty()) {
+    std::vector<double> clear;
+    for (double angle : open)
+      if (!model.clutterBeforeObject(arrivedFrom(model, x, target, bearing + angle), target)) clear.push_back(angle);
+    if (!clear.empty()) open = std::move(clear);
   }
   FreshStart start;
   for (double angle : open) {

@@ -62,6 +62,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   if (!(avoid_deg >= 0.0 && avoid_deg < 90.0))
     throw InputError(path, approach.fieldPath("avoid_failed_deg"), "must be degrees in [0, 90)");
   o.approach.avoid_failed = avoid_deg * M_PI / 180.0;
+  o.approach.prefer_clear = approach.flag("prefer_clear", o.approach.prefer_clear);
   approach.rejectUnknownKeys();
 
   const YamlFields goal = doc.map("goal");

@@ -182,6 +182,9 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
     test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "approach.angles_deg[0]", "(-90, 90)"});
   }
   EXPECT_NEAR(o.approach.avoid_failed, 20.0 * M_PI / 180.0, 1e-12);
+  EXPECT_TRUE(o.approach.prefer_clear);
+  std::ofstream(bad) << std::string(text).replace(text.find("prefer_clear: true"), 18, "prefer_clear: often");
+  test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "approach.prefer_clear"});
   for (const char* window : {"-5", "90", "wide"}) {
     std::ofstream(bad) << std::string(text).replace(text.find("avoid_failed_deg: 20"), 20,
                                                     std::string("avoid_failed_deg: ") + window);
@@ -220,6 +223,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_EQ(paper.feasibility.push_limit, 0.0);
   EXPECT_TRUE(paper.approach.angles.empty());
   EXPECT_EQ(paper.approach.avoid_failed, 0.0);
+  EXPECT_FALSE(paper.approach.prefer_clear);
   EXPECT_EQ(paper.pbsto.settle_time, 0.0);
   EXPECT_EQ(paper.pbsto.max_speed, 0.0);
   EXPECT_EQ(paper.replan.velocity_window, 0.0);
@@ -232,7 +236,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
                           "reject_unsafe:", "worlds:", "update:", "grasp_attempts:", "fine_samples:",
                           "stuck_replans:", "push_limit:", "fresh_line:", "close_turns_deg:",
                           "backoff_clear_distance:", "clear_before_target:", "  velocity_window:",
-                          "avoid_failed_deg:"};
+                          "avoid_failed_deg:", "prefer_clear:"};
   auto lines = [](const std::string& path) {
     std::ifstream in(path);
     std::vector<std::string> out;

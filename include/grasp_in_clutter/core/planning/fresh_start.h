@@ -14,6 +14,15 @@
 // into the same box. A careful operator tries each side once; when every side
 // has been tried, the clutter cannot be gone round and the run goes through
 // it, as without the back-off.
+//
+// Ours (approach.prefer_clear): once the run has met clutter, a side is also
+// left out when its goal pose, with nothing moved, already has another
+// object in line before the target. Why: a remembered heading is where the
+// gripper *met* the clutter, and the refined plan meets it before it has
+// turned to its arrival heading, so each back-off blocks a side a few
+// degrees from the last and the gripper walks round the target (the
+// circling timeouts, README "Sides that are clear"). Tested on the goal pose
+// the test does not turn with the gripper: it asks where the neighbours are.
 #pragma once
 
 #include <vector>
@@ -52,7 +61,9 @@ class FailedApproaches {
 // paths (approach.angles_deg) arriving at bearing + angle, less the straight
 // line when `skip_straight` (it is the push that failed) and less every one
 // that `failed` blocks. When that leaves none, failed.exhaust() and all are
-// offered again (less the straight line when `skip_straight`).
+// offered again (less the straight line when `skip_straight`). With
+// approach.prefer_clear and a heading remembered, of those the ones whose
+// goal pose has clutter before the target are left out, unless all have.
 struct FreshStart {
   std::vector<Control> first;
   std::vector<std::vector<Control>> others;

@@ -186,6 +186,10 @@ struct ApproachOptions {
   // a pushed target; all left out: it goes through the clutter from then on
   // (fresh_start.h). 0: off.
   double avoid_failed = 0.0;
+  // Once the run has backed off from clutter before the target, a plan made
+  // afresh leaves out the sides whose goal pose, with nothing moved, already
+  // has another object in line before the target; none clear: as without.
+  bool prefer_clear = false;
 };
 
 struct PlannerOptions {
