@@ -77,7 +77,7 @@ def explain(trace):
         return "timed out after %d re-plans; the target pushed %.0f cm from its start, ending %.0f cm from the edge" % (
             trace["replans"], 100 * pushed, 100 * edge_distance(last["objects"][0], table))
     if outcome == "error":
-        return "error (see the CSV's message): the physics or the planner failed"
+        return "error: %s" % (trace.get("message") or "(no message: a trace written before 2026-12-16)")
     if outcome in ("succeeded", "not_held"):
         if trace["grasped"]:
             return "grasped and held (target pushed %.0f cm)" % (100 * pushed)

@@ -170,6 +170,10 @@ int main(int argc, char** argv) {
           progressBar(static_cast<int>(i + 1), static_cast<int>(todo.size()), seconds, last);
         else
           std::fprintf(stderr, "%zu/%zu %s (%.0f s)\n", i + 1, todo.size(), last.c_str(), seconds);
+        // Why a run failed is not in the CSV's columns; say it here.
+        if (record.result.outcome == gic::Outcome::kError)
+          std::fprintf(stderr, "%s%s: %s\n", terminal ? "\n" : "", todo[i].key().c_str(),
+                       record.result.message.c_str());
       }
       if (terminal) std::fprintf(stderr, "\n");
     }

@@ -17,6 +17,24 @@ std::string number(double v) {
   return buffer;
 }
 
+// A JSON string literal: quotes, backslashes and control characters escaped.
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+      out += buffer;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
 // {"robot": [x, y, rotation, opening], "objects": [[x, y, z, yaw, tilt], ...]}
 std::string json(const WorldState& x) {
   std::ostringstream out;
@@ -80,7 +98,8 @@ void RunTrace::write(const std::string& path, const std::string& header, const R
   if (!out) throw std::runtime_error("cannot write the trace " + path);
   out << "{" << header << ",\n"
       << " \"outcome\": \"" << outcomeName(result.outcome) << "\", \"grasped\": "
-      << (result.grasped ? "true" : "false") << ", \"replans\": " << result.replans << ",\n"
+      << (result.grasped ? "true" : "false") << ", \"replans\": " << result.replans
+      << ", \"message\": " << quoted(result.message) << ",\n"
       << " \"table\": {\"size_x\": " << number(truth_.table.size_x) << ", \"size_y\": "
       << number(truth_.table.size_y) << ", \"safe_zone_margin\": " << number(safe_zone_margin_) << "},\n"
       << " \"gripper\": {\"grasp_point\": " << number(grasp_point_) << ", \"pregrasp_half_length\": "
