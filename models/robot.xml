@@ -13,6 +13,10 @@
      integrator treats joint damping implicitly, so the servo stays stable for
      any time step however stiff B is; a velocity actuator (kv) would not.
      With B = 10000 N s/m a 5 N push slows the robot by 0.5 mm/s. The
+     rotation's stall torque, B x the commanded rate (100 N m at 0.5 rad/s),
+     is what throws objects wedged against a finger; B = 40 for the rotation
+     ends those throws but lost more study runs than it saved (README,
+     count_throws), so it stays 200. The
      fingers' armature (2 kg) stands for the gripper linkage's inertia: with
      0.1 kg fingers the soft contacts let them sink centimetres into a
      squeezed object.
