@@ -58,6 +58,7 @@ add_library(grasp_in_clutter_core
   src/core/scene/uncertainty.cpp
   # physics/: the MuJoCo model, world and state
   src/core/physics/mjcf.cpp
+  src/core/physics/random_drive.cpp
   src/core/physics/world.cpp
   src/core/physics/world_model.cpp
   src/core/physics/world_options.cpp

@@ -1,8 +1,7 @@
-// How often the contacts throw an object (physics.max_object_speed), under the
-// random velocity commands of test_physics (new every 0.5 s, up to 0.1 m/s and
-// 0.5 rad/s, the fingers opening and closing at random), for 60 simulated
-// seconds per random paper scene, the fingers starting in the clutter. After a
-// problem the velocities are dropped (the poses kept) and the run goes on.
+// How often the contacts throw an object (physics.max_object_speed) under the
+// random drive of the physics test (random_drive.h: 60 s of random commands
+// per random paper scene). After a problem the velocities are dropped (the
+// poses kept) and the drive goes on.
 // For trying robot models: GIC_MODELS_DIR points at another models/ folder.
 // Prints one JSON object.
 //
@@ -12,8 +11,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "grasp_in_clutter/core/common/rng.h"
-#include "grasp_in_clutter/core/physics/world.h"
+#include "grasp_in_clutter/core/physics/random_drive.h"
 #include "grasp_in_clutter/core/scene/random_scene.h"
 
 int main(int argc, char** argv) {
@@ -24,19 +22,12 @@ int main(int argc, char** argv) {
   int problems = 0, scenes_with = 0;
   for (int seed = 0; seed < scenes; ++seed) {
     gic::World world(gic::WorldModel::build(gic::makeRandomScene(seed), options));
-    gic::Rng rng(seed + 100);
-    gic::WorldState start = world.state();
-    start.robot[gic::kRobotY] = -0.25;
-    world.setState(start);
     int here = 0;
-    for (int i = 0; i < 120; ++i) {
-      const gic::Control u(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.5, 0.5),
-                           rng.uniform(-0.05, 0.05));
-      if (!world.step(u, 0.5).ok) {
-        ++here;
-        world.setState(world.state());
-      }
-    }
+    gic::randomDrive(world, seed, [&](int, const gic::StepResult& r) {
+      if (r.ok) return;
+      ++here;
+      world.setState(world.state());
+    });
     problems += here;
     scenes_with += here > 0;
   }

@@ -44,7 +44,7 @@ std::vector<Control> approachControls(const WorldModel& model, const WorldState&
   std::vector<Control> controls;
   moveTo(target - (grasp_point + path.via_distance) * along, heading, speed, duration, palm, theta,
          controls);
-  moveTo(target - grasp_point * along, heading, speed, duration, palm, theta, controls);
+  moveTo(palmAtGrasp(model, target, heading), heading, speed, duration, palm, theta, controls);
   while (static_cast<int>(controls.size()) < min_actions) controls.push_back(Control::Zero());
   return controls;
 }

@@ -14,8 +14,7 @@ namespace {
 // (the target at the grasp point) and nothing else moved.
 WorldState arrivedFrom(const WorldModel& model, const WorldState& x, int target, double heading) {
   WorldState arrived = x;
-  const Eigen::Vector2d along(std::cos(heading), std::sin(heading));
-  const Eigen::Vector2d palm = x.objects[target].position.head<2>() - model.gripper().grasp_point * along;
+  const Eigen::Vector2d palm = palmAtGrasp(model, x.objects[target].position.head<2>(), heading);
   arrived.robot[kRobotX] = palm.x();
   arrived.robot[kRobotY] = palm.y();
   arrived.robot[kRobotRotation] = heading;

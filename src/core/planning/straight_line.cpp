@@ -5,6 +5,10 @@
 
 namespace gic {
 
+Eigen::Vector2d palmAtGrasp(const WorldModel& model, const Eigen::Vector2d& target, double heading) {
+  return target - model.gripper().grasp_point * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+}
+
 Control straightStepToward(const WorldModel& model, const WorldState& state, int object,
                            double speed, double duration) {
   const double theta = state.robot[kRobotRotation];
@@ -15,8 +19,7 @@ Control straightStepToward(const WorldModel& model, const WorldState& state, int
   const double desired = std::atan2(to_target.y(), to_target.x());
   const double turn = std::remainder(desired - theta, 2.0 * M_PI);
   // Move the palm so that the grasp point ends on the target.
-  const Eigen::Vector2d goal_palm =
-      target - model.gripper().grasp_point * Eigen::Vector2d(std::cos(desired), std::sin(desired));
+  const Eigen::Vector2d goal_palm = palmAtGrasp(model, target, desired);
   const Eigen::Vector2d travel = goal_palm - palm;
   const double distance = travel.norm();
   const double step = std::min(distance, speed * duration);

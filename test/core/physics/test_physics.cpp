@@ -4,16 +4,16 @@
 #include <gtest/gtest.h>
 
 #include "grasp_in_clutter/core/scene/random_scene.h"
-#include "grasp_in_clutter/core/common/rng.h"
 #include "grasp_in_clutter/core/scene/uncertainty.h"
+#include "grasp_in_clutter/core/physics/random_drive.h"
 #include "grasp_in_clutter/core/physics/world.h"
 #include "test_helpers.h"
 
 namespace gic {
 namespace {
 
-// 60 simulated seconds per scene of random velocity commands (new every
-// 0.5 s, up to 0.1 m/s, 0.5 rad/s) with high execution noise: no MuJoCo
+// 60 simulated seconds per scene of random velocity commands (randomDrive:
+// new every 0.5 s, up to 0.1 m/s, 0.5 rad/s) with high execution noise: no MuJoCo
 // warning and no NaN. The fast-object check is off here: these commands
 // open and close the fingers at random, and fingers squeezing an object
 // throw it at 1.6-3 m/s in scenes 0, 2 and 3 (README, "Diagnosis"), which is
@@ -25,16 +25,11 @@ TEST(Physics, RandomControlsForSixtySecondsStayStable) {
     const auto model = WorldModel::build(makeRandomScene(seed), options);
     World world(model);
     world.setVelocityNoise(executionVelocityNoise(UncertaintyLevel::kHigh), seed);
-    Rng rng(seed + 100);
-    WorldState start = world.state();
-    start.robot[kRobotY] = -0.25;  // start with the fingers in the clutter
-    world.setState(start);
-    for (int i = 0; i < 120; ++i) {
-      const Control u(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.5, 0.5),
-                      rng.uniform(-0.05, 0.05));
-      const StepResult r = world.step(u, 0.5);
-      ASSERT_TRUE(r.ok) << "seed " << seed << ", command " << i << ": " << r.problem;
-    }
+    int problems = 0;
+    randomDrive(world, seed, [&](int command, const StepResult& r) {
+      if (!r.ok && problems++ == 0) ADD_FAILURE() << "seed " << seed << ", command " << command << ": " << r.problem;
+    });
+    EXPECT_EQ(problems, 0) << "seed " << seed;
     EXPECT_NEAR(world.time(), 60.0, 1e-6);
   }
 }

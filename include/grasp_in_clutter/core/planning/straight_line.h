@@ -11,6 +11,10 @@
 
 namespace gic {
 
+// Where the palm is when the grasp point is on `target` with the gripper
+// facing along `heading`: the goal pose of every initial sequence.
+Eigen::Vector2d palmAtGrasp(const WorldModel& model, const Eigen::Vector2d& target, double heading);
+
 // One control of `duration` seconds moving the grasp point toward the
 // object's centre at `speed` [m/s] (never past it) and turning the gripper to
 // face it at the same time. The opening rate is zero.
