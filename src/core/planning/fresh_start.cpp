@@ -21,7 +21,48 @@ WorldState arrivedFrom(const WorldModel& model, const WorldState& x, int target,
   return arrived;
 }
 
+// The straight line's arrival heading: from the gripper at the target.
+double bearingToTarget(const WorldState& x, int target) {
+  const Eigen::Vector2d to_target = x.objects[target].position.head<2>() - x.robot.head<2>();
+  return std::atan2(to_target.y(), to_target.x());
+}
+
+// The arrival angles from `bearing` that a plan afresh offers: the straight
+// line's (0) and each path's, less the straight line when `skip_straight`
+// and less those `failed` blocks; all blocked: `exhausted`, and all of them.
+std::vector<double> offeredAngles(const PlannerOptions& o, double bearing, bool skip_straight,
+                                  const FailedApproaches& failed, bool& exhausted) {
+  std::vector<double> angles;
+  if (!skip_straight || o.approach.angles.empty()) angles.push_back(0.0);
+  angles.insert(angles.end(), o.approach.angles.begin(), o.approach.angles.end());
+  std::vector<double> open;
+  for (double angle : angles)
+    if (!failed.blocks(bearing + angle)) open.push_back(angle);
+  exhausted = open.empty();
+  return exhausted ? angles : open;
+}
+
+constexpr double kClearStep = 0.01;  // [m] between the poses tested along an approach
+
 }  // namespace
+
+bool sideIsClear(const WorldModel& model, const WorldState& x, int target, double heading,
+                 const PlannerOptions& o) {
+  const double reach = o.feasibility.clear_reach;
+  const WorldState arrived = arrivedFrom(model, x, target, heading);
+  if (!o.approach.clear_along_approach) return !model.clutterBeforeObject(arrived, target, reach);
+  // Farther back than the tips' reach past the grasp point, the target is
+  // out of reach and the test cannot fire.
+  const Eigen::Vector2d along(std::cos(heading), std::sin(heading));
+  const double stretch = model.gripper().fingertips + reach;
+  WorldState at = arrived;
+  for (double back = 0.0; back <= stretch + 1e-9; back += kClearStep) {
+    at.robot[kRobotX] = arrived.robot[kRobotX] - back * along.x();
+    at.robot[kRobotY] = arrived.robot[kRobotY] - back * along.y();
+    if (model.clutterBeforeObject(at, target, reach)) return false;
+  }
+  return true;
+}
 
 void FailedApproaches::remember(double heading) {
   if (enabled() && !exhausted_) headings_.push_back(heading);
@@ -60,7 +101,17 @@ bool backOffFromClutter(const WorldModel& model, const PlannerOptions& o, const 
     return false;
   if (f.clear_once_per_side && failed.blocks(now.robot[kRobotRotation])) return false;
   if (f.clear_repeat_distance > 0.0 && repeatsABackOff(f, now, target, earlier)) return false;
-  return model.clutterBeforeObject(now, target, f.clear_reach);
+  if (!model.clutterBeforeObject(now, target, f.clear_reach)) return false;
+  if (!f.clear_needs_open_side) return true;
+  // The sides the plan afresh would offer once this heading is remembered,
+  // the straight line being the approach that just met the clutter.
+  FailedApproaches after = failed;
+  after.remember(now.robot[kRobotRotation]);
+  const double bearing = bearingToTarget(now, target);
+  bool exhausted = false;
+  for (double angle : offeredAngles(o, bearing, /*skip_straight=*/true, after, exhausted))
+    if (sideIsClear(model, now, target, bearing + angle, o)) return true;
+  return false;
 }
 
 void FailedApproaches::exhaust() {
@@ -79,25 +130,14 @@ std::vector<Control> initialLine(const WorldModel& model, const WorldState& x, i
 
 FreshStart freshStart(const WorldModel& model, const WorldState& x, int target, const PlannerOptions& o,
                       bool skip_straight, FailedApproaches& failed) {
-  // The arrival headings on offer: the straight line's (0) and each path's.
-  std::vector<double> angles;
-  if (!skip_straight || o.approach.angles.empty()) angles.push_back(0.0);
-  angles.insert(angles.end(), o.approach.angles.begin(), o.approach.angles.end());
-  const Eigen::Vector2d to_target = x.objects[target].position.head<2>() - x.robot.head<2>();
-  const double bearing = std::atan2(to_target.y(), to_target.x());  // the straight line's arrival
-  std::vector<double> open;
-  for (double angle : angles)
-    if (!failed.blocks(bearing + angle)) open.push_back(angle);
-  if (open.empty()) {  // every side has failed
-    failed.exhaust();
-    open = angles;
-  }
+  const double bearing = bearingToTarget(x, target);
+  bool exhausted = false;
+  std::vector<double> open = offeredAngles(o, bearing, skip_straight, failed, exhausted);
+  if (exhausted) failed.exhaust();
   if (o.approach.prefer_clear && !failed.headings().empty()) {
     std::vector<double> clear;
     for (double angle : open)
-      if (!model.clutterBeforeObject(arrivedFrom(model, x, target, bearing + angle), target,
-                                     o.feasibility.clear_reach))
-        clear.push_back(angle);
+      if (sideIsClear(model, x, target, bearing + angle, o)) clear.push_back(angle);
     if (!clear.empty()) open = std::move(clear);
   }
   FreshStart start;

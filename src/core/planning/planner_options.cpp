@@ -63,6 +63,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
     throw InputError(path, approach.fieldPath("avoid_failed_deg"), "must be degrees in [0, 90)");
   o.approach.avoid_failed = avoid_deg * M_PI / 180.0;
   o.approach.prefer_clear = approach.flag("prefer_clear", o.approach.prefer_clear);
+  o.approach.clear_along_approach = approach.flag("clear_along_approach", false);  // absent: off
   approach.rejectUnknownKeys();
 
   const YamlFields goal = doc.map("goal");
@@ -86,6 +87,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
     o.feasibility.clear_repeat_distance = nonNegative(feasibility, "clear_repeat_distance");
   if (feasibility.has("clear_repeat_turn_deg"))
     o.feasibility.clear_repeat_turn = nonNegative(feasibility, "clear_repeat_turn_deg") * M_PI / 180.0;
+  o.feasibility.clear_needs_open_side = feasibility.flag("clear_needs_open_side", false);  // absent: off
   feasibility.rejectUnknownKeys();
 
   const YamlFields robust = doc.map("robust");

@@ -63,9 +63,19 @@ class FailedApproaches {
 // than feasibility.clear_attempts back-offs so far (0: no limit), not every
 // side failed, (feasibility.clear_once_per_side) not on a side that has
 // failed before, and (feasibility.clear_repeat_distance) not from where an
-// earlier one started. Otherwise the run goes on through the clutter.
+// earlier one started, and (feasibility.clear_needs_open_side) a side that
+// the plan afresh would offer, the straight line and this heading left out,
+// is clear (sideIsClear). Otherwise the run goes on through the clutter.
 bool backOffFromClutter(const WorldModel& model, const PlannerOptions& o, const WorldState& now, int target,
                         const std::vector<WorldState>& earlier, const FailedApproaches& failed);
+
+// An approach arriving at `heading` (the target at the grasp point) meets no
+// other object in line before the target, nothing moved
+// (WorldModel::clutterBeforeObject within feasibility.clear_reach): at its
+// goal pose, or (approach.clear_along_approach) every centimetre of the
+// straight stretch before it, as far back as the target is within reach.
+bool sideIsClear(const WorldModel& model, const WorldState& x, int target, double heading,
+                 const PlannerOptions& o);
 
 // The initial sequences of a plan made afresh, the first one and the others
 // rolled out beside it (Pbsto::optimize): the straight line and the approach
@@ -73,8 +83,8 @@ bool backOffFromClutter(const WorldModel& model, const PlannerOptions& o, const 
 // line when `skip_straight` (it is the push that failed) and less every one
 // that `failed` blocks. When that leaves none, failed.exhaust() and all are
 // offered again (less the straight line when `skip_straight`). With
-// approach.prefer_clear and a heading remembered, of those the ones whose
-// goal pose has clutter before the target are left out, unless all have.
+// approach.prefer_clear and a heading remembered, of those the ones that are
+// not clear (sideIsClear) are left out, unless none is.
 struct FreshStart {
   std::vector<Control> first;
   std::vector<std::vector<Control>> others;

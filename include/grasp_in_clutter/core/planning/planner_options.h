@@ -183,6 +183,16 @@ struct FeasibilityOptions {
   // same pose). The run goes on through the clutter. 0: off.
   double clear_repeat_distance = 0.0;
   double clear_repeat_turn = 0.17453292519943295;  // 10 degrees
+  // Back off only when a side that the plan afresh would offer is clear
+  // (approach.prefer_clear's test, fresh_start.h); when none is, backing
+  // off cannot lead anywhere better and the run goes on through the
+  // clutter. Why: a target flanked by neighbours whose planning shapes
+  // touch it has one in line before it from almost every heading, and each
+  // back-off and plan afresh came in 10-20 degrees farther round, dragging
+  // the neighbour with the outer finger (78 at medium: 9 back-offs round
+  // 190 degrees; README, "A back-off needs a clear side"). false: back off
+  // whenever clutter is before the target.
+  bool clear_needs_open_side = false;
 };
 
 // Ours: robust rollouts. The best few candidates of each iteration are also
@@ -213,6 +223,13 @@ struct ApproachOptions {
   // afresh leaves out the sides whose goal pose, with nothing moved, already
   // has another object in line before the target; none clear: as without.
   bool prefer_clear = false;
+  // prefer_clear's test covers the approach's last straight stretch, every
+  // centimetre from where the target comes within feasibility.clear_reach
+  // of the fingertips to the goal pose, not the goal pose alone. Why: at the
+  // goal pose the target sits at the grasp point, 4 cm from the palm, so a
+  // neighbour is almost never before it there; the back-offs are met on
+  // the way in. false: the goal pose only.
+  bool clear_along_approach = false;
 };
 
 struct PlannerOptions {
