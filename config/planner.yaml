@@ -16,7 +16,7 @@ approach:                # ours: initial sequences besides the paper's straight 
   via_distance: 0.10     # m behind the goal pose, on the final heading
   avoid_failed_deg: 20   # ours: a plan afresh leaves out sequences arriving this close to where the run backed off from clutter before the target; all left out: go through it (0 = off)
   prefer_clear: true     # ours: once the run has backed off from clutter before the target, a plan afresh also leaves out the sides whose goal pose, nothing moved, has another object in line before the target; none clear: as without (false = off)
-  clear_along_approach: true  # ours: that test covers the approach's last straight stretch, every cm from where the target comes within feasibility.clear_reach of the tips to the goal pose (false = the goal pose only)
+  clear_along_approach: false # ours: that test covers the approach's last straight stretch, every cm from where the target comes within feasibility.clear_reach of the tips to the goal pose (false = the goal pose only)
 goal:                    # ours: "the target in the gripper" (Alg. 1 lines 2, 8; Alg. 2 line 8; a run's end)
   clear_between_fingers: false  # also no other object between the fingers (README, "Diagnosis")
 feasibility:             # ours: plans that predict what the task forbids
@@ -32,7 +32,7 @@ feasibility:             # ours: plans that predict what the task forbids
   clear_once_per_side: false # met again on a side already backed off from (approach.avoid_failed_deg): go through (false = back off every time)
   clear_repeat_distance: 0  # m: a back-off from clutter from where an earlier one started (the gripper within this, the target within half) is not taken: go through (0 = off)
   clear_repeat_turn_deg: 10  # and the gripper turned less than this from it
-  clear_needs_open_side: true  # back off only when a side the plan afresh would offer is clear (approach.prefer_clear's test); none: go through (false = back off whenever clutter is before the target)
+  clear_needs_open_side: false # back off only when a side the plan afresh would offer is clear (approach.prefer_clear's test); none: go through (false = back off whenever clutter is before the target)
 robust:                  # ours: robust rollouts (README, "Levers")
   worlds: 0              # planning worlds drawn around the estimate with the level's noise; 0 = off
   candidates: 2          # the cheapest candidates of each iteration re-scored in them

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "grasp_in_clutter/core/common/rng.h"
+#include "grasp_in_clutter/core/planning/countdown.h"
 
 namespace gic {
 
@@ -48,7 +49,7 @@ void Pbsto::setGoal(int target, double time_limit) {
 void Pbsto::addNoise(const std::vector<Control>& mean, std::uint64_t seed, int iteration,
                      int sample, std::vector<Control>& out) const {
   Rng rng(mix(seed ^ mix(static_cast<std::uint64_t>(iteration) << 20 ^ sample)));
-  const bool fine = sample >= options_.pbsto.samples - options_.pbsto.fine_samples;
+  const bool fine = sample >= noisySamples() - options_.pbsto.fine_samples;
   const Control stddev = options_.pbsto.sampling_stddev * (fine ? options_.pbsto.fine_scale : 1.0) *
                          options_.pbsto.noise_scale;
   out.resize(mean.size());
@@ -219,6 +220,11 @@ void Pbsto::scoreRobustly(const WorldState& x0, const std::vector<Trajectory*>& 
   }
 }
 
+int Pbsto::noisySamples() const {
+  const int K = options_.pbsto.samples;
+  return options_.pbsto.update == PbstoUpdate::kWeightedMean && K >= 2 ? K - 1 : K;
+}
+
 bool Pbsto::weightedMean(int K) {
   const size_t n = mean_.size();
   double low = std::numeric_limits<double>::infinity(), high = -low;
@@ -273,23 +279,43 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
   if (static_cast<int>(alternatives_.size()) < A) alternatives_.resize(A);
   for (int a = 0; a < A; ++a) alternatives_[a].controls = alternatives[a];
 
-  // Line 1 (task K, and the alternatives as tasks K + 1 ...) runs alongside
-  // the first iteration's K samples, so that a one-iteration re-plan costs one
-  // parallel batch, not two. The samples perturb `initial`; they are used
-  // only if the while condition of line 2 holds.
-  const int first_batch = (max_iterations > 0 ? K : 0) + 1 + A;
+  // Ours (pbsto.update: weighted): of an iteration's K rollouts, K - 1 are
+  // noisy samples and the last is their cost-weighted mean.
+  const int noisy = noisySamples();
+  const bool mean_slot = noisy < K;
+
+  // One parallel batch per iteration, in the order the pool hands out the
+  // tasks: the noisy samples; at iteration 0, line 1's rollout and the
+  // alternatives, so that a one-iteration re-plan costs one batch, not two
+  // (the samples perturb `initial` and are used only if the while condition
+  // of line 2 holds); last, the weighted mean, which waits for the samples
+  // while line 1 runs. On 2 threads a re-plan's 10 rollouts fill 5 rounds.
   for (int iteration = 0;; ++iteration) {
-    const int batch = iteration == 0 ? first_batch : K;
-    const int offset = max_iterations > 0 ? K : 0;  // index of the nominal in the first batch
+    const int samples = iteration > 0 || max_iterations > 0 ? noisy : 0;
+    const int line1 = iteration == 0 ? 1 + A : 0;
+    const bool mean_task = samples > 0 && mean_slot;
+    const int batch = samples + line1 + (mean_task ? 1 : 0);
+    const bool robust = !robust_models_.empty();
     mean_ = result.plan.controls;  // a failed nominal rollout truncates its own controls
+    Countdown sampled(samples);
+    bool mean_rolled = false, mean_cut = false;
     pool_.parallelFor(batch, [&](int task, int worker) {
-      if (iteration == 0 && task == offset) {
-        rollout(*worlds_[worker], start, result.plan, false);
-      } else if (iteration == 0 && task > offset) {
-        rollout(*worlds_[worker], start, alternatives_[task - offset - 1], false);
-      } else {
+      if (task < samples) {
         addNoise(mean_, seed, iteration, task, samples_[task].controls);
         cut_[task] = rollout(*worlds_[worker], start, samples_[task], true);
+        sampled.arrive();
+      } else if (task == samples && line1 > 0) {
+        rollout(*worlds_[worker], start, result.plan, false);
+      } else if (task < samples + line1) {
+        rollout(*worlds_[worker], start, alternatives_[task - samples - 1], false);
+      } else {
+        sampled.wait();
+        // A sample that reached the goal is returned at once (lines 8-9);
+        // with robust rollouts it may yet be rejected, so the mean is needed.
+        if (!robust && std::find(cut_.begin(), cut_.begin() + samples, 1) != cut_.begin() + samples) return;
+        if (!weightedMean(samples)) return;
+        mean_cut = rollout(*worlds_[worker], start, weighted_, true);
+        mean_rolled = true;
       }
     });
     // The work of the batch, counted the same on any machine (the study's
@@ -298,12 +324,10 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
       ++result.rollouts;
       result.rollout_actions += static_cast<int>(t.states.size()) - 1;
     };
-    for (int task = 0; task < batch; ++task) {
-      if (iteration == 0 && task == offset) count(result.plan);
-      else if (iteration == 0 && task > offset) count(alternatives_[task - offset - 1]);
-      else count(samples_[task]);
-    }
-    const bool robust = !robust_models_.empty();
+    for (int k = 0; k < samples; ++k) count(samples_[k]);
+    if (line1 > 0) count(result.plan);
+    for (int a = 0; a < A && line1 > 0; ++a) count(alternatives_[a]);
+    if (mean_rolled) count(weighted_);
     if (iteration == 0) {
       if (!result.plan.stable) ++result.unstable_rollouts, result.last_problem = result.plan.problem;
       if (robust) {
@@ -335,7 +359,7 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
     };
     int best = -1;
     std::vector<Trajectory*> reached;
-    for (int k = 0; k < K; ++k) {
+    for (int k = 0; k < samples; ++k) {
       if (!samples_[k].stable) {
         ++result.unstable_rollouts;
         result.last_problem = samples_[k].problem;
@@ -349,31 +373,25 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
       if (best < 0 || samples_[k].cost < samples_[best].cost) best = k;
     }
     if (returnIfGoal(reached)) return result;
-    // Ours (pbsto.update: weighted): also roll out the cost-weighted mean of
-    // the samples (STOMP's exp(-h (C - C_min) / (C_max - C_min)) weights) and
-    // let it compete with the best one; the noise averages out of it.
-    if (best >= 0 && options_.pbsto.update == PbstoUpdate::kWeightedMean && weightedMean(K)) {
-      bool weighted_cut = false;
-      pool_.parallelFor(1, [&](int, int worker) {
-        weighted_cut = rollout(*worlds_[worker], start, weighted_, true);
-      });
-      ++result.rollouts;
-      result.rollout_actions += static_cast<int>(weighted_.states.size()) - 1;
-      if (weighted_cut && returnIfGoal({&weighted_})) return result;
-      if (weighted_.stable && !weighted_cut && weighted_.cost < samples_[best].cost)
+    // Ours (pbsto.update: weighted): the cost-weighted mean of the samples
+    // (STOMP's exp(-h (C - C_min) / (C_max - C_min)) weights), rolled out
+    // in the batch, competes with the best one; the noise averages out of it.
+    if (mean_rolled && best >= 0) {
+      if (mean_cut && returnIfGoal({&weighted_})) return result;
+      if (weighted_.stable && !mean_cut && weighted_.cost < samples_[best].cost)
         std::swap(samples_[best], weighted_);
     }
     // Ours (robust rollouts): the cheapest few, re-scored; the best of them.
     if (robust && best >= 0) {
       std::vector<Trajectory*> cheapest;
-      for (int k = 0; k < K; ++k)
+      for (int k = 0; k < samples; ++k)
         if (samples_[k].stable && !cut_[k] && std::isfinite(samples_[k].cost)) cheapest.push_back(&samples_[k]);
       std::sort(cheapest.begin(), cheapest.end(),
                 [](const Trajectory* a, const Trajectory* b) { return a->cost < b->cost; });
       if (static_cast<int>(cheapest.size()) > options_.robust.candidates) cheapest.resize(options_.robust.candidates);
       scoreRobustly(x0, cheapest, result);
       best = -1;
-      for (int k = 0; k < K; ++k)
+      for (int k = 0; k < samples; ++k)
         if (std::find(cheapest.begin(), cheapest.end(), &samples_[k]) != cheapest.end() &&
             (best < 0 || samples_[k].cost < samples_[best].cost))
           best = k;

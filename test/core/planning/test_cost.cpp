@@ -198,6 +198,14 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
   }
   EXPECT_NEAR(o.approach.avoid_failed, 20.0 * M_PI / 180.0, 1e-12);
   EXPECT_TRUE(o.approach.prefer_clear);
+  EXPECT_TRUE(o.approach.clear_along_approach);
+  EXPECT_TRUE(o.feasibility.clear_needs_open_side);
+  std::ofstream(bad) << std::string(text).replace(text.find("clear_along_approach: true"), 26,
+                                                  "clear_along_approach: 1cm");
+  test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "approach.clear_along_approach"});
+  std::ofstream(bad) << std::string(text).replace(text.find("clear_needs_open_side: true"), 27,
+                                                  "clear_needs_open_side: some");
+  test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.clear_needs_open_side"});
   std::ofstream(bad) << std::string(text).replace(text.find("prefer_clear: true"), 18, "prefer_clear: often");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "approach.prefer_clear"});
   for (const char* window : {"-5", "90", "wide"}) {
@@ -258,11 +266,14 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_EQ(paper.feasibility.clear_reach, 0.0);
   EXPECT_FALSE(paper.feasibility.clear_once_per_side);
   EXPECT_EQ(paper.feasibility.clear_repeat_distance, 0.0);
+  EXPECT_FALSE(paper.approach.clear_along_approach);
+  EXPECT_FALSE(paper.feasibility.clear_needs_open_side);
   const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "w_before:", "clear_between_fingers:",
                           "reject_unsafe:", "worlds:", "update:", "grasp_attempts:", "fine_samples:",
                           "stuck_replans:", "push_limit:", "fresh_line:", "close_turns_deg:",
                           "backoff_clear_distance:", "clear_before_target:", "  velocity_window:",
-                          "avoid_failed_deg:", "prefer_clear:", "clear_reach:", "clear_once_per_side:", "clear_repeat_distance:"};
+                          "avoid_failed_deg:", "prefer_clear:", "clear_reach:", "clear_once_per_side:", "clear_repeat_distance:",
+                          "clear_along_approach:", "clear_needs_open_side:"};
   auto lines = [](const std::string& path) {
     std::ifstream in(path);
     std::vector<std::string> out;

@@ -144,6 +144,21 @@ TEST(FreshStart, LeavesOutTheSidesWithClutterBeforeTheTargetOnceTheRunMetClutter
   EXPECT_EQ(all.others.size(), 4u);
 }
 
+// approach.clear_along_approach, both positions. two_objects' box stands
+// 10 cm before the target on the straight line: at that side's goal pose it
+// is behind the palm, but 4 to 7 cm farther back, on the way in, it is
+// between the fingers before the target. The side arriving at 0 degrees
+// (from -x) passes clear of it either way.
+TEST(FreshStart, ASideWithClutterMetOnTheWayInIsClearOnlyAtTheGoalPoseUnlessAsked) {
+  Fixture f;
+  f.o.feasibility.clear_reach = 0.0;
+  for (bool along : {false, true}) {
+    f.o.approach.clear_along_approach = along;
+    EXPECT_EQ(sideIsClear(*f.model, f.x, 0, M_PI / 2, f.o), !along) << along;
+    EXPECT_TRUE(sideIsClear(*f.model, f.x, 0, 0.0, f.o)) << along;
+  }
+}
+
 // n earlier back-offs from far away (none repeats this state).
 std::vector<WorldState> elsewhere(int n) {
   WorldState far;
@@ -201,6 +216,35 @@ TEST(BackOffFromClutter, FromWhereAnEarlierOneStartedGoesThroughOnlyWhenAsked) {
   turned.robot[kRobotRotation] += 15 * kDeg;
   pushed.objects[0].position.x() += 0.015;
   EXPECT_TRUE(backOffFromClutter(*model, o, x, 0, {back, turned, pushed}, failed)) << "on: none repeats";
+}
+
+// feasibility.clear_needs_open_side, both positions: the 3 cm box 4.5 cm
+// before the 4 cm target, the gripper arriving at 90 degrees. On the way in
+// from any side turned by less than 75 degrees the box is in line before
+// the target; turned by 80 it is not. Offered only +-30, no side is clear:
+// on goes through, off backs off. Offered +-80 too, both back off.
+TEST(BackOffFromClutter, OnlyTowardASideThatIsClearWhenAsked) {
+  const auto model = WorldModel::build(test::boxBeforeTheTarget(), test::worldOptions());
+  const WorldState x = model->initialState();
+  PlannerOptions o;
+  o.feasibility.clear_before_target = true;
+  o.approach.avoid_failed = 20 * kDeg;
+  o.approach.clear_along_approach = true;
+  const FailedApproaches failed(o.approach.avoid_failed);
+  for (bool needs : {false, true}) {
+    o.feasibility.clear_needs_open_side = needs;
+    o.approach.angles = {-30 * kDeg, 30 * kDeg};
+    EXPECT_EQ(backOffFromClutter(*model, o, x, 0, {}, failed), !needs) << needs << ": only +-30 on offer";
+    o.approach.angles = {-30 * kDeg, 30 * kDeg, -80 * kDeg, 80 * kDeg};
+    EXPECT_TRUE(backOffFromClutter(*model, o, x, 0, {}, failed)) << needs << ": +-80 on offer";
+  }
+  // Only the sides a plan afresh would offer count: with the +-80 sides
+  // failed before, nothing clear is left.
+  o.feasibility.clear_needs_open_side = true;
+  FailedApproaches failed80(o.approach.avoid_failed);
+  failed80.remember(10 * kDeg);
+  failed80.remember(170 * kDeg);
+  EXPECT_FALSE(backOffFromClutter(*model, o, x, 0, {}, failed80));
 }
 
 }  // namespace

@@ -299,14 +299,18 @@ TEST(Feasibility, APlanThatDropsAnObjectIsNeverChosen) {
 }
 
 
-// pbsto.update: the same samples (same seed); the weighted mean competes
-// with the best of them, so its one-iteration plan is never worse, is better
-// for some seed, and costs one rollout more.
-TEST(Pbsto, WeightedUpdateNeverWorseThanBestOfK) {
+// pbsto.update: weighted spends the K-th rollout on the cost-weighted mean
+// of the K - 1 noisy samples. Those are best of K - 1's samples (same seed),
+// so its one-iteration plan is never worse than that one's, is better for
+// some seed, and costs one rollout more: as many as best of K.
+TEST(Pbsto, WeightedUpdateNeverWorseThanBestOfTheSameSamples) {
   OffsetScene scene;
   PlannerOptions o = plannerOptions(2);
   o.pbsto.update = PbstoUpdate::kBestOfK;
+  Pbsto best_of_k(scene.model, o, 0);
+  o.pbsto.samples -= 1;
   Pbsto best(scene.model, o, 0);
+  o.pbsto.samples += 1;
   o.pbsto.update = PbstoUpdate::kWeightedMean;
   Pbsto weighted(scene.model, o, 0);
   int better = 0;
@@ -316,6 +320,7 @@ TEST(Pbsto, WeightedUpdateNeverWorseThanBestOfK) {
     if (b.cut_short || w.cut_short) continue;
     EXPECT_LE(w.plan.cost, b.plan.cost) << seed;
     EXPECT_EQ(w.rollouts, b.rollouts + 1) << seed;
+    EXPECT_EQ(w.rollouts, best_of_k.optimize(scene.x0, scene.controls, 1, seed).rollouts) << seed;
     better += w.plan.cost < b.plan.cost;
   }
   EXPECT_GT(better, 0);

@@ -397,6 +397,10 @@ PlannerOptions straightLineOnly(bool clear_before_target, double time_limit) {
   o.feasibility.clear_before_target = clear_before_target;
   o.approach.angles.clear();
   o.approach.avoid_failed = 0.0;  // the straight line may be tried again
+  // The straight line, the only side on offer, has the box before the
+  // target, so with this on no back-off would be taken (the test
+  // BacksOffFromClutterOnlyTowardAClearSideWhenAsked, below).
+  o.feasibility.clear_needs_open_side = false;
   return o;
 }
 
@@ -435,6 +439,29 @@ TEST(Replanning, BacksOffFromClutterBeforeTheTargetOnlyWhenAsked) {
       if (first == 1) EXPECT_GT(controls[0][kRobotY], 0.0) << name << ": the plan's first action";
       EXPECT_TRUE(isBackOff(controls[first], o)) << name;
       EXPECT_FALSE(s.model->clutterBeforeObject(after[first], 0)) << name << ": the box is still in line";
+    }
+}
+
+// feasibility.clear_needs_open_side, both positions, OR and NR: in the
+// same scene the only side on offer is the straight line, and on the way in
+// from it the box is before the target: no side is clear. On, the run
+// never backs off from the box; off, it does, as in the test above.
+TEST(Replanning, BacksOffFromClutterOnlyTowardAClearSideWhenAsked) {
+  for (Strategy strategy : {Strategy::kOnlineReplanning, Strategy::kNaiveReplanning})
+    for (bool needs : {false, true}) {
+      PlannerOptions o = straightLineOnly(true, 6.0);
+      o.feasibility.clear_needs_open_side = needs;
+      Rig s(test::boxBeforeTheTarget(), o);
+      int backoffs = 0, actions = 0;
+      RunHooks hooks;
+      hooks.on_step = [&](const Control& u, const WorldState&) {
+        backoffs += isBackOff(u, o);
+        ++actions;
+      };
+      const RunResult r = runStrategy(strategy, s.planner, s.world, 1, hooks);
+      const std::string name = std::string(strategyName(strategy)) + (needs ? " on" : " off");
+      ASSERT_GE(actions, 2) << name << ": " << r.message;
+      EXPECT_EQ(backoffs > 0, !needs) << name << ": " << backoffs << " back-offs";
     }
 }
 

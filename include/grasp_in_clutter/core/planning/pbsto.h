@@ -153,9 +153,11 @@ class Pbsto {
   void scoreRobustly(const WorldState& x0, const std::vector<Trajectory*>& candidates,
                      PbstoResult& result);
 
-  // pbsto.update: weighted. The cost-weighted mean of the K samples into
-  // weighted_.controls; false when no sample has a finite cost.
+  // pbsto.update: weighted. The cost-weighted mean of the first K samples
+  // into weighted_.controls; false when none has a finite cost at full length.
   bool weightedMean(int K);
+  // The noisy samples of an iteration: K, less the weighted mean's rollout.
+  int noisySamples() const;
 
   std::vector<Control> mean_;  // the controls the samples of an iteration perturb
   Trajectory weighted_;        // their cost-weighted mean (pbsto.update: weighted)

@@ -33,7 +33,10 @@ struct CostWeights {
 // How an iteration of Alg. 1 picks its new candidate (lines 10-13).
 enum class PbstoUpdate {
   kBestOfK,       // the paper: the cheapest of the K samples
-  kWeightedMean,  // ours: also the cost-weighted mean of the samples, if cheaper (STOMP, MPPI)
+  // ours: the K-th rollout is the cost-weighted mean of the K - 1 noisy
+  // samples (STOMP, MPPI), chosen if cheaper; rolled out in the samples'
+  // batch, after them, so an iteration is still K rollouts
+  kWeightedMean,
 };
 
 struct PbstoOptions {
