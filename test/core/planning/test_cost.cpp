@@ -198,12 +198,12 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
   }
   EXPECT_NEAR(o.approach.avoid_failed, 20.0 * M_PI / 180.0, 1e-12);
   EXPECT_TRUE(o.approach.prefer_clear);
-  EXPECT_TRUE(o.approach.clear_along_approach);
-  EXPECT_TRUE(o.feasibility.clear_needs_open_side);
-  std::ofstream(bad) << std::string(text).replace(text.find("clear_along_approach: true"), 26,
+  EXPECT_FALSE(o.approach.clear_along_approach);  // measured with clear_needs_open_side only (README)
+  EXPECT_FALSE(o.feasibility.clear_needs_open_side);  // measured: loses 20 of 332 OR runs (README)
+  std::ofstream(bad) << std::string(text).replace(text.find("clear_along_approach: false"), 27,
                                                   "clear_along_approach: 1cm");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "approach.clear_along_approach"});
-  std::ofstream(bad) << std::string(text).replace(text.find("clear_needs_open_side: true"), 27,
+  std::ofstream(bad) << std::string(text).replace(text.find("clear_needs_open_side: false"), 28,
                                                   "clear_needs_open_side: some");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.clear_needs_open_side"});
   std::ofstream(bad) << std::string(text).replace(text.find("prefer_clear: true"), 18, "prefer_clear: often");
