@@ -409,6 +409,23 @@ bool isBackOff(const Control& u, const PlannerOptions& o) {
   return u[kRobotY] < -0.9 * o.feasibility.backoff_distance && u[kRobotRotation] == 0.0;
 }
 
+// A run of `strategy` from boxBeforeTheTarget: its straight back-offs, its actions, its message.
+struct BackOffCount {
+  int backoffs = 0, actions = 0;
+  std::string message;
+};
+BackOffCount countBackOffs(Strategy strategy, const PlannerOptions& o) {
+  Rig s(test::boxBeforeTheTarget(), o);
+  BackOffCount c;
+  RunHooks hooks;
+  hooks.on_step = [&](const Control& u, const WorldState&) {
+    c.backoffs += isBackOff(u, o);
+    ++c.actions;
+  };
+  c.message = runStrategy(strategy, s.planner, s.world, 1, hooks).message;
+  return c;
+}
+
 TEST(Replanning, BacksOffFromClutterBeforeTheTargetOnlyWhenAsked) {
   for (Strategy strategy : {Strategy::kOnlineReplanning, Strategy::kNaiveReplanning})
     for (bool clear : {false, true}) {
@@ -451,17 +468,10 @@ TEST(Replanning, BacksOffFromClutterOnlyTowardAClearSideWhenAsked) {
     for (bool needs : {false, true}) {
       PlannerOptions o = straightLineOnly(true, 6.0);
       o.feasibility.clear_needs_open_side = needs;
-      Rig s(test::boxBeforeTheTarget(), o);
-      int backoffs = 0, actions = 0;
-      RunHooks hooks;
-      hooks.on_step = [&](const Control& u, const WorldState&) {
-        backoffs += isBackOff(u, o);
-        ++actions;
-      };
-      const RunResult r = runStrategy(strategy, s.planner, s.world, 1, hooks);
+      const BackOffCount c = countBackOffs(strategy, o);
       const std::string name = std::string(strategyName(strategy)) + (needs ? " on" : " off");
-      ASSERT_GE(actions, 2) << name << ": " << r.message;
-      EXPECT_EQ(backoffs > 0, !needs) << name << ": " << backoffs << " back-offs";
+      ASSERT_GE(c.actions, 2) << name << ": " << c.message;
+      EXPECT_EQ(c.backoffs > 0, !needs) << name << ": " << c.backoffs << " back-offs";
     }
 }
 
@@ -514,20 +524,13 @@ TEST(Replanning, GoesThroughTheClutterOnceEverySideHasFailedOnlyWhenAsked) {
     for (bool avoid : {false, true}) {
       PlannerOptions o = straightLineOnly(true, 12.0);
       o.approach.avoid_failed = avoid ? 20.0 * M_PI / 180.0 : 0.0;
-      Rig s(test::boxBeforeTheTarget(), o);
-      int backoffs = 0, actions = 0;
-      RunHooks hooks;
-      hooks.on_step = [&](const Control& u, const WorldState&) {
-        backoffs += isBackOff(u, o);
-        ++actions;
-      };
-      const RunResult r = runStrategy(strategy, s.planner, s.world, 1, hooks);
+      const BackOffCount c = countBackOffs(strategy, o);
       const std::string name = std::string(strategyName(strategy)) + (avoid ? " on" : " off");
       if (avoid) {
-        EXPECT_EQ(backoffs, 1) << name << ": " << r.message;
-        EXPECT_GE(actions, 4) << name << ": it went on after the back-off";
+        EXPECT_EQ(c.backoffs, 1) << name << ": " << c.message;
+        EXPECT_GE(c.actions, 4) << name << ": it went on after the back-off";
       } else {
-        EXPECT_GE(backoffs, 2) << name << ": " << r.message;
+        EXPECT_GE(c.backoffs, 2) << name << ": " << c.message;
       }
     }
 }
