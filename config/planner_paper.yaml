@@ -35,6 +35,8 @@ feasibility:             # ours: plans that predict what the task forbids
   clear_repeat_distance: 0  # m: a back-off from clutter from where an earlier one started (the gripper within this, the target within half) is not taken: go through (0 = off)
   clear_repeat_turn_deg: 10  # and the gripper turned less than this from it
   clear_needs_open_side: false  # back off only when a side the plan afresh would offer is clear (approach.prefer_clear's test); none: go through (false = back off whenever clutter is before the target)
+  clear_when_off_course: false # OR: look for it only after an action that leaves the plan in force off course (Alg. 2 lines 8-10), as NR looks only before a plan (false = after every action)
+  stuck_plan_in_place: false # OR: stuck (stuck_replans) with nothing between the fingers: plan afresh from here with replan.many_iterations (false = back off first)
 robust:                  # ours: robust rollouts (README, "Levers")
   worlds: 0              # planning worlds drawn around the estimate with the level's noise; 0 = off
   candidates: 2          # the cheapest candidates of each iteration re-scored in them

@@ -88,6 +88,8 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   if (feasibility.has("clear_repeat_turn_deg"))
     o.feasibility.clear_repeat_turn = nonNegative(feasibility, "clear_repeat_turn_deg") * M_PI / 180.0;
   o.feasibility.clear_needs_open_side = feasibility.flag("clear_needs_open_side", false);  // absent: off
+  o.feasibility.clear_when_off_course = feasibility.flag("clear_when_off_course", false);  // absent: off
+  o.feasibility.stuck_plan_in_place = feasibility.flag("stuck_plan_in_place", false);  // absent: off
   feasibility.rejectUnknownKeys();
 
   const YamlFields robust = doc.map("robust");

@@ -45,6 +45,15 @@ std::optional<Outcome> backOff(const Pbsto& planner, ExecutionTracker& tracker) 
   return tracker.execute(Control(-speed * std::cos(heading), -speed * std::sin(heading), 0.0, 0.0), dt);
 }
 
+// Ours (feasibility.stuck_plan_in_place): OR is stuck (stuck_replans) with
+// nothing between the fingers. Backing off only takes the gripper farther
+// from a target its plans already fall short of; plan afresh from here, with
+// Alg. 2 line 2's iterations, as NR plans at the end of each of its plans.
+bool stuckInPlace(const Pbsto& planner, const WorldState& now) {
+  return planner.options().feasibility.stuck_plan_in_place &&
+         planner.model().clutterBetweenFingers(now, planner.cost().target()) <= 0.0;
+}
+
 bool mustBackOff(const Pbsto& planner, const PbstoResult& plan) {
   return planner.options().feasibility.reject_unsafe && !plan.safe;
 }
@@ -229,7 +238,22 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
     bool afresh = false;  // ours: back off, then plan from a fresh straight line
     bool pushed = false;  // ours: that plan leaves the straight line out (push_limit, clear_before_target)
     int stuck = 0;        // re-plans in a row whose plan does not reach the goal
+    bool stuck_here = false;  // ours: stuck with nothing caught between the fingers
     std::vector<WorldState> clears;  // the states it backed off from clutter before the target
+    // Ours: a plan from a fresh start where the gripper is (after a back-off,
+    // or stuck). After a push not the straight line again (the push that
+    // failed), nor (approach.avoid_failed_deg) a side that failed before.
+    auto planAfresh = [&](int iterations) -> std::optional<Outcome> {
+      tracker.report(Phase::kReplanning, p.cost, 0.0);
+      if (auto end = tracker.checkBudget()) return end;
+      const WorldState& now = tracker.current();
+      FreshStart start = freshStart(planner.model(), now, target, planner.options(), pushed, failed);
+      pushed = false;
+      plan = tracker.timePlanning([&] {
+        return planner.optimize(now, start.first, iterations, seed + call++, start.others, tracker.motion());
+      }, /*fresh=*/true);
+      return std::nullopt;
+    };
     while (true) {  // line 3: until grasped
       if (tracker.targetInPregrasp()) {
         if (auto end = turnForClosing(planner, tracker)) return tracker.finish(*end, "");
@@ -237,21 +261,16 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
         if (auto done = tracker.grasp()) return *done;
         afresh = true;  // not held: the gripper is open again
       }
+      if (stuck_here) {  // ours (feasibility.stuck_plan_in_place): nothing caught, plan afresh from here
+        stuck_here = afresh = false;
+        if (auto end = planAfresh(o.many_iterations)) return tracker.finish(*end, "");
+        continue;
+      }
       if (afresh || mustBackOff(planner, plan)) {  // ours: not held, or no safe candidate
         afresh = false;
         if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
         if (tracker.targetInPregrasp()) continue;
-        tracker.report(Phase::kReplanning, p.cost, 0.0);
-        if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
-        const WorldState& now = tracker.current();
-        // Ours: after a push, not the straight line again (the push that
-        // failed), nor (approach.avoid_failed_deg) a side that failed before.
-        FreshStart start = freshStart(planner.model(), now, target, planner.options(), pushed, failed);
-        pushed = false;
-        plan = tracker.timePlanning([&] {
-          return planner.optimize(now, start.first, planner.options().feasibility.backoff_iterations,
-                                  seed + call++, start.others, tracker.motion());
-        }, /*fresh=*/true);
+        if (auto end = planAfresh(planner.options().feasibility.backoff_iterations)) return tracker.finish(*end, "");
         continue;
       }
       if (p.controls.empty())  // cannot happen after a re-plan; keeps the loop safe
@@ -271,7 +290,12 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       }
       const WorldState& now = tracker.current();  // line 7
       if (tracker.targetInPregrasp()) continue;  // grasped at the top of the loop
-      if (pushedTarget(planner, target_before, now) || clutterBeforeTarget(planner, now, clears, failed)) {
+      const bool off_course = needsReplan(planner, p, now);  // lines 8-10
+      // Ours (feasibility.clear_when_off_course): a plan on course is left to
+      // push the clutter aside, as NR's open-loop plan would.
+      const bool look_for_clutter = off_course || !planner.options().feasibility.clear_when_off_course;
+      if (pushedTarget(planner, target_before, now) ||
+          (look_for_clutter && clutterBeforeTarget(planner, now, clears, failed))) {
         failed.remember(now.robot[kRobotRotation]);  // the side that met it
         stuck = 0;  // ours: back off and plan afresh
         afresh = pushed = true;
@@ -285,13 +309,13 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       if (overlap.predicted && stateDeviation(*overlap.predicted, now) <= o.state_deviation_threshold) {
         if (overlap.replan) {
           plan = std::move(*overlap.replan);
-          if (countStuck(planner, p, stuck)) afresh = true;
+          if (countStuck(planner, p, stuck)) (stuckInPlace(planner, now) ? stuck_here : afresh) = true;
           continue;
         }
         if (overlap.on_course || overlap.late) continue;
       }
 
-      if (!needsReplan(planner, p, now)) continue;  // line 14: n <- n - 1 (the erase above)
+      if (!off_course) continue;  // line 14: n <- n - 1 (the erase above)
       if (overlap.predicted) ++tracker.result().fallback_replans;
       tracker.report(Phase::kReplanning, p.cost, stateDeviation(p.states.front(), now));
       if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
@@ -299,7 +323,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
         return planner.optimize(now, warmStart(planner, p), o.few_iterations, seed + call++,
                                 replanAlternatives(planner, now), tracker.motion());
       });
-      if (countStuck(planner, p, stuck)) afresh = true;
+      if (countStuck(planner, p, stuck)) (stuckInPlace(planner, now) ? stuck_here : afresh) = true;
     }
   });
 }

@@ -206,6 +206,13 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
   std::ofstream(bad) << std::string(text).replace(text.find("clear_needs_open_side: false"), 28,
                                                   "clear_needs_open_side: some");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.clear_needs_open_side"});
+  EXPECT_FALSE(o.feasibility.clear_when_off_course);  // measured (README)
+  EXPECT_FALSE(o.feasibility.stuck_plan_in_place);    // measured (README)
+  for (const char* key : {"clear_when_off_course", "stuck_plan_in_place"}) {
+    const std::string was = std::string(key) + ": false";
+    std::ofstream(bad) << std::string(text).replace(text.find(was), was.size(), std::string(key) + ": maybe");
+    test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, std::string("feasibility.") + key});
+  }
   std::ofstream(bad) << std::string(text).replace(text.find("prefer_clear: true"), 18, "prefer_clear: often");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "approach.prefer_clear"});
   for (const char* window : {"-5", "90", "wide"}) {
@@ -268,12 +275,15 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_EQ(paper.feasibility.clear_repeat_distance, 0.0);
   EXPECT_FALSE(paper.approach.clear_along_approach);
   EXPECT_FALSE(paper.feasibility.clear_needs_open_side);
+  EXPECT_FALSE(paper.feasibility.clear_when_off_course);
+  EXPECT_FALSE(paper.feasibility.stuck_plan_in_place);
   const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "w_before:", "clear_between_fingers:",
                           "reject_unsafe:", "worlds:", "update:", "grasp_attempts:", "fine_samples:",
                           "stuck_replans:", "push_limit:", "fresh_line:", "close_turns_deg:",
                           "backoff_clear_distance:", "clear_before_target:", "  velocity_window:",
                           "avoid_failed_deg:", "prefer_clear:", "clear_reach:", "clear_once_per_side:", "clear_repeat_distance:",
-                          "clear_along_approach:", "clear_needs_open_side:"};
+                          "clear_along_approach:", "clear_needs_open_side:", "clear_when_off_course:",
+                          "stuck_plan_in_place:"};
   auto lines = [](const std::string& path) {
     std::ifstream in(path);
     std::vector<std::string> out;

@@ -286,6 +286,45 @@ TEST(OnlineReplanning, BacksOffWhenStuckOnlyWhenAsked) {
 }
 
 
+// feasibility.stuck_plan_in_place, both positions: the same slow line,
+// nothing between the fingers. Off, a stuck OR backs off and plans afresh
+// with backoff_iterations (0: the straight line alone, 1 rollout); on, it
+// never backs off and plans afresh where it is with many_iterations (2, of
+// noiseless samples, so that the line stays the same slow straight one).
+TEST(OnlineReplanning, PlansAfreshInPlaceWhenStuckWithNothingCaughtOnlyWhenAsked) {
+  for (bool in_place : {false, true}) {
+    PlannerOptions o = plannerOptions();
+    o.replan.initial_speed = 0.002;
+    o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
+    o.replan.many_iterations = 2;
+    o.pbsto.sampling_stddev = 0.0;  // the iterations roll out the slow line itself: it stays straight
+    o.replan.time_limit = 12.0;
+    o.feasibility.stuck_replans = 3;
+    o.feasibility.stuck_plan_in_place = in_place;
+    o.feasibility.backoff_clear_distance = 0.0;
+    o.approach.angles.clear();
+    Rig s(twoObjects(), o);
+    int backoffs = 0;
+    RunHooks hooks;
+    hooks.on_step = [&](const Control& u, const WorldState& x) {
+      backoffs += std::abs(u[kRobotY] + o.feasibility.backoff_distance) < 1e-9;
+      EXPECT_LE(s.model->clutterBetweenFingers(x, s.model->targetIndex()), 0.0) << "the test needs nothing caught";
+    };
+    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+    const std::string name = in_place ? "on" : "off";
+    EXPECT_EQ(r.outcome, Outcome::kTimedOut) << name << ": " << r.message;
+    std::vector<int> fresh_rollouts;
+    for (size_t i = 0; i < r.replan_fresh.size(); ++i)
+      if (r.replan_fresh[i]) fresh_rollouts.push_back(r.replan_rollouts[i]);
+    ASSERT_FALSE(fresh_rollouts.empty()) << name << ": stuck, so a plan afresh";
+    EXPECT_EQ(backoffs > 0, !in_place) << name << ": " << backoffs << " back-offs";
+    for (int rollouts : fresh_rollouts) {
+      if (in_place) EXPECT_GT(rollouts, 1) << name << ": many_iterations ran";
+      else EXPECT_EQ(rollouts, 1) << name << ": backoff_iterations (0), the straight line alone";
+    }
+  }
+}
+
 // replan.fresh_line, both positions: with no iterations and no samples a
 // re-plan rolls out its candidates only, the warm start (line 11) and, when
 // asked, a fresh straight line from the observed state beside it. The
@@ -473,6 +512,39 @@ TEST(Replanning, BacksOffFromClutterOnlyTowardAClearSideWhenAsked) {
       ASSERT_GE(c.actions, 2) << name << ": " << c.message;
       EXPECT_EQ(c.backoffs > 0, !needs) << name << ": " << c.backoffs << " back-offs";
     }
+}
+
+// feasibility.clear_when_off_course, both positions: the same box before
+// the target, the straight line now 2 cm per action to the goal pose, so
+// the plan predicts the target in the pre-grasp region after its second
+// action. After the first the box is still in line: off, OR backs off from
+// it there; on, the plan is on course (lines 8-10 ask for no re-plan) and
+// runs on without a back-off.
+TEST(OnlineReplanning, LeavesAPlanOnCourseToPushClutterAsideOnlyWhenAsked) {
+  for (bool when_off_course : {false, true}) {
+    PlannerOptions o = straightLineOnly(true, 20.0);
+    o.replan.initial_speed = 0.02;
+    o.replan.line_to_goal = true;
+    o.feasibility.clear_when_off_course = when_off_course;
+    Rig s(test::boxBeforeTheTarget(), o);
+    std::vector<Control> controls;
+    std::vector<WorldState> after;
+    RunHooks hooks;
+    hooks.on_step = [&](const Control& u, const WorldState& x) {
+      controls.push_back(u);
+      after.push_back(x);
+    };
+    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+    const std::string name = when_off_course ? "on" : "off";
+    ASSERT_GE(controls.size(), 2u) << name << ": " << r.message;
+    ASSERT_TRUE(s.model->clutterBeforeObject(after[0], 0, o.feasibility.clear_reach)) << name;
+    EXPECT_EQ(isBackOff(controls[1], o), !when_off_course) << name;
+    if (when_off_course) {
+      for (const Control& u : controls) EXPECT_FALSE(isBackOff(u, o)) << name;
+      EXPECT_TRUE(r.replan_s.empty()) << name << ": the plan stayed on course";
+      EXPECT_EQ(r.outcome, Outcome::kSucceeded) << name << ": " << r.message;
+    }
+  }
 }
 
 // feasibility.clear_reach, both positions: the same box, now at the grasp

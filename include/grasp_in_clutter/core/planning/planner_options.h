@@ -196,6 +196,22 @@ struct FeasibilityOptions {
   // 190 degrees; README, "A back-off needs a clear side"). false: back off
   // whenever clutter is before the target.
   bool clear_needs_open_side = false;
+  // OR: look for clutter before the target only after an action that leaves
+  // the plan in force off course (Alg. 2 lines 8-10 ask for a re-plan), as NR
+  // looks only before a plan. A plan that still predicts the goal from the
+  // observed state is pushing the neighbour aside on its way in: NR, open
+  // loop, went through with it where OR, backing off after every action,
+  // circled the target (78 at medium: NR 4 s, OR 87 s; README, "Clutter
+  // before the target, only off course"). false: after every action.
+  bool clear_when_off_course = false;
+  // OR, stuck_replans: when nothing is between the fingers, plan afresh
+  // where the gripper is, with replan.many_iterations, instead of backing
+  // off. The plans that fall short are timid ones (the 50-iteration plan of
+  // 84 at medium ends 16 cm short, cost 275, rather than push through the
+  // clutter), and backing off from them only adds distance (there: three
+  // back-offs, 32 actions; NR, planning afresh at the end of each plan,
+  // took 20). false: back off every time.
+  bool stuck_plan_in_place = false;
 };
 
 // Ours: robust rollouts. The best few candidates of each iteration are also
