@@ -63,6 +63,7 @@ replan:                  # Alg. 2 and 3
   initial_actions: 6
   initial_speed: 0.04    # m/s
   line_to_goal: false    # ours: the straight line has as many actions as it needs to reach the target at initial_speed, at least initial_actions (false = the paper: six actions, 24 cm)
+  warm_start_to_goal: false # ours, OR: line 11 appends as many straight steps as reach the target from the plan's predicted end, at most initial_actions (false = one step, the paper)
   time_limit: 900        # s: planning wall time + executed robot time
   close_duration: 2.0    # ours [s]: fingers at 0.05 m/s close 0.12 m onto a 3 cm box in 0.9 s
   close_rate: -0.1       # ours [m/s] of opening

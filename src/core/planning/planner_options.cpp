@@ -141,6 +141,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   o.replan.initial_actions = atLeast(replan, "initial_actions", 1);
   o.replan.initial_speed = positive(replan, "initial_speed");
   o.replan.line_to_goal = replan.flag("line_to_goal", o.replan.line_to_goal);
+  o.replan.warm_start_to_goal = replan.flag("warm_start_to_goal", false);  // absent: off
   o.replan.time_limit = positive(replan, "time_limit");
   o.replan.close_duration = positive(replan, "close_duration");
   o.replan.close_rate = replan.number("close_rate");

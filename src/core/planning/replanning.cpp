@@ -69,11 +69,19 @@ bool needsReplan(const Pbsto& planner, const Trajectory& p, const WorldState& x)
 }
 
 // Line 11: the shifted plan and one straight step from its predicted end.
+// Ours (replan.warm_start_to_goal): as many straight steps as reach the
+// target from there, at most initial_actions, and the warm start at most
+// twice initial_actions long (at least the one step).
 std::vector<Control> warmStart(const Pbsto& planner, const Trajectory& p) {
   const PlannerOptions& o = planner.options();
+  const int target = planner.cost().target();
+  const double speed = o.replan.initial_speed, dt = o.pbsto.control_duration;
+  const int n = o.replan.initial_actions, shifted = static_cast<int>(p.controls.size());
+  const int reach = actionsToReach(planner.model(), p.states.back(), target, speed, dt);
+  const int steps = o.replan.warm_start_to_goal ? std::max(1, std::min({n, reach, 2 * n - shifted})) : 1;
   std::vector<Control> warm = p.controls;
-  warm.push_back(straightStepToward(planner.model(), p.states.back(), planner.cost().target(),
-                                    o.replan.initial_speed, o.pbsto.control_duration));
+  for (const Control& u : straightLineControls(planner.model(), p.states.back(), target, steps, speed, dt))
+    warm.push_back(u);
   return warm;
 }
 

@@ -208,10 +208,13 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.clear_needs_open_side"});
   EXPECT_FALSE(o.feasibility.clear_when_off_course);  // measured (README)
   EXPECT_FALSE(o.feasibility.stuck_plan_in_place);    // measured (README)
-  for (const char* key : {"clear_when_off_course", "stuck_plan_in_place"}) {
-    const std::string was = std::string(key) + ": false";
-    std::ofstream(bad) << std::string(text).replace(text.find(was), was.size(), std::string(key) + ": maybe");
-    test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, std::string("feasibility.") + key});
+  EXPECT_FALSE(o.replan.warm_start_to_goal);          // measured (README)
+  for (const char* key : {"feasibility.clear_when_off_course", "feasibility.stuck_plan_in_place",
+                          "replan.warm_start_to_goal"}) {
+    const std::string field = std::string(key).substr(std::string(key).find('.') + 1);
+    const std::string was = field + ": false";
+    std::ofstream(bad) << std::string(text).replace(text.find(was), was.size(), field + ": maybe");
+    test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, key});
   }
   std::ofstream(bad) << std::string(text).replace(text.find("prefer_clear: true"), 18, "prefer_clear: often");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "approach.prefer_clear"});
@@ -277,13 +280,14 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_FALSE(paper.feasibility.clear_needs_open_side);
   EXPECT_FALSE(paper.feasibility.clear_when_off_course);
   EXPECT_FALSE(paper.feasibility.stuck_plan_in_place);
+  EXPECT_FALSE(paper.replan.warm_start_to_goal);
   const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "w_before:", "clear_between_fingers:",
                           "reject_unsafe:", "worlds:", "update:", "grasp_attempts:", "fine_samples:",
                           "stuck_replans:", "push_limit:", "fresh_line:", "close_turns_deg:",
                           "backoff_clear_distance:", "clear_before_target:", "  velocity_window:",
                           "avoid_failed_deg:", "prefer_clear:", "clear_reach:", "clear_once_per_side:", "clear_repeat_distance:",
                           "clear_along_approach:", "clear_needs_open_side:", "clear_when_off_course:",
-                          "stuck_plan_in_place:"};
+                          "stuck_plan_in_place:", "warm_start_to_goal:"};
   auto lines = [](const std::string& path) {
     std::ifstream in(path);
     std::vector<std::string> out;

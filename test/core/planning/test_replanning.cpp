@@ -325,6 +325,35 @@ TEST(OnlineReplanning, PlansAfreshInPlaceWhenStuckWithNothingCaughtOnlyWhenAsked
   }
 }
 
+// replan.warm_start_to_goal, both positions: the slow line (0.2 cm per
+// action) never reaches the target, so OR re-plans after every action, from
+// the warm start alone (no iterations, no fresh line). Off, line 11 adds
+// one step to the shifted plan and every plan keeps initial_actions (6);
+// on, it adds as many as reach the target, at most 6 (11), and then as many
+// as keep the plan at most 12 long.
+TEST(OnlineReplanning, WarmStartReachesForTheTargetOnlyWhenAsked) {
+  for (bool to_goal : {false, true}) {
+    PlannerOptions o = plannerOptions();
+    o.replan.initial_speed = 0.002;
+    o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
+    o.replan.time_limit = 5.0;
+    o.replan.fresh_line = false;
+    o.replan.warm_start_to_goal = to_goal;
+    o.feasibility.stuck_replans = 0;
+    o.approach.angles.clear();
+    Rig s(twoObjects(), o);
+    std::vector<size_t> lengths;
+    RunHooks hooks;
+    hooks.on_plan = [&](const Trajectory& t) { lengths.push_back(t.controls.size()); };
+    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+    const std::string name = to_goal ? "on" : "off";
+    ASSERT_GE(lengths.size(), 3u) << name << ": " << r.message;
+    EXPECT_EQ(lengths.front(), 6u) << name << ": the initial line";
+    for (size_t i = 1; i < lengths.size(); ++i)
+      EXPECT_EQ(lengths[i], !to_goal ? 6u : i == 1 ? 11u : 12u) << name << ": re-plan " << i;
+  }
+}
+
 // replan.fresh_line, both positions: with no iterations and no samples a
 // re-plan rolls out its candidates only, the warm start (line 11) and, when
 // asked, a fresh straight line from the observed state beside it. The

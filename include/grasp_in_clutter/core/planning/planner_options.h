@@ -85,6 +85,14 @@ struct ReplanOptions {
   // control sequence". false: the paper's six actions, 24 cm, which end short
   // of a target farther away (about half the random scenes' targets).
   bool line_to_goal = false;
+  // Ours, OR: line 11's warm start ends with as many straight steps as bring
+  // the grasp point from the plan's predicted end to the target, at most
+  // initial_actions, not one. Why: a gripper farther than the six actions'
+  // 24 cm has plans that cannot reach, whose first actions are the noise
+  // of samples judged only by where they end, and it wandered (5 at high:
+  // a median 53 cm from the goal over 91 actions; README, "Far from the
+  // target"). false: one step (the paper).
+  bool warm_start_to_goal = false;
   double time_limit = 900.0;         // s of planning wall time + executed robot time
   double close_duration = 2.0;       // ours: closing the gripper at the end [s]
   double close_rate = -0.1;          // ours: opening rate while closing [m/s]
