@@ -76,9 +76,12 @@ std::vector<Control> warmStart(const Pbsto& planner, const Trajectory& p) {
   const PlannerOptions& o = planner.options();
   const int target = planner.cost().target();
   const double speed = o.replan.initial_speed, dt = o.pbsto.control_duration;
-  const int n = o.replan.initial_actions, shifted = static_cast<int>(p.controls.size());
-  const int reach = actionsToReach(planner.model(), p.states.back(), target, speed, dt);
-  const int steps = o.replan.warm_start_to_goal ? std::max(1, std::min({n, reach, 2 * n - shifted})) : 1;
+  int steps = 1;
+  if (o.replan.warm_start_to_goal) {
+    const int n = o.replan.initial_actions, shifted = static_cast<int>(p.controls.size());
+    const int reach = actionsToReach(planner.model(), p.states.back(), target, speed, dt);
+    steps = std::max(1, std::min({n, reach, 2 * n - shifted}));
+  }
   std::vector<Control> warm = p.controls;
   for (const Control& u : straightLineControls(planner.model(), p.states.back(), target, steps, speed, dt))
     warm.push_back(u);

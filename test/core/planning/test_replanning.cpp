@@ -258,19 +258,28 @@ TEST(Executors, ReportADroppedObject) {
   }
 }
 
+// twoObjects with a straight line too slow to reach the goal (0.2 cm per
+// action), no iterations, no approach paths and no stuck rule: OR re-plans
+// after every action, from its candidates alone.
+PlannerOptions slowLineOnly(double time_limit) {
+  PlannerOptions o = plannerOptions();
+  o.replan.initial_speed = 0.002;
+  o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
+  o.replan.time_limit = time_limit;
+  o.feasibility.stuck_replans = 0;
+  o.approach.angles.clear();  // an approach path of 175 slow actions would reach the goal
+  return o;
+}
+
 // feasibility.stuck_replans: re-plans that never reach the goal (here the
 // speed is too low for six actions to get there, and no samples are drawn)
 // make OR back off along its heading once `patience` of them ran in a row;
 // with 0 it never backs off.
 TEST(OnlineReplanning, BacksOffWhenStuckOnlyWhenAsked) {
   for (int patience : {0, 3}) {
-    PlannerOptions o = plannerOptions();
-    o.replan.initial_speed = 0.002;
-    o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
-    o.replan.time_limit = 12.0;
+    PlannerOptions o = slowLineOnly(12.0);
     o.feasibility.stuck_replans = patience;
     o.feasibility.backoff_clear_distance = 0.0;  // every back-off the same 5 cm
-    o.approach.angles.clear();  // an approach path of 175 slow actions would reach the goal
     Rig s(twoObjects(), o);
     int backoffs = 0;
     RunHooks hooks;
@@ -293,16 +302,12 @@ TEST(OnlineReplanning, BacksOffWhenStuckOnlyWhenAsked) {
 // noiseless samples, so that the line stays the same slow straight one).
 TEST(OnlineReplanning, PlansAfreshInPlaceWhenStuckWithNothingCaughtOnlyWhenAsked) {
   for (bool in_place : {false, true}) {
-    PlannerOptions o = plannerOptions();
-    o.replan.initial_speed = 0.002;
-    o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
+    PlannerOptions o = slowLineOnly(12.0);
     o.replan.many_iterations = 2;
     o.pbsto.sampling_stddev = 0.0;  // the iterations roll out the slow line itself: it stays straight
-    o.replan.time_limit = 12.0;
     o.feasibility.stuck_replans = 3;
     o.feasibility.stuck_plan_in_place = in_place;
     o.feasibility.backoff_clear_distance = 0.0;
-    o.approach.angles.clear();
     Rig s(twoObjects(), o);
     int backoffs = 0;
     RunHooks hooks;
@@ -333,14 +338,9 @@ TEST(OnlineReplanning, PlansAfreshInPlaceWhenStuckWithNothingCaughtOnlyWhenAsked
 // as keep the plan at most 12 long.
 TEST(OnlineReplanning, WarmStartReachesForTheTargetOnlyWhenAsked) {
   for (bool to_goal : {false, true}) {
-    PlannerOptions o = plannerOptions();
-    o.replan.initial_speed = 0.002;
-    o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
-    o.replan.time_limit = 5.0;
+    PlannerOptions o = slowLineOnly(5.0);
     o.replan.fresh_line = false;
     o.replan.warm_start_to_goal = to_goal;
-    o.feasibility.stuck_replans = 0;
-    o.approach.angles.clear();
     Rig s(twoObjects(), o);
     std::vector<size_t> lengths;
     RunHooks hooks;
@@ -360,13 +360,8 @@ TEST(OnlineReplanning, WarmStartReachesForTheTargetOnlyWhenAsked) {
 // speed is too low to reach the goal, so OR re-plans after every action.
 TEST(OnlineReplanning, RollsOutAFreshStraightLineBesideTheWarmStartOnlyWhenAsked) {
   for (bool fresh : {false, true}) {
-    PlannerOptions o = plannerOptions();
-    o.replan.initial_speed = 0.002;
-    o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
-    o.replan.time_limit = 6.0;
+    PlannerOptions o = slowLineOnly(6.0);
     o.replan.fresh_line = fresh;
-    o.feasibility.stuck_replans = 0;
-    o.approach.angles.clear();
     Rig s(twoObjects(), o);
     const RunResult r = runOnlineReplanning(s.planner, s.world, 1, {});
     ASSERT_GE(r.replans, 3) << r.message;
