@@ -8,7 +8,9 @@ lacks. With --run it also runs the study and plotting lines in a short
 form (SHORT_FORMS) on the built tree; NOT_RUN lists the others and why
 (the rostests run the stack itself, the rviz check its rviz line).
 
-    /usr/bin/python3 scripts/check_readme.py [--run] [README.md]
+    /usr/bin/python3 scripts/check_readme.py [--run] [FILE.md ...]
+
+Without files it checks README.md and docs/notebook/*.md.
 """
 import os
 import re
@@ -156,8 +158,12 @@ def run_short_forms(readme, problems):
 def main():
     run = "--run" in sys.argv
     args = [a for a in sys.argv[1:] if a != "--run"]
-    readme_path = args[0] if args else "README.md"
-    readme = read(readme_path)
+    # The README and the lab notebook it points to (docs/notebook/*.md) are
+    # checked as one text: a command may be documented in either.
+    paths = args or ["README.md"] + sorted(
+        os.path.join("docs/notebook", f) for f in os.listdir(os.path.join(ROOT, "docs/notebook"))
+        if f.endswith(".md"))
+    readme = "\n".join(read(p) for p in paths)
     makefile = read("Makefile")
     problems = []
     for cmd in commands(readme):
