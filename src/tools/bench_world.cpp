@@ -2,14 +2,19 @@
 //   mj_step_us      bare mj_step, robot pushing into the clutter
 //   sim_rate        simulated seconds per wall-clock second of World::step
 //                   with high-uncertainty execution noise
+//   solver_iterations  the constraint solver's mean iterations per step
+//   stage_share     with --stages: the share of mj_step's time in each of
+//                   MuJoCo's stages (its own timers, in a separate pass, since
+//                   timing each stage slows the step)
 // Prints one JSON object. Medians over repeats, one thread.
 //
-//   bench_world [--repeats R]
+//   bench_world [--repeats R] [--stages]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "grasp_in_clutter/core/scene/random_scene.h"
@@ -21,6 +26,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+mjtNum microseconds() {
+  return std::chrono::duration<double, std::micro>(Clock::now().time_since_epoch()).count();
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -30,8 +39,12 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   int repeats = 9;
-  for (int i = 1; i + 1 < argc; i += 2)
-    if (std::string(argv[i]) == "--repeats") repeats = std::max(1, std::atoi(argv[i + 1]));
+  bool stages = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
+    else if (flag == "--stages") stages = true;
+  }
   const gic::Scene scene = gic::makeRandomScene(0);
   const auto model = gic::WorldModel::build(
       scene, gic::loadWorldOptions(gic::defaultConfigDir() + "/world.yaml"));
@@ -41,7 +54,7 @@ int main(int argc, char** argv) {
   const int steps_per_action = model->stepsFor(1.0);
 
   std::vector<double> step_us, sim_rate;
-  double contacts = 0;
+  double contacts = 0, iterations = 0;
   for (int r = 0; r < repeats; ++r) {
     world.reset();
     mjData* d = world.data();
@@ -52,6 +65,7 @@ int main(int argc, char** argv) {
       for (int s = 0; s < steps_per_action; ++s, ++steps) {
         mj_step(model->model(), d);
         contacts += d->ncon;
+        iterations += d->solver_iter;
       }
     }
     step_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / steps);
@@ -64,11 +78,42 @@ int main(int argc, char** argv) {
     sim_rate.push_back(world.time() / wall);
     world.setVelocityNoise(0.0, 0);
   }
+  const double steps = static_cast<double>(repeats * controls.size() * steps_per_action);
   std::printf(
       "{\"scene_seed\": 0, \"objects\": %d, \"timestep\": %g, \"repeats\": %d, "
-      "\"mean_contacts\": %.1f, \"mj_step_us\": %.2f, \"sim_rate\": %.1f}\n",
-      model->objectCount(), model->model()->opt.timestep, repeats,
-      contacts / (repeats * controls.size() * steps_per_action), median(step_us),
-      median(sim_rate));
+      "\"mean_contacts\": %.1f, \"solver_iterations\": %.2f, \"mj_step_us\": %.2f, \"sim_rate\": %.1f",
+      model->objectCount(), model->model()->opt.timestep, repeats, contacts / steps, iterations / steps,
+      median(step_us), median(sim_rate));
+  if (stages) {
+    // mj_step = forward (position: collision, constraint making; velocity;
+    // constraint solver) + integration; MuJoCo times each stage itself.
+    const std::pair<const char*, int> kStages[] = {
+        {"collision", mjTIMER_POS_COLLISION}, {"make_constraints", mjTIMER_POS_MAKE},
+        {"other_position", mjTIMER_POSITION}, {"velocity", mjTIMER_VELOCITY},
+        {"solver", mjTIMER_CONSTRAINT},       {"step", mjTIMER_STEP}};
+    mjcb_time = microseconds;
+    world.reset();
+    mjData* d = world.data();
+    for (int t = 0; t < mjNTIMER; ++t) d->timer[t].duration = 0;
+    for (const gic::Control& u : controls) {
+      d->ctrl[0] = u[0], d->ctrl[1] = u[1], d->ctrl[2] = u[2], d->ctrl[3] = d->ctrl[4] = 0;
+      for (int s = 0; s < steps_per_action; ++s) mj_step(model->model(), d);
+    }
+    mjcb_time = nullptr;
+    const double total = d->timer[mjTIMER_STEP].duration;
+    const double position_parts = d->timer[mjTIMER_POS_COLLISION].duration + d->timer[mjTIMER_POS_MAKE].duration;
+    std::printf(", \"stage_share\": {");
+    for (const auto& [name, timer] : kStages) {
+      double share = d->timer[timer].duration / total;
+      if (timer == mjTIMER_POSITION) share = (d->timer[timer].duration - position_parts) / total;
+      if (timer == mjTIMER_STEP)  // what the stages above leave: integration, actuation, acceleration
+        share = 1.0 - (d->timer[mjTIMER_POSITION].duration + d->timer[mjTIMER_VELOCITY].duration +
+                       d->timer[mjTIMER_CONSTRAINT].duration) / total;
+      std::printf("%s\"%s\": %.3f", name == kStages[0].first ? "" : ", ",
+                  timer == mjTIMER_STEP ? "rest" : name, share);
+    }
+    std::printf("}");
+  }
+  std::printf("}\n");
   return 0;
 }

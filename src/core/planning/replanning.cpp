@@ -251,6 +251,16 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
     int stuck = 0;        // re-plans in a row whose plan does not reach the goal
     bool stuck_here = false;  // ours: stuck with nothing caught between the fingers
     std::vector<WorldState> clears;  // the states it backed off from clutter before the target
+    // Ours (feasibility.stuck_replans), after each line-12 re-plan: stuck too
+    // long, plan afresh; from here when nothing is caught (stuck_plan_in_place),
+    // else after a back-off.
+    auto afterReplan = [&](const WorldState& now) {
+      if (!countStuck(planner, p, stuck)) return;
+      if (stuckInPlace(planner, now))
+        stuck_here = true;
+      else
+        afresh = true;
+    };
     // Ours: a plan from a fresh start where the gripper is (after a back-off,
     // or stuck). After a push not the straight line again (the push that
     // failed), nor (approach.avoid_failed_deg) a side that failed before.
@@ -320,7 +330,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
       if (overlap.predicted && stateDeviation(*overlap.predicted, now) <= o.state_deviation_threshold) {
         if (overlap.replan) {
           plan = std::move(*overlap.replan);
-          if (countStuck(planner, p, stuck)) (stuckInPlace(planner, now) ? stuck_here : afresh) = true;
+          afterReplan(now);
           continue;
         }
         if (overlap.on_course || overlap.late) continue;
@@ -334,7 +344,7 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
         return planner.optimize(now, warmStart(planner, p), o.few_iterations, seed + call++,
                                 replanAlternatives(planner, now), tracker.motion());
       });
-      if (countStuck(planner, p, stuck)) (stuckInPlace(planner, now) ? stuck_here : afresh) = true;
+      afterReplan(now);
     }
   });
 }
