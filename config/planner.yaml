@@ -48,6 +48,7 @@ pbsto:                   # Alg. 1
   fine_samples: 0        # ours: of the K samples, this many perturb with sampling_stddev * fine_scale (0 = the paper)
   fine_scale: 0.1        # ours
   settle_time: 0.0       # ours [s]: the planning world settles this long from the observed state, robot still, before the rollouts (0 = the paper)
+  settle_overlap_depth: 0.0 # ours [m]: with settle_time, settle only when bodies other than the table interpenetrate deeper than this at the observed poses (the estimated shapes overlap there; 0 = every call)
   max_speed: 0.0        # ours [m/s]: a sampled control's speed in the plane is at most this (0 = the actuators' 0.5 m/s per axis, the paper)
   cost_threshold: 500    # ours: C_thresh; success also needs the target in the pre-grasp region (src/core/planning/pbsto.cpp)
   min_steps: 2           # n_min

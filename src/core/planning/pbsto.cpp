@@ -123,8 +123,12 @@ Snapshot Pbsto::settledStart(World& world, const WorldState& x0, const StartMoti
   // Ours (pbsto.settle_time): the observed poses of objects whose planning
   // shapes are larger than the true ones overlap; MuJoCo pushes them apart
   // in the first steps of every rollout, and an object so moved outside the
-  // safe zone costs e^(k * 2 cm) in each (README, "Diagnosis"). Let them
-  // settle with the robot held still, then plan from there.
+  // safe zone costs e^(k * 2 cm) in each, whatever the robot does, so the
+  // candidates are ranked by that term's noise (README, "Diagnosis"). Let
+  // them settle with the robot held still, then plan from there;
+  // (settle_overlap_depth) only when such an overlap is there.
+  const double depth = options_.pbsto.settle_overlap_depth;
+  if (depth > 0.0 && world.deepestOverlap() <= depth) return observed;
   if (!world.stepPhysics(Control::Zero(), world.worldModel().stepsFor(options_.pbsto.settle_time)).ok)
     return observed;
   return world.snapshot();

@@ -126,6 +126,7 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
     o.pbsto.noise_scale[i] = value;
   }
   o.pbsto.settle_time = nonNegative(pbsto, "settle_time");
+  o.pbsto.settle_overlap_depth = nonNegative(pbsto, "settle_overlap_depth");
   o.pbsto.max_speed = nonNegative(pbsto, "max_speed");
   o.pbsto.cost_threshold = nonNegative(pbsto, "cost_threshold");
   o.pbsto.min_steps = atLeast(pbsto, "min_steps", 1);

@@ -224,6 +224,10 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
     test::expectInputError([&] { loadPlannerOptions(bad); },
                            {bad, "approach.avoid_failed_deg", window[0] == 'w' ? "number" : "[0, 90)"});
   }
+  EXPECT_EQ(o.pbsto.settle_overlap_depth, 0.0);
+  std::ofstream(bad) << std::string(text).replace(text.find("settle_overlap_depth: 0.0"), 25,
+                                                  "settle_overlap_depth: -0.005");
+  test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "pbsto.settle_overlap_depth", "negative"});
   std::ofstream(bad) << std::string(text).replace(text.find("push_limit: 0 "), 13, "push_limit: -1");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.push_limit", "negative"});
   std::ofstream(bad) << std::string(text).replace(text.find("clear_attempts: 0 "), 17, "clear_attempts: -1");
@@ -266,6 +270,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_EQ(paper.approach.avoid_failed, 0.0);
   EXPECT_FALSE(paper.approach.prefer_clear);
   EXPECT_EQ(paper.pbsto.settle_time, 0.0);
+  EXPECT_EQ(paper.pbsto.settle_overlap_depth, 0.0);
   EXPECT_EQ(paper.pbsto.max_speed, 0.0);
   EXPECT_EQ(paper.replan.velocity_window, 0.0);
   EXPECT_FALSE(paper.replan.fresh_line);
@@ -281,7 +286,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_FALSE(paper.feasibility.clear_when_off_course);
   EXPECT_FALSE(paper.feasibility.stuck_plan_in_place);
   EXPECT_FALSE(paper.replan.warm_start_to_goal);
-  const char* levers[] = {"angles_deg:", "settle_time:", "w_clear:", "w_target:", "w_before:", "clear_between_fingers:",
+  const char* levers[] = {"angles_deg:", "settle_time:", "settle_overlap_depth:", "w_clear:", "w_target:", "w_before:", "clear_between_fingers:",
                           "reject_unsafe:", "worlds:", "update:", "grasp_attempts:", "fine_samples:",
                           "stuck_replans:", "push_limit:", "fresh_line:", "close_turns_deg:",
                           "backoff_clear_distance:", "clear_before_target:", "  velocity_window:",

@@ -417,6 +417,33 @@ TEST(Settling, OverlapsAreResolvedBeforeTheRolloutsCount) {
   EXPECT_LT((settled.plan.states.front().robot - x0.robot).norm(), 1e-3);
 }
 
+// pbsto.settle_overlap_depth, both positions: the same boxes overlapping
+// by 1.5 cm settle when the depth is under 1.5 cm, as with settle_time alone;
+// at 2 cm, and wherever nothing overlaps, the rollouts start from the
+// observation itself, the plan bit for bit the one without settling.
+TEST(Settling, OnlyWhereTheObservedPosesOverlapWhenAsked) {
+  Scene s;
+  s.objects = {test::cylinder("target", 0.0, 0.0), test::box("object_1", 0.0, 0.23),
+               test::box("object_2", 0.0, 0.28)};
+  const auto model = WorldModel::build(s, test::worldOptions());
+  WorldState overlapping = model->initialState();
+  overlapping.objects[2].position.y() = 0.255;  // 1.5 cm into object_1
+  const WorldState apart = model->initialState();
+  const std::vector<Control> still(3, Control::Zero());
+  auto plan = [&](const WorldState& x0, double settle, double depth) {
+    PlannerOptions o = plannerOptions(2);
+    o.pbsto.settle_time = settle;
+    o.pbsto.settle_overlap_depth = depth;
+    return Pbsto(model, o, 0).optimize(x0, still, 0, 1);
+  };
+  const double settled_y = plan(overlapping, 0.2, 0.0).plan.states.front().objects[2].position.y();
+  ASSERT_GT(settled_y - 0.255, 0.003);
+  EXPECT_EQ(plan(overlapping, 0.2, 0.005).plan.states.front().objects[2].position.y(), settled_y);
+  test::expectSamePlan(plan(overlapping, 0.2, 0.02), plan(overlapping, 0.0, 0.0));
+  test::expectSamePlan(plan(apart, 0.2, 0.005), plan(apart, 0.0, 0.0));
+  EXPECT_NE(plan(apart, 0.2, 0.0).plan.cost, plan(apart, 0.0, 0.0).plan.cost) << "settling every call moves things";
+}
+
 }  // namespace
 }  // namespace gic
 

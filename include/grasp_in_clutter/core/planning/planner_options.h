@@ -59,6 +59,11 @@ struct PbstoOptions {
   // the observed state, robot still, before its rollouts start (objects of
   // the planning world's sizes overlap at observed poses). 0: the paper.
   double settle_time = 0.0;
+  // Ours: with settle_time, settle only when two bodies other than the table
+  // interpenetrate deeper than this [m] at the observed poses
+  // (World::deepestOverlap): the planning world's own shapes overlap there.
+  // Elsewhere the rollouts start from the observation itself. 0: every call.
+  double settle_overlap_depth = 0.0;
   // Ours: the sampled controls' speed in the plane is at most this [m/s]
   // (their direction kept); 0: only the actuators' limits (0.5 m/s per axis),
   // the paper.
