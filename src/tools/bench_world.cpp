@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "grasp_in_clutter/core/scene/random_scene.h"
@@ -85,12 +84,8 @@ int main(int argc, char** argv) {
       model->objectCount(), model->model()->opt.timestep, repeats, contacts / steps, iterations / steps,
       median(step_us), median(sim_rate));
   if (stages) {
-    // mj_step = forward (position: collision, constraint making; velocity;
-    // constraint solver) + integration; MuJoCo times each stage itself.
-    const std::pair<const char*, int> kStages[] = {
-        {"collision", mjTIMER_POS_COLLISION}, {"make_constraints", mjTIMER_POS_MAKE},
-        {"other_position", mjTIMER_POSITION}, {"velocity", mjTIMER_VELOCITY},
-        {"solver", mjTIMER_CONSTRAINT},       {"step", mjTIMER_STEP}};
+    // mj_step = forward (position: collision, constraint making and the rest;
+    // velocity; the constraint solver) + integration; MuJoCo times each stage.
     mjcb_time = microseconds;
     world.reset();
     mjData* d = world.data();
@@ -100,19 +95,16 @@ int main(int argc, char** argv) {
       for (int s = 0; s < steps_per_action; ++s) mj_step(model->model(), d);
     }
     mjcb_time = nullptr;
-    const double total = d->timer[mjTIMER_STEP].duration;
-    const double position_parts = d->timer[mjTIMER_POS_COLLISION].duration + d->timer[mjTIMER_POS_MAKE].duration;
-    std::printf(", \"stage_share\": {");
-    for (const auto& [name, timer] : kStages) {
-      double share = d->timer[timer].duration / total;
-      if (timer == mjTIMER_POSITION) share = (d->timer[timer].duration - position_parts) / total;
-      if (timer == mjTIMER_STEP)  // what the stages above leave: integration, actuation, acceleration
-        share = 1.0 - (d->timer[mjTIMER_POSITION].duration + d->timer[mjTIMER_VELOCITY].duration +
-                       d->timer[mjTIMER_CONSTRAINT].duration) / total;
-      std::printf("%s\"%s\": %.3f", name == kStages[0].first ? "" : ", ",
-                  timer == mjTIMER_STEP ? "rest" : name, share);
-    }
-    std::printf("}");
+    const mjTimerStat* timer = d->timer;
+    const double total = timer[mjTIMER_STEP].duration;
+    const double collision = timer[mjTIMER_POS_COLLISION].duration, make = timer[mjTIMER_POS_MAKE].duration;
+    const double position = timer[mjTIMER_POSITION].duration, velocity = timer[mjTIMER_VELOCITY].duration;
+    const double solver = timer[mjTIMER_CONSTRAINT].duration;
+    std::printf(
+        ", \"stage_share\": {\"collision\": %.3f, \"make_constraints\": %.3f, \"other_position\": %.3f, "
+        "\"velocity\": %.3f, \"solver\": %.3f, \"rest\": %.3f}",
+        collision / total, make / total, (position - collision - make) / total, velocity / total,
+        solver / total, 1.0 - (position + velocity + solver) / total);
   }
   std::printf("}\n");
   return 0;
