@@ -18,7 +18,7 @@ approach:                # ours: initial sequences besides the paper's straight 
   prefer_clear: true     # ours: once the run has backed off from clutter before the target, a plan afresh also leaves out the sides whose goal pose, nothing moved, has another object in line before the target; none clear: as without (false = off)
   clear_along_approach: false # ours: that test covers the approach's last straight stretch, every cm from where the target comes within feasibility.clear_reach of the tips to the goal pose (false = the goal pose only)
 goal:                    # ours: "the target in the gripper" (Alg. 1 lines 2, 8; Alg. 2 line 8; a run's end)
-  clear_between_fingers: false  # also no other object between the fingers (README, "Diagnosis")
+  clear_between_fingers: false  # also no other object between the fingers (docs/notebook/levers.md, "What failed in the old study, and why")
 feasibility:             # ours: plans that predict what the task forbids
   reject_unsafe: true    # a rollout predicting an object off the table or the target toppled is never chosen
   backoff_distance: 0.05 # m: when no candidate is safe, back off this far along the heading in one action,
@@ -35,7 +35,7 @@ feasibility:             # ours: plans that predict what the task forbids
   clear_needs_open_side: false # back off only when a side the plan afresh would offer is clear (approach.prefer_clear's test); none: go through (false = back off whenever clutter is before the target)
   clear_when_off_course: false # OR: look for it only after an action that leaves the plan in force off course (Alg. 2 lines 8-10), as NR looks only before a plan (false = after every action)
   stuck_plan_in_place: false # OR: stuck (stuck_replans) with nothing between the fingers: plan afresh from here with replan.many_iterations (false = back off first)
-robust:                  # ours: robust rollouts (README, "Levers")
+robust:                  # ours: robust rollouts (README, "What each lever buys")
   worlds: 0              # planning worlds drawn around the estimate with the level's noise; 0 = off
   candidates: 2          # the cheapest candidates of each iteration re-scored in them
   aggregate: mean        # mean or worst over the nominal and the drawn worlds

@@ -124,7 +124,7 @@ Snapshot Pbsto::settledStart(World& world, const WorldState& x0, const StartMoti
   // shapes are larger than the true ones overlap; MuJoCo pushes them apart
   // in the first steps of every rollout, and an object so moved outside the
   // safe zone costs e^(k * 2 cm) in each, whatever the robot does, so the
-  // candidates are ranked by that term's noise (README, "Diagnosis"). Let
+  // candidates are ranked by that term's noise (docs/notebook/levers.md, "Settling only where the observed poses overlap"). Let
   // them settle with the robot held still, then plan from there;
   // (settle_overlap_depth) only when such an overlap is there.
   const double depth = options_.pbsto.settle_overlap_depth;

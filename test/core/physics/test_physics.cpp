@@ -16,7 +16,7 @@ namespace {
 // new every 0.5 s, up to 0.1 m/s, 0.5 rad/s) with high execution noise: no MuJoCo
 // warning and no NaN. The fast-object check is off here: these commands
 // open and close the fingers at random, and fingers squeezing an object
-// throw it at 1.6-3 m/s in scenes 0, 2 and 3 (README, "Diagnosis"), which is
+// throw it at 1.6-3 m/s in scenes 0, 2 and 3 (docs/notebook/levers.md, "What failed in the old study, and why"), which is
 // what physics.max_object_speed reports in planning and execution.
 TEST(Physics, RandomControlsForSixtySecondsStayStable) {
   for (std::uint64_t seed : {0u, 1u, 2u}) {

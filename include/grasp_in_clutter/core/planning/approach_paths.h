@@ -3,7 +3,7 @@
 // The paper initialises PBSTO with one straight line toward the goal. In the
 // study that line drives the open fingers through whatever stands between
 // the robot and the target; the palm then shoves a neighbour up against the
-// target and the closing fingers hold the neighbour (README, "Diagnosis":
+// target and the closing fingers hold the neighbour (docs/notebook/levers.md, "The mechanism levers":
 // every not-held run at no uncertainty). An approach path arrives at the
 // target with the gripper turned by an angle from the straight line, through
 // a via point behind the target on that heading, so that PBSTO's first rollouts

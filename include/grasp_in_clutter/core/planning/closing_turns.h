@@ -5,7 +5,7 @@
 // In the study's not-held runs the target was in the pre-grasp region with a
 // neighbour resting against its side, between the fingers: the finger on
 // that side closes on the neighbour and the target is held by one finger only
-// (README, "Not held: a neighbour against the target's side"). Turned about
+// (docs/notebook/levers.md, "Not held: a neighbour against the target's side"). Turned about
 // the target, the gripper closes across another of the target's sides, with
 // the neighbour before the fingertips or beside the palm instead.
 #pragma once

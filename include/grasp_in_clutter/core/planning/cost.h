@@ -51,7 +51,7 @@ class CostModel {
   // (feasibility.clear_before_target). Pbsto charges it at every predicted
   // action end short of the goal, so that a plan through such a state loses
   // to one around it instead of being chosen, executed and backed off from
-  // again (README, "Clutter before the target").
+  // again (docs/notebook/levers.md, "Clutter before the target").
   double beforeTarget(const WorldState& x) const;
 
   bool inSafeZone(const Eigen::Vector3d& position) const;

@@ -45,7 +45,7 @@ struct PbstoOptions {
   double weight_sharpness = 10.0;  // h in exp(-h (C - C_min) / (C_max - C_min)) (STOMP's)
   // nu = 0.008 is PBSTO's "sampling variance"; unlike the scene noise we take
   // it as a variance (std 0.0894 m/s or rad/s): measured, it beats 0.008 as a
-  // standard deviation (README, "Choices").
+  // standard deviation (README, "The planner", ν).
   double sampling_stddev = 0.0894;
   // Ours: the last `fine_samples` of the K samples perturb with
   // sampling_stddev * fine_scale, so that each iteration also tries small
@@ -131,7 +131,7 @@ struct ReplanOptions {
   // rollouts with the velocities of the poses' change over this last
   // window of the action just executed [s] (Pbsto::StartMotion), not from
   // rest: at no uncertainty the planning world then continues what the
-  // execution world does (README, "Plans that start moving"). 0: from rest,
+  // execution world does (docs/notebook/levers.md, "Plans that start moving"). 0: from rest,
   // the paper's observed state of poses.
   double velocity_window = 0.0;
 };
@@ -140,7 +140,7 @@ struct ReplanOptions {
 // Alg. 2 line 8 and the end of a run. The paper's is the pre-grasp region.
 struct GoalOptions {
   // Also no other object between the fingers: closing on a neighbour beside
-  // the target held nothing in the traces of the study (README, "Diagnosis").
+  // the target held nothing in the traces of the study (docs/notebook/levers.md, "What failed in the old study, and why").
   bool clear_between_fingers = false;
 };
 
@@ -189,7 +189,7 @@ struct FeasibilityOptions {
   // they were sent away from, and backing off again repeats the same state
   // (the live-locks of 41 at high and 68 at none). Measured, off by default:
   // going through brings back the pushed-target wander the back-off ends
-  // (README, "Clutter just past the fingertips"). false: back off every time.
+  // (docs/notebook/levers.md, "Clutter just past the fingertips"). false: back off every time.
   bool clear_once_per_side = false;
   // > 0: a back-off from where an earlier one in the run started (the
   // gripper within this distance [m] and clear_repeat_turn [rad] of it, the
@@ -206,7 +206,7 @@ struct FeasibilityOptions {
   // touch it has one in line before it from almost every heading, and each
   // back-off and plan afresh came in 10-20 degrees farther round, dragging
   // the neighbour with the outer finger (78 at medium: 9 back-offs round
-  // 190 degrees; README, "A back-off needs a clear side"). false: back off
+  // 190 degrees; docs/notebook/levers.md, "A back-off only toward a clear side"). false: back off
   // whenever clutter is before the target.
   bool clear_needs_open_side = false;
   // OR: look for clutter before the target only after an action that leaves
