@@ -390,26 +390,42 @@ TEST(Pbsto, FineSamplesUseTheSmallerNoise) {
 namespace gic {
 namespace {
 
-// pbsto.settle_time: two boxes overlapping by 1.5 cm at observed poses (as
-// objects do when the planning world's sizes are larger than the true ones),
-// one outside the safe zone. Without settling, MuJoCo pushes them apart in
-// the first step of every rollout and the edge term charges e^(k * push) for
+// Two boxes overlapping by 1.5 cm at observed poses (as objects do when the
+// planning world's sizes are larger than the true ones), one just outside
+// the safe zone; the robot standing still. `apart` is the scene as built.
+struct OverlappingBoxes {
+  std::shared_ptr<const WorldModel> model = [] {
+    Scene s;
+    s.objects = {test::cylinder("target", 0.0, 0.0), test::box("object_1", 0.0, 0.23),
+                 test::box("object_2", 0.0, 0.28)};
+    return WorldModel::build(s, test::worldOptions());
+  }();
+  WorldState apart = model->initialState();
+  WorldState overlapping = [this] {
+    WorldState x = apart;
+    x.objects[2].position.y() = 0.255;  // 1.5 cm into object_1
+    return x;
+  }();
+  std::vector<Control> still = std::vector<Control>(3, Control::Zero());
+
+  PbstoResult plan(const WorldState& x0, double settle, double depth) const {
+    PlannerOptions o = plannerOptions(2);
+    o.pbsto.settle_time = settle;
+    o.pbsto.settle_overlap_depth = depth;
+    return Pbsto(model, o, 0).optimize(x0, still, 0, 1);
+  }
+};
+
+// pbsto.settle_time: without settling, MuJoCo pushes the boxes apart in the
+// first step of every rollout and the edge term charges e^(k * push) for
 // it, whatever the robot does; settled first, the robot standing still costs
 // next to nothing, and the plan starts from the separated boxes.
 TEST(Settling, OverlapsAreResolvedBeforeTheRolloutsCount) {
-  Scene s;
-  s.objects = {test::cylinder("target", 0.0, 0.0), test::box("object_1", 0.0, 0.23),
-               test::box("object_2", 0.0, 0.28)};
-  const auto model = WorldModel::build(s, test::worldOptions());
-  WorldState x0 = model->initialState();
-  x0.objects[2].position.y() = 0.255;  // 1.5 cm into object_1, just outside the safe zone
-  const std::vector<Control> still(3, Control::Zero());
-  PlannerOptions o = plannerOptions(2);
-  o.pbsto.settle_time = 0.0;
-  const PbstoResult raw = Pbsto(model, o, 0).optimize(x0, still, 0, 1);
+  const OverlappingBoxes b;
+  const WorldState& x0 = b.overlapping;
+  const PbstoResult raw = b.plan(x0, 0.0, 0.0);
   EXPECT_EQ(raw.plan.states.front().objects[2].position, x0.objects[2].position);
-  o.pbsto.settle_time = 0.2;
-  const PbstoResult settled = Pbsto(model, o, 0).optimize(x0, still, 0, 1);
+  const PbstoResult settled = b.plan(x0, 0.2, 0.0);
   // The rest is the goal term: the robot is 35 cm from the target.
   EXPECT_GT(raw.plan.cost - settled.plan.cost, 1e3);
   EXPECT_GT(settled.plan.states.front().objects[2].position.y() - 0.255, 0.003);
@@ -417,31 +433,19 @@ TEST(Settling, OverlapsAreResolvedBeforeTheRolloutsCount) {
   EXPECT_LT((settled.plan.states.front().robot - x0.robot).norm(), 1e-3);
 }
 
-// pbsto.settle_overlap_depth, both positions: the same boxes overlapping
-// by 1.5 cm settle when the depth is under 1.5 cm, as with settle_time alone;
+// pbsto.settle_overlap_depth, both positions: the boxes overlapping by
+// 1.5 cm settle when the depth is under 1.5 cm, as with settle_time alone;
 // at 2 cm, and wherever nothing overlaps, the rollouts start from the
 // observation itself, the plan bit for bit the one without settling.
 TEST(Settling, OnlyWhereTheObservedPosesOverlapWhenAsked) {
-  Scene s;
-  s.objects = {test::cylinder("target", 0.0, 0.0), test::box("object_1", 0.0, 0.23),
-               test::box("object_2", 0.0, 0.28)};
-  const auto model = WorldModel::build(s, test::worldOptions());
-  WorldState overlapping = model->initialState();
-  overlapping.objects[2].position.y() = 0.255;  // 1.5 cm into object_1
-  const WorldState apart = model->initialState();
-  const std::vector<Control> still(3, Control::Zero());
-  auto plan = [&](const WorldState& x0, double settle, double depth) {
-    PlannerOptions o = plannerOptions(2);
-    o.pbsto.settle_time = settle;
-    o.pbsto.settle_overlap_depth = depth;
-    return Pbsto(model, o, 0).optimize(x0, still, 0, 1);
-  };
-  const double settled_y = plan(overlapping, 0.2, 0.0).plan.states.front().objects[2].position.y();
+  const OverlappingBoxes b;
+  const double settled_y = b.plan(b.overlapping, 0.2, 0.0).plan.states.front().objects[2].position.y();
   ASSERT_GT(settled_y - 0.255, 0.003);
-  EXPECT_EQ(plan(overlapping, 0.2, 0.005).plan.states.front().objects[2].position.y(), settled_y);
-  test::expectSamePlan(plan(overlapping, 0.2, 0.02), plan(overlapping, 0.0, 0.0));
-  test::expectSamePlan(plan(apart, 0.2, 0.005), plan(apart, 0.0, 0.0));
-  EXPECT_NE(plan(apart, 0.2, 0.0).plan.cost, plan(apart, 0.0, 0.0).plan.cost) << "settling every call moves things";
+  EXPECT_EQ(b.plan(b.overlapping, 0.2, 0.005).plan.states.front().objects[2].position.y(), settled_y);
+  test::expectSamePlan(b.plan(b.overlapping, 0.2, 0.02), b.plan(b.overlapping, 0.0, 0.0));
+  test::expectSamePlan(b.plan(b.apart, 0.2, 0.005), b.plan(b.apart, 0.0, 0.0));
+  EXPECT_NE(b.plan(b.apart, 0.2, 0.0).plan.cost, b.plan(b.apart, 0.0, 0.0).plan.cost)
+      << "settling every call moves things";
 }
 
 }  // namespace
