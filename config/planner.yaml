@@ -29,6 +29,7 @@ feasibility:             # ours: plans that predict what the task forbids
   clear_before_target: true  # another object between the fingers in line before the target: back off past it and plan afresh (OR after each action, NR before each plan)
   clear_attempts: 0       # at most this many of those back-offs in a run, then on through the clutter (0 = no limit)
   clear_reach: 0.03       # the target counts for it within this far past the fingertips [m] (0 = it must be between the fingers)
+  clear_target_margin: 0  # ours [m]: the target is taken this much narrower across the fingers for that test (its planning size is uncertain; 0 = as estimated)
   clear_once_per_side: false # met again on a side already backed off from (approach.avoid_failed_deg): go through (false = back off every time)
   clear_repeat_distance: 0  # m: a back-off from clutter from where an earlier one started (the gripper within this, the target within half) is not taken: go through (0 = off)
   clear_repeat_turn_deg: 10  # and the gripper turned less than this from it

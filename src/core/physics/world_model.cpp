@@ -183,16 +183,18 @@ double WorldModel::backOffToClearFingers(const WorldState& state, int object) co
   return distance;
 }
 
-bool WorldModel::clutterBeforeObject(const WorldState& state, int object, double reach) const {
+bool WorldModel::clutterBeforeObject(const WorldState& state, int object, double reach,
+                                     double object_margin) const {
   const double half_opening = 0.5 * std::max(0.0, state.robot[kGripperOpening]);
   const GripperView mine = viewFromGripper(state.robot, scene_.objects[object], state.objects[object]);
   GripperGeometry reached = gripper_;  // the fingers as long as `object` needs to be reached
   reached.fingertips += std::max(0.0, reach);
   if (depthBetweenFingers(mine, half_opening, reached) <= 0.0) return false;
+  const double mine_half_across = std::max(0.0, mine.half_across - std::max(0.0, object_margin));
   for (int i = 0; i < objectCount(); ++i) {
     if (i == object || objectOffTable(state, i)) continue;
     const GripperView v = viewFromGripper(state.robot, scene_.objects[i], state.objects[i]);
-    const bool in_line = std::abs(v.across - mine.across) < v.half_across + mine.half_across;
+    const bool in_line = std::abs(v.across - mine.across) < v.half_across + mine_half_across;
     if (v.along < mine.along && in_line && depthBetweenFingers(v, half_opening, gripper_) > 0.0) return true;
   }
   return false;

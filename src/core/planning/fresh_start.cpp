@@ -48,9 +48,9 @@ constexpr double kClearStep = 0.01;  // [m] between the poses tested along an ap
 
 bool sideIsClear(const WorldModel& model, const WorldState& x, int target, double heading,
                  const PlannerOptions& o) {
-  const double reach = o.feasibility.clear_reach;
+  const double reach = o.feasibility.clear_reach, margin = o.feasibility.clear_target_margin;
   const WorldState arrived = arrivedFrom(model, x, target, heading);
-  if (!o.approach.clear_along_approach) return !model.clutterBeforeObject(arrived, target, reach);
+  if (!o.approach.clear_along_approach) return !model.clutterBeforeObject(arrived, target, reach, margin);
   // Farther back than the tips' reach past the grasp point, the target is
   // out of reach and the test cannot fire.
   const Eigen::Vector2d along(std::cos(heading), std::sin(heading));
@@ -59,7 +59,7 @@ bool sideIsClear(const WorldModel& model, const WorldState& x, int target, doubl
   for (double back = 0.0; back <= stretch + 1e-9; back += kClearStep) {
     at.robot[kRobotX] = arrived.robot[kRobotX] - back * along.x();
     at.robot[kRobotY] = arrived.robot[kRobotY] - back * along.y();
-    if (model.clutterBeforeObject(at, target, reach)) return false;
+    if (model.clutterBeforeObject(at, target, reach, margin)) return false;
   }
   return true;
 }
@@ -101,7 +101,7 @@ bool backOffFromClutter(const WorldModel& model, const PlannerOptions& o, const 
     return false;
   if (f.clear_once_per_side && failed.blocks(now.robot[kRobotRotation])) return false;
   if (f.clear_repeat_distance > 0.0 && repeatsABackOff(f, now, target, earlier)) return false;
-  if (!model.clutterBeforeObject(now, target, f.clear_reach)) return false;
+  if (!model.clutterBeforeObject(now, target, f.clear_reach, f.clear_target_margin)) return false;
   if (!f.clear_needs_open_side) return true;
   // The sides the plan afresh would offer once this heading is remembered,
   // the straight line being the approach that just met the clutter.

@@ -82,6 +82,8 @@ PlannerOptions loadPlannerOptions(const std::string& path) {
   o.feasibility.clear_before_target = feasibility.flag("clear_before_target", false);  // absent: off
   if (feasibility.has("clear_attempts")) o.feasibility.clear_attempts = atLeast(feasibility, "clear_attempts", 0);
   if (feasibility.has("clear_reach")) o.feasibility.clear_reach = nonNegative(feasibility, "clear_reach");
+  if (feasibility.has("clear_target_margin"))
+    o.feasibility.clear_target_margin = nonNegative(feasibility, "clear_target_margin");
   o.feasibility.clear_once_per_side = feasibility.flag("clear_once_per_side", false);  // absent: off
   if (feasibility.has("clear_repeat_distance"))
     o.feasibility.clear_repeat_distance = nonNegative(feasibility, "clear_repeat_distance");

@@ -234,6 +234,10 @@ TEST(PlannerOptionsFile, PaperValuesAndBadFieldsNamed) {
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.clear_attempts", "at least 0"});
   std::ofstream(bad) << std::string(text).replace(text.find("clear_reach: 0.03"), 17, "clear_reach: -0.1");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.clear_reach", "negative"});
+  EXPECT_EQ(o.feasibility.clear_target_margin, 0.0);
+  std::ofstream(bad) << std::string(text).replace(text.find("clear_target_margin: 0 "), 22,
+                                                  "clear_target_margin: -1");
+  test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.clear_target_margin", "negative"});
   std::ofstream(bad) << std::string(text).replace(text.find("clear_once_per_side: false"), 26,
                                                   "clear_once_per_side: twice");
   test::expectInputError([&] { loadPlannerOptions(bad); }, {bad, "feasibility.clear_once_per_side"});
@@ -279,6 +283,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
   EXPECT_FALSE(paper.feasibility.clear_before_target);
   EXPECT_EQ(paper.feasibility.clear_attempts, 0);
   EXPECT_EQ(paper.feasibility.clear_reach, 0.0);
+  EXPECT_EQ(paper.feasibility.clear_target_margin, 0.0);
   EXPECT_FALSE(paper.feasibility.clear_once_per_side);
   EXPECT_EQ(paper.feasibility.clear_repeat_distance, 0.0);
   EXPECT_FALSE(paper.approach.clear_along_approach);
@@ -290,7 +295,7 @@ TEST(PlannerOptionsFile, PaperConfigIsTheDefaultsWithEveryLeverOff) {
                           "reject_unsafe:", "worlds:", "update:", "grasp_attempts:", "fine_samples:",
                           "stuck_replans:", "push_limit:", "fresh_line:", "close_turns_deg:",
                           "backoff_clear_distance:", "clear_before_target:", "  velocity_window:",
-                          "avoid_failed_deg:", "prefer_clear:", "clear_reach:", "clear_once_per_side:", "clear_repeat_distance:",
+                          "avoid_failed_deg:", "prefer_clear:", "clear_reach:", "clear_target_margin:", "clear_once_per_side:", "clear_repeat_distance:",
                           "clear_along_approach:", "clear_needs_open_side:", "clear_when_off_course:",
                           "stuck_plan_in_place:", "warm_start_to_goal:"};
   auto lines = [](const std::string& path) {

@@ -159,6 +159,24 @@ TEST(FreshStart, ASideWithClutterMetOnTheWayInIsClearOnlyAtTheGoalPoseUnlessAske
   }
 }
 
+// feasibility.clear_target_margin, both positions: the box moved 3 cm
+// across the fingers overlaps the 4 cm target's line by 5 mm (1.5 + 2 cm
+// half-widths), so it is in line before the target as estimated; with the
+// target taken 1 cm narrower it is beside it, and the run goes on.
+TEST(BackOffFromClutter, ANeighbourJustInLineCountsOnlyWithTheTargetAsEstimated) {
+  const auto model = WorldModel::build(test::boxBeforeTheTarget(), test::worldOptions());
+  WorldState x = model->initialState();
+  x.objects[1].position.x() = 0.03;
+  PlannerOptions o;
+  o.feasibility.clear_before_target = true;
+  for (double margin : {0.0, 0.004, 0.01}) {
+    o.feasibility.clear_target_margin = margin;
+    EXPECT_EQ(backOffFromClutter(*model, o, x, 0, {}, FailedApproaches(20 * kDeg)), margin < 0.005) << margin;
+  }
+  x.objects[1].position.x() = 0.0;  // squarely in line: a margin does not hide it
+  EXPECT_TRUE(backOffFromClutter(*model, o, x, 0, {}, FailedApproaches(20 * kDeg)));
+}
+
 // n earlier back-offs from far away (none repeats this state).
 std::vector<WorldState> elsewhere(int n) {
   WorldState far;

@@ -66,7 +66,10 @@ class WorldModel {
   // between them too, or to within `reach` [m] past the fingertips: going
   // on, the palm pushes the other into `object` instead of reaching it (the
   // study's wandering runs, README "Clutter before the target").
-  bool clutterBeforeObject(const WorldState& state, int object, double reach = 0.0) const;
+  // `object_margin` [m]: `object`'s extent across the fingers taken this much
+  // narrower for "in line" (its estimated size is uncertain).
+  bool clutterBeforeObject(const WorldState& state, int object, double reach = 0.0,
+                           double object_margin = 0.0) const;
   bool objectOffTable(const WorldState& state, int object) const;
   bool objectToppled(const WorldState& state, int object) const;
   // Names of the objects off the table, in scene order.
