@@ -184,11 +184,11 @@ struct FeasibilityOptions {
   // fingertips"). 0: the target must reach between the fingers.
   double clear_reach = 0.0;
   // The target's extent across the fingers is taken this much narrower [m]
-  // for "in line" in that test (and approach.prefer_clear's). At high
-  // uncertainty a planning target drawn larger than the true one puts
-  // neighbours beside it in line, and OR, which checks after every action,
-  // backs off from them again and again (docs/notebook/levers.md, "A
-  // narrower target for the clutter test"). 0: the planning size.
+  // for "in line" in that test (and approach.prefer_clear's): a planning
+  // target drawn larger than the true one puts neighbours beside it in
+  // line. At high, 1 cm left OR's slow runs with such targets as slow and
+  // added drops (docs/notebook/levers.md, "A narrower target for the
+  // clutter test"). 0: the planning size.
   double clear_target_margin = 0.0;
   // Once a side (a heading within approach.avoid_failed_deg) has been backed
   // off from, clutter before the target met again on that side is gone
