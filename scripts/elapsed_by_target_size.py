@@ -10,6 +10,8 @@ target's half-width (a cylinder's radius, a box's mean half-extent) in the
 first minus that in the second is the size error. The runs are binned by
 it (under -1 cm, -1 to +1 cm, over +1 cm); per bin and planner: successes,
 the mean elapsed time of the successes, and how many took over 30 s.
+A later file's row of a run replaces an earlier one's: give a lever's OR
+runs after the study they are compared with.
 """
 import argparse
 import csv
