@@ -12,6 +12,9 @@ cost:
 approach:
   angles_deg: []
   via_distance: 0.1
+  avoid_failed_deg: 0
+  prefer_clear: false
+  clear_along_approach: false
 goal:
   clear_between_fingers: false
 feasibility:
@@ -23,6 +26,13 @@ feasibility:
   push_limit: 0
   clear_before_target: false
   clear_attempts: 0
+  clear_reach: 0
+  clear_once_per_side: false
+  clear_repeat_distance: 0
+  clear_repeat_turn_deg: 10
+  clear_needs_open_side: false
+  clear_when_off_course: false
+  stuck_plan_in_place: false
 robust:
   worlds: 0
   candidates: 2
@@ -40,6 +50,7 @@ pbsto:
   fine_samples: 0
   fine_scale: 0.1
   settle_time: 0.0
+  settle_overlap_depth: 0.0
   max_speed: 0.1
   cost_threshold: 500
   min_steps: 2
@@ -53,6 +64,7 @@ replan:
   initial_actions: 6
   initial_speed: 0.04
   line_to_goal: false
+  warm_start_to_goal: false
   time_limit: 900
   close_duration: 2.0
   close_rate: -0.1
