@@ -20,6 +20,7 @@ find_package(catkin REQUIRED COMPONENTS
   rosgraph_msgs
   sensor_msgs
   std_msgs
+  tf2_eigen
   tf2_ros
   visualization_msgs
 )
@@ -37,7 +38,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES grasp_in_clutter_core grasp_in_clutter_nodelets
   CATKIN_DEPENDS actionlib actionlib_msgs diagnostic_updater geometry_msgs message_runtime nav_msgs
-    nodelet pluginlib roscpp rosgraph_msgs sensor_msgs std_msgs tf2_ros visualization_msgs
+    nodelet pluginlib roscpp rosgraph_msgs sensor_msgs std_msgs tf2_eigen tf2_ros visualization_msgs
   DEPENDS EIGEN3
 )
 
@@ -78,10 +79,12 @@ add_library(grasp_in_clutter_core
   src/core/study/experiment.cpp
   src/core/study/run_trace.cpp
   src/core/study/sim_execution_world.cpp
-  # base/: the base controller's maths and the mocap pose tracker
+  # base/: the robot's hardware side: base control, mocap, arm, gripper
   src/core/base/arm_hold.cpp
   src/core/base/base_transform.cpp
+  src/core/base/mocap_frames.cpp
   src/core/base/pose_tracker.cpp
+  src/core/base/robotiq_registers.cpp
   src/core/base/velocity_limiter.cpp
 )
 target_include_directories(grasp_in_clutter_core PUBLIC
@@ -112,6 +115,7 @@ add_library(grasp_in_clutter_nodelets
   src/ros/base_controller_nodelet.cpp
   src/ros/conversions.cpp
   src/ros/memory_policy.cpp
+  src/ros/params.cpp
   src/ros/plan_markers.cpp
   src/ros/planner_nodelet.cpp
   src/ros/ros_execution_world.cpp
@@ -121,6 +125,25 @@ add_library(grasp_in_clutter_nodelets
 target_link_libraries(grasp_in_clutter_nodelets grasp_in_clutter_core ${catkin_LIBRARIES})
 target_compile_options(grasp_in_clutter_nodelets PRIVATE -Wall -Wextra)
 add_dependencies(grasp_in_clutter_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+
+# The Robotiq 2F adapter (and the emulator of its driver) speak the driver's
+# messages, whose package (robotiq_2f_gripper_control) Debian does not have:
+# built when it is found. `make test` builds a stand-in with only its two
+# messages (test/robotiq_msgs_ws, never installed), so they are tested.
+find_package(robotiq_2f_gripper_control QUIET)
+if(robotiq_2f_gripper_control_FOUND)
+  add_library(grasp_in_clutter_robotiq
+    src/ros/robotiq_adapter_nodelet.cpp
+    src/ros/robotiq_emulator_nodelet.cpp
+  )
+  target_include_directories(grasp_in_clutter_robotiq PRIVATE ${robotiq_2f_gripper_control_INCLUDE_DIRS})
+  target_link_libraries(grasp_in_clutter_robotiq grasp_in_clutter_core ${catkin_LIBRARIES})
+  target_compile_options(grasp_in_clutter_robotiq PRIVATE -Wall -Wextra)
+  add_dependencies(grasp_in_clutter_robotiq ${catkin_EXPORTED_TARGETS})
+  install(TARGETS grasp_in_clutter_robotiq LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+else()
+  message(STATUS "robotiq_2f_gripper_control not found: the Robotiq adapter is not built")
+endif()
 
 install(TARGETS grasp_in_clutter_core grasp_in_clutter_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -151,7 +174,9 @@ if(CATKIN_ENABLE_TESTING)
     test/core/study/test_experiment.cpp
     test/core/base/test_arm_hold.cpp
     test/core/base/test_base_control.cpp
+    test/core/base/test_mocap_frames.cpp
     test/core/base/test_pose_tracker.cpp
+    test/core/base/test_robotiq_registers.cpp
     test/core/test_main.cpp
   )
   target_link_libraries(test_core grasp_in_clutter_core)
@@ -182,6 +207,14 @@ if(CATKIN_ENABLE_TESTING)
   add_nodelet_rostest(test_start_up test/ros/start_up.test test/ros/test_start_up.cpp)
   add_nodelet_rostest(test_execution_world test/ros/execution_world.test test/ros/test_execution_world.cpp)
   target_link_libraries(test_execution_world grasp_in_clutter_nodelets)
+  # robot.launch against the emulated drivers (needs the Robotiq adapter).
+  if(robotiq_2f_gripper_control_FOUND)
+    add_nodelet_rostest(test_robot test/ros/robot_optitrack.test test/ros/test_robot.cpp)
+    add_dependencies(test_robot grasp_in_clutter_robotiq)
+    add_rostest(test/ros/robot_vrpn.test DEPENDENCIES test_robot)
+    add_rostest(test/ros/robot_faults.test DEPENDENCIES test_robot)
+    add_rostest(test/ros/robot_lying_down.test DEPENDENCIES test_robot)
+  endif()
   target_compile_definitions(test_start_up PRIVATE GIC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(test_core PRIVATE
     GIC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"

@@ -1,3 +1,4 @@
+<class_libraries>
 <library path="lib/libgrasp_in_clutter_nodelets">
   <class name="grasp_in_clutter/planner" type="gic::ros_bridge::PlannerNodelet" base_class_type="nodelet::Nodelet">
     <description>Serves the GraspInClutter action with online (Alg. 2) or naive (Alg. 3) re-planning.</description>
@@ -15,3 +16,13 @@
     <description>The MuJoCo execution world standing in for the robot and the motion capture.</description>
   </class>
 </library>
+<!-- Built only where robotiq_2f_gripper_control's messages are (CMakeLists.txt). -->
+<library path="lib/libgrasp_in_clutter_robotiq">
+  <class name="grasp_in_clutter/robotiq_adapter" type="gic::ros_bridge::RobotiqAdapterNodelet" base_class_type="nodelet::Nodelet">
+    <description>The stack's gripper topics (opening in metres) over the Robotiq 2F driver's registers.</description>
+  </class>
+  <class name="grasp_in_clutter/robotiq_emulator" type="gic::ros_bridge::RobotiqEmulatorNodelet" base_class_type="nodelet::Nodelet">
+    <description>The Robotiq 2F driver's topics in front of the simulated gripper (emulated_drivers.launch).</description>
+  </class>
+</library>
+</class_libraries>

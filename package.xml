@@ -22,6 +22,7 @@
   <depend>roscpp</depend>
   <depend>rosgraph_msgs</depend>
   <depend>sensor_msgs</depend>
+  <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <depend>geometry_msgs</depend>

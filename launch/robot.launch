@@ -1,15 +1,20 @@
 <!-- The real robot: UR5 on a Ridgeback with a Robotiq 2F gripper, objects
-     tracked by OptiTrack. Start these yourself first (README, "On the real
-     robot"): the mocap_optitrack driver (/mocap_node/<body>/pose), the
-     Ridgeback's base driver (takes /cmd_vel), the UR5 driver holding the
-     arm still, and a Robotiq driver bridged to /gripper/command and
-     /gripper/opening (std_msgs/Float64, metres).
+     tracked by OptiTrack. Start the drivers yourself first (README, "On the
+     real robot"): mocap_optitrack (mocap:=optitrack, /mocap_node/<body>/pose)
+     or vrpn_client_ros (mocap:=vrpn, /vrpn_client_node/<body>/pose), the
+     Ridgeback's base driver (takes /cmd_vel at base_link), ur_robot_driver
+     holding the arm still (/joint_states, robot_program_running), and the
+     Robotiq 2F driver (robotiq_2f_gripper_control: Robotiq2FGripperRobotOutput
+     and Robotiq2FGripperRobotInput). launch/emulated_drivers.launch stands in
+     for all of them.
 
      The planner can run on a separate workstation: set planner_machine and
      planner_address (a <machine> entry; the machine needs this package and
      env-loader set up, see the ROS machine tag documentation). -->
 <launch>
   <arg name="scene" doc="the planning scene: shapes, masses and frictions of the objects on the table"/>
+  <arg name="mocap" default="optitrack" doc="the mocap driver's topic names: optitrack (mocap_optitrack) or vrpn (vrpn_client_ros)"/>
+  <arg name="gripper" default="robotiq" doc="robotiq: the robotiq_adapter speaks to the Robotiq 2F driver; topics: a gripper driver that takes gripper/command and reports gripper/opening (std_msgs/Float64, metres) itself"/>
   <arg name="position_noise" default="0.0" doc="artificial mocap noise [m] (paper: 0.005, 0.01, 0.015)"/>
   <arg name="threads" default="0"/>
   <arg name="overlap" default="true" doc="OR re-plans while the action runs (issue 10); false: the paper's blocking Alg. 2"/>
@@ -35,6 +40,14 @@
     <param name="world_config" value="$(arg world_config)"/>
     <param name="scene_file" value="$(arg scene)"/>
     <param name="position_noise" value="$(arg position_noise)"/>
+    <param name="pose_topic" value="mocap_node/{body}/pose" if="$(eval mocap == 'optitrack')"/>
+    <param name="pose_topic" value="vrpn_client_node/{body}/pose" if="$(eval mocap == 'vrpn')"/>
+  </node>
+
+  <!-- The gripper's opening in metres over the Robotiq driver's registers. -->
+  <node pkg="nodelet" type="nodelet" name="robotiq_adapter" args="load grasp_in_clutter/robotiq_adapter robot_manager" output="screen"
+        if="$(eval gripper == 'robotiq')">
+    <rosparam command="load" file="$(arg robot_config)"/>
   </node>
 
   <!-- Presses the e-stop when the UR5 leaves its hold pose or its program stops. -->

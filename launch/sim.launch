@@ -36,6 +36,9 @@
     <node pkg="nodelet" type="nodelet" name="state_estimator" args="load grasp_in_clutter/state_estimator $(arg manager)" output="screen">
       <rosparam command="load" file="$(find grasp_in_clutter)/config/robot.yaml"/>
       <rosparam command="load" file="$(find grasp_in_clutter)/config/mocap.yaml"/>
+      <!-- The simulator speaks the stack's own convention: object centres in the table frame. -->
+      <param name="table_body" value=""/>
+      <param name="pivot" value="centre"/>
       <param name="scene_file" value="$(arg scene)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="uncertainty" value="$(arg uncertainty)"/>

@@ -22,6 +22,10 @@ results="$build/test_results"
 rm -rf "$results"
 mkdir -p "$results/package_checks"
 
+# The test workspace: a stand-in for the Robotiq driver's messages, so that
+# the Robotiq adapter is built and tested (CMakeLists.txt).
+robotiq_devel=$(bash scripts/build_test_workspace.sh "$build") || { echo "0 passed, 1 failed"; exit 1; }
+export CMAKE_PREFIX_PATH="$robotiq_devel${CMAKE_PREFIX_PATH:+:$CMAKE_PREFIX_PATH}"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON > "$build.cmake.log" 2>&1 ||
   { cat "$build.cmake.log"; echo "0 passed, 1 failed"; exit 1; }
 cmake --build "$build" -j"$jobs" && cmake --build "$build" --target tests -j"$jobs" ||

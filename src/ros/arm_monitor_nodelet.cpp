@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "grasp_in_clutter/core/base/arm_hold.h"
+#include "grasp_in_clutter/ros/e_stop_button.h"
 #include "grasp_in_clutter/ros/params.h"
 #include "grasp_in_clutter/ros/start_up.h"
 
@@ -56,11 +57,9 @@ private:
       throw std::invalid_argument(pnh.resolveName("arm_hold") + ": " + e.what());
     }
     grace_until_ = ros::Time::now().toSec() + param(pnh, "startup_grace", 10.0);
-    estop_pub_ = nh.advertise<std_msgs::Bool>("e_stop", 1, true);
-    reason_pub_ = nh.advertise<std_msgs::String>("e_stop_reason", 1, true);
+    estop_ = std::make_unique<EStopButton>(nh, "arm monitor");
     joints_sub_ = nh.subscribe("joint_states", 10, &ArmMonitorNodelet::onJoints, this);
     program_sub_ = nh.subscribe("robot_program_running", 1, &ArmMonitorNodelet::onProgram, this);
-    estop_sub_ = nh.subscribe("e_stop", 1, &ArmMonitorNodelet::onEStop, this);
     diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh);
     diagnostics_->setHardwareID("ur5");
     diagnostics_->add("arm hold", this, &ArmMonitorNodelet::diagnose);
@@ -79,12 +78,6 @@ private:
     arm_->onProgramRunning(msg.data, ros::Time::now().toSec());
   }
 
-  void onEStop(const std_msgs::Bool& msg)
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    estopped_ = msg.data;
-  }
-
   // The fault now, or nothing; a missing message is no fault in the grace period.
   std::optional<std::string> currentFault(double now) { return arm_->fault(now, now >= grace_until_); }
 
@@ -92,16 +85,10 @@ private:
   {
     std::unique_lock<std::mutex> lock(mutex_);
     fault_ = currentFault(ros::Time::now().toSec());
-    if (fault_ && !estopped_)
+    if (fault_)
     {
-      estopped_ = true;  // pressed; our own message comes back to onEStop too
-      std_msgs::String reason;
-      reason.data = "arm monitor: " + *fault_;
-      NODELET_ERROR("%s: e-stop pressed", reason.data.c_str());
-      reason_pub_.publish(reason);
-      std_msgs::Bool press;
-      press.data = true;
-      estop_pub_.publish(press);
+      const std::string reason = estop_->press(*fault_);
+      if (!reason.empty()) NODELET_ERROR("%s: e-stop pressed", reason.c_str());
     }
     lock.unlock();
     diagnostics_->update();
@@ -120,10 +107,9 @@ private:
   std::optional<ArmHold> arm_;
   std::optional<std::string> fault_;
   double grace_until_ = 0.0;
-  bool estopped_ = false;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
-  ros::Publisher estop_pub_, reason_pub_;
-  ros::Subscriber joints_sub_, program_sub_, estop_sub_;  // last, so destroyed first
+  std::unique_ptr<EStopButton> estop_;
+  ros::Subscriber joints_sub_, program_sub_;  // last, so destroyed first
   ros::Timer timer_;
 };
 

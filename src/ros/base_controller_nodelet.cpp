@@ -46,6 +46,10 @@ private:
     limits_.max_linear_accel = positiveParam(pnh, "limits/max_linear_accel", 2.5);
     limits_.max_angular = positiveParam(pnh, "limits/max_angular", 2.0);
     limits_.max_angular_accel = positiveParam(pnh, "limits/max_angular_accel", 1.0);
+    // The task's caps (config/robot.yaml task_limits) below the hardware's.
+    limits_.max_linear = std::min(limits_.max_linear, positiveParam(pnh, "task_limits/max_linear", limits_.max_linear));
+    limits_.max_angular =
+        std::min(limits_.max_angular, positiveParam(pnh, "task_limits/max_angular", limits_.max_angular));
     cmd_timeout_ = positiveParam(pnh, "cmd_timeout", 0.25);
     max_opening_ = positiveParam(pnh, "max_opening", 0.14);
     opening_lookahead_ = positiveParam(pnh, "opening_lookahead", 0.25);

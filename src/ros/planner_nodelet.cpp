@@ -78,6 +78,9 @@ private:
         positiveParam(pnh, "robot_grace", 3.0), param<std::string>(pnh, "robot_body", "ridgeback"),
         positiveParam(pnh, "coast_limit", 0.5));
     subscribeEStop(nh);
+    // The Robotiq adapter's gOBJ, reported beside the mocap's verdict.
+    object_sub_ = nh.subscribe<std_msgs::Bool>("gripper/object_detected", 1,
+                                               [this](const std_msgs::Bool::ConstPtr& m) { object_detected_ = m->data; });
     // A new planning scene between goals (the simulator's load_scene has its twin).
     scene_srv_ = pnh.advertiseService("load_scene", &PlannerNodelet::onLoadScene, this);
     path_pub_ = nh.advertise<nav_msgs::Path>("grasp_in_clutter/planned_path", 1, true);
@@ -236,6 +239,8 @@ private:
       return {{R::INVALID_GOAL, "unknown strategy " + std::to_string(goal.strategy)}};
     if (!world_->waitForState(state_wait_))
       return {{R::NO_STATE, "no world state with a tracked robot within " + std::to_string(state_wait_) + " s"}};
+    if (const std::string fault = world_->stateFault(); !fault.empty())
+      return {{R::STATE_FAULT, "the state estimator reports: " + fault}};
     return std::nullopt;
   }
 
@@ -245,7 +250,8 @@ private:
     RunHooks hooks;
     hooks.stop_requested = [this]
     {
-      const bool stop = shutting_down_ || !ros::ok() || estopped_ || server_->isPreemptRequested();
+      const bool stop = shutting_down_ || !ros::ok() || estopped_ || server_->isPreemptRequested() ||
+                        !world_->stateFault().empty();
       if (stop) world_->requestStop(true);
       return stop;
     };
@@ -278,6 +284,7 @@ private:
     using R = GraspInClutterResult;
     R result;
     result.grasped = r.grasped;
+    result.object_detected = object_detected_;
     result.replans = r.replans;
     result.late_replans = r.late_replans;
     result.execution_cost = r.execution_cost;
@@ -290,6 +297,8 @@ private:
                     "the e-stop was pressed" + estopReason() + ": the goal ended and the robot is held at zero",
                     result);
     if (world_->stateLost()) return finish(R::NO_STATE, r.message, result);
+    if (const std::string fault = world_->stateFault(); !fault.empty())
+      return finish(R::STATE_FAULT, "the state estimator reports: " + fault, result);
     switch (r.outcome)
     {
       case Outcome::kSucceeded: return finish(R::SUCCEEDED, r.message, result);
@@ -340,13 +349,13 @@ private:
   std::unique_ptr<RosExecutionWorld> world_;
   std::unique_ptr<Server> server_;
   ros::Publisher path_pub_, marker_pub_;
-  std::atomic<bool> shutting_down_{false}, estopped_{false};
+  std::atomic<bool> shutting_down_{false}, estopped_{false}, object_detected_{false};
   std::mutex status_mutex_;  // the diagnostics' view of the goals
   std::string status_ = "waiting for a goal", last_message_, estop_reason_;
   uint8_t last_outcome_ = GraspInClutterResult::UNKNOWN;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   ros::Timer diagnostics_timer_;                  // after diagnostics_, so destroyed before it
-  ros::Subscriber estop_sub_, estop_reason_sub_;  // after what they write, so destroyed before it
+  ros::Subscriber estop_sub_, estop_reason_sub_, object_sub_;  // after what they write, so destroyed before it
 };
 
 }  // namespace gic::ros_bridge

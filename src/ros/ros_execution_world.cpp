@@ -167,6 +167,12 @@ std::vector<std::string> RosExecutionWorld::staleObjects()
   return names;
 }
 
+std::string RosExecutionWorld::stateFault()
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return latest_ ? latest_->fault : "";
+}
+
 void RosExecutionWorld::publish(const Control& u)
 {
   grasp_in_clutter::GripperVelocity msg;

@@ -6,26 +6,33 @@
 // opening, and the ground truth. Service load_scene swaps the scene.
 // With /use_sim_time it is the clock: it publishes /clock and runs at
 // ~speedup times real time (the other nodes follow /clock).
+// Its defaults speak the stack's own convention (sim.launch: poses of the
+// object centres in the table frame). launch/emulated_drivers.launch sets it
+// to speak the real drivers' (MocapEmulation below): mocap_optitrack's or
+// vrpn_client_ros's topics in their `world` frame, with the table somewhere
+// in it and pivots off the centres; the UR driver's /joint_states and
+// robot_program_running; the Ridgeback's cmd_vel at base_link and e-stop.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <grasp_in_clutter/LoadScene.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/JointState.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include <set>
-
 #include <atomic>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "grasp_in_clutter/core/base/base_transform.h"
+#include "grasp_in_clutter/core/base/mocap_frames.h"
 #include "grasp_in_clutter/core/physics/world.h"
 #include "grasp_in_clutter/core/scene/uncertainty.h"
 #include "grasp_in_clutter/ros/conversions.h"
@@ -35,6 +42,20 @@
 
 namespace gic::ros_bridge
 {
+
+// How the simulated OptiTrack reports a body: its topic, its frame, where
+// the table stands in that frame, the pivots, and the injected faults.
+struct MocapEmulation
+{
+  std::string topic = "mocap_node/{body}/pose";
+  std::string frame;  // empty: the table frame, no table body
+  RigidPose table_in_mocap;
+  std::string table_body;  // a rigid body on the table (its pivot at the table frame's origin)
+  PivotOffsets pivots;
+  PlanarPose2 base_link_in_body;
+  bool motive_z_up = false;  // fault: mocap_optitrack's Y-up swap applied to a Z-up stream
+  std::string lying_down;    // fault: this body is reported turned a quarter turn about its x axis
+};
 
 class SimWorldNodelet : public nodelet::Nodelet
 {
@@ -61,6 +82,7 @@ private:
     base_body_ = param<std::string>(pnh, "base_body", "ridgeback");
     cmd_timeout_ = positiveParam(pnh, "cmd_timeout", 0.25);
     mocap_noise_ = param(pnh, "mocap_noise", 0.0);
+    readMocapEmulation(pnh);
     sim_time_ = param(nh, "/use_sim_time", false);
     speedup_ = sim_time_ ? positiveParam(pnh, "speedup", 1.0) : 1.0;
     if (sim_time_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 1);
@@ -94,6 +116,13 @@ private:
                                               std::lock_guard<std::mutex> lock(mutex_);
                                               gripper_jammed_ = m->data;
                                             });
+    estop_sub_ = nh.subscribe<std_msgs::Bool>("e_stop", 1,
+                                              [this](const std_msgs::Bool::ConstPtr& m)
+                                              {
+                                                std::lock_guard<std::mutex> lock(mutex_);
+                                                estopped_ = m->data;
+                                              });
+    if (param(pnh, "emulate_arm", false)) startArm(nh, pnh);
     load_srv_ = nh.advertiseService("sim_world/load_scene", &SimWorldNodelet::onLoadScene, this);
     mocap_period_ = 1.0 / positiveParam(pnh, "mocap_rate", 120.0);
     if (!sim_time_)
@@ -101,6 +130,65 @@ private:
           nh.createWallTimer(ros::WallDuration(mocap_period_), [this](const ros::WallTimerEvent&) { publishMocap(); });
     running_ = true;
     physics_ = std::thread([this] { run(); });
+  }
+
+  void readMocapEmulation(const ros::NodeHandle& pnh)
+  {
+    mocap_.topic = param(pnh, "mocap_topic", mocap_.topic);
+    bodyTopic(mocap_.topic, "check");  // throws naming the format without {body}
+    mocap_.frame = param<std::string>(pnh, "mocap_frame", "");
+    mocap_.table_in_mocap = rigidParam(pnh, "table_in_mocap");
+    mocap_.table_body = param<std::string>(pnh, "table_body", "");
+    mocap_.pivots = pivotParams(pnh);
+    mocap_.base_link_in_body = planarParam(pnh, "base_link_in_body");
+    mocap_.motive_z_up = param<std::string>(pnh, "motive_up_axis", "y") == "z";
+    mocap_.lying_down = param<std::string>(pnh, "lying_down", "");
+  }
+
+  // The UR driver's side: the hold pose on /joint_states and
+  // robot_program_running (latched). Faults: emulator/arm_drift (rad/s the
+  // first hold joint drifts at; 0 puts it back) and emulator/program_running.
+  void startArm(ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+  {
+    joints_.name = param(pnh, "arm_hold/joints", std::vector<std::string>{});
+    hold_ = param(pnh, "arm_hold/positions", std::vector<double>{});
+    if (joints_.name.empty() || joints_.name.size() != hold_.size())
+      throw std::invalid_argument("parameter " + pnh.resolveName("arm_hold") + " needs as many positions as joints");
+    joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+    program_pub_ = nh.advertise<std_msgs::Bool>("ur_hardware_interface/robot_program_running", 1, true);
+    publishProgramRunning(true);
+    drift_sub_ = nh.subscribe<std_msgs::Float64>("emulator/arm_drift", 1,
+                                                 [this](const std_msgs::Float64::ConstPtr& m)
+                                                 {
+                                                   std::lock_guard<std::mutex> lock(mutex_);
+                                                   drift_rate_ = m->data;
+                                                   if (m->data == 0.0) drift_ = 0.0;
+                                                 });
+    program_sub_ = nh.subscribe<std_msgs::Bool>("emulator/program_running", 1,
+                                                [this](const std_msgs::Bool::ConstPtr& m)
+                                                { publishProgramRunning(m->data); });
+    const double period = 1.0 / positiveParam(pnh, "joint_states_rate", 125.0);
+    joints_timer_ = nh.createWallTimer(ros::WallDuration(period),
+                                       [this, period](const ros::WallTimerEvent&) { publishJoints(period); });
+  }
+
+  void publishProgramRunning(bool running)
+  {
+    std_msgs::Bool m;
+    m.data = running;
+    program_pub_.publish(m);
+  }
+
+  void publishJoints(double period)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    drift_ += drift_rate_ * period;
+    joints_.header.stamp = ros::Time::now();
+    joints_.position = hold_;
+    joints_.position[0] += drift_;
+    joints_.velocity.assign(hold_.size(), 0.0);
+    joints_.velocity[0] = drift_rate_;
+    joints_pub_.publish(joints_);
   }
 
   bool load(const std::string& file, int seed, const std::string& uncertainty, std::string& problem)
@@ -117,13 +205,9 @@ private:
       world_ = std::move(world);
       opening_target_ = scene.robot.gripper;
       twist_ = BaseTwist{};
-      for (const ObjectSpec& o : scene.objects)
-        if (!pose_pubs_.count(o.name))
-          pose_pubs_[o.name] =
-              getNodeHandle().advertise<geometry_msgs::PoseStamped>("mocap_node/" + o.name + "/pose", 1);
-      if (!pose_pubs_.count(base_body_))
-        pose_pubs_[base_body_] =
-            getNodeHandle().advertise<geometry_msgs::PoseStamped>("mocap_node/" + base_body_ + "/pose", 1);
+      for (const ObjectSpec& o : scene.objects) advertiseBody(o.name);
+      advertiseBody(base_body_);
+      if (!mocap_.table_body.empty()) advertiseBody(mocap_.table_body);
       return true;
     }
     catch (const std::exception& e)
@@ -131,6 +215,12 @@ private:
       problem = e.what();
       return false;
     }
+  }
+
+  void advertiseBody(const std::string& body)
+  {
+    if (!pose_pubs_.count(body))
+      pose_pubs_[body] = getNodeHandle().advertise<geometry_msgs::PoseStamped>(bodyTopic(mocap_.topic, body), 1);
   }
 
   bool onLoadScene(grasp_in_clutter::LoadScene::Request& req, grasp_in_clutter::LoadScene::Response& res)
@@ -188,7 +278,9 @@ private:
     std::lock_guard<std::mutex> lock(mutex_);
     const WorldState x = world_->state();
     // Like the Ridgeback's controller: a twist older than cmd_timeout is zero.
-    const BaseTwist twist = (ros::Time::now() - last_twist_).toSec() > cmd_timeout_ ? BaseTwist{} : twist_;
+    // The Ridgeback's e-stop holds it still.
+    const bool stale = (ros::Time::now() - last_twist_).toSec() > cmd_timeout_;
+    const BaseTwist twist = stale || estopped_ ? BaseTwist{} : twist_;
     const Eigen::Vector3d v = baseTwistToGripper(twist, x.robot[kRobotRotation] - mount_.yaw, mount_);
     // The Robotiq drives to the commanded opening at up to 0.1 m/s.
     const double opening_rate = std::clamp(5.0 * (opening_target_ - x.robot[kGripperOpening]), -0.1, 0.1);
@@ -203,20 +295,36 @@ private:
     opening_pub_.publish(opening);
   }
 
-  void publishPose(const std::string& body, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
-                   const ros::Time& stamp)
+  // A body's centre pose in the table frame as the mocap reports it: its
+  // pivot, in the mocap frame, through the driver's axis convention.
+  void publishPose(const std::string& body, RigidPose centre, double height, const ros::Time& stamp)
   {
+    if (occluded_.count(body)) return;
+    if (body == mocap_.lying_down)
+      centre.orientation = centre.orientation * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());
+    RigidPose p = pivotFromCentre(centre, mocap_.pivots.of(body, height));
+    if (!mocap_.frame.empty())
+    {
+      p.position = mocap_.table_in_mocap.orientation * p.position + mocap_.table_in_mocap.position;
+      p.orientation = mocap_.table_in_mocap.orientation * p.orientation;
+    }
+    if (mocap_.motive_z_up)  // (x, y, z) -> (x, -z, y), a quarter turn about x
+    {
+      const Eigen::Quaterniond swap(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
+      p.position = swap * p.position;
+      p.orientation = swap * p.orientation;
+    }
     geometry_msgs::PoseStamped msg;
     msg.header.stamp = stamp;
-    msg.header.frame_id = frame_;
-    msg.pose.position.x = p.x() + (mocap_noise_ > 0 ? noise() : 0.0);
-    msg.pose.position.y = p.y() + (mocap_noise_ > 0 ? noise() : 0.0);
-    msg.pose.position.z = p.z();
-    msg.pose.orientation.w = q.w();
-    msg.pose.orientation.x = q.x();
-    msg.pose.orientation.y = q.y();
-    msg.pose.orientation.z = q.z();
-    if (!occluded_.count(body)) pose_pubs_[body].publish(msg);
+    msg.header.frame_id = mocap_.frame.empty() ? frame_ : mocap_.frame;
+    msg.pose.position.x = p.position.x() + (mocap_noise_ > 0 ? noise() : 0.0);
+    msg.pose.position.y = p.position.y() + (mocap_noise_ > 0 ? noise() : 0.0);
+    msg.pose.position.z = p.position.z();
+    msg.pose.orientation.w = p.orientation.w();
+    msg.pose.orientation.x = p.orientation.x();
+    msg.pose.orientation.y = p.orientation.y();
+    msg.pose.orientation.z = p.orientation.z();
+    pose_pubs_[body].publish(msg);
   }
 
   double noise() { return noise_rng_.gaussian(0.0, mocap_noise_); }
@@ -227,14 +335,23 @@ private:
     if (state_.objects.empty()) return;
     const ros::Time stamp = ros::Time::now();
     for (int i = 0; i < model_->objectCount(); ++i)
-      publishPose(model_->scene().objects[i].name, state_.objects[i].position, state_.objects[i].orientation, stamp);
-    const PlanarPose2 base =
+    {
+      const ObjectSpec& o = model_->scene().objects[i];
+      publishPose(o.name, {state_.objects[i].position, state_.objects[i].orientation}, o.height, stamp);
+    }
+    // The gripper's mount is measured from base_link; the base's rigid body is offset from it.
+    const PlanarPose2 base_link =
         baseFromGripper({state_.robot[kRobotX], state_.robot[kRobotY], state_.robot[kRobotRotation]}, mount_);
-    publishPose(base_body_, Eigen::Vector3d(base.x, base.y, 0.0),
-                Eigen::Quaterniond(Eigen::AngleAxisd(base.theta, Eigen::Vector3d::UnitZ())), stamp);
+    const PlanarPose2 base = bodyFromBaseLink(base_link, mocap_.base_link_in_body);
+    publishPose(base_body_,
+                {Eigen::Vector3d(base.x, base.y, 0.0),
+                 Eigen::Quaterniond(Eigen::AngleAxisd(base.theta, Eigen::Vector3d::UnitZ()))},
+                0.0, stamp);
+    if (!mocap_.table_body.empty()) publishPose(mocap_.table_body, RigidPose{}, 0.0, stamp);
   }
 
   GripperInBase mount_;
+  MocapEmulation mocap_;
   std::string frame_, base_body_;
   double cmd_timeout_ = 0.25, mocap_noise_ = 0.0;
   WorldOptions world_options_;
@@ -251,10 +368,15 @@ private:
   Rng noise_rng_{12345};
   std::map<std::string, ros::Publisher> pose_pubs_;
   ros::Publisher truth_pub_, opening_pub_;
-  bool gripper_jammed_ = false;
+  bool gripper_jammed_ = false, estopped_ = false;
+  sensor_msgs::JointState joints_;  // the emulated UR driver's
+  std::vector<double> hold_;
+  double drift_ = 0.0, drift_rate_ = 0.0;
+  ros::Publisher joints_pub_, program_pub_;
+  ros::WallTimer joints_timer_;
   std::set<std::string> occluded_;
   // After what their callbacks write, so destroyed before it.
-  ros::Subscriber cmd_sub_, gripper_sub_, occlude_sub_, jam_sub_;
+  ros::Subscriber cmd_sub_, gripper_sub_, occlude_sub_, jam_sub_, estop_sub_, drift_sub_, program_sub_;
   ros::ServiceServer load_srv_;
   ros::WallTimer mocap_timer_;
   std::atomic<bool> running_{false};

@@ -3,12 +3,14 @@
 // every rigid body at 50 Hz, and slips one bad frame into a stream. Each case
 // checks that the frame is rejected with its reason in /diagnostics and that
 // no /world_state published after it (what the planner reads) ever carries
-// it. Also: a rigid body that config does not name, and a body going stale.
+// it. Also: a rigid body that config does not name, a body going stale, a
+// body's pivot offset, and poses in another frame through tf2.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <grasp_in_clutter/WorldState.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 
 #include <atomic>
 #include <cmath>
@@ -48,6 +50,12 @@ public:
     geometry_msgs::PoseStamped m = bodies_.at(body).nominal;
     m.header.stamp = ros::Time::now();
     return m;
+  }
+  // From now on `body` streams `pose` (another frame, say).
+  void setNominal(const std::string& body, const geometry_msgs::PoseStamped& pose)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    bodies_.at(body).nominal = pose;
   }
   // The next frame of `body` is `frame` instead of its nominal pose.
   void inject(const std::string& body, const geometry_msgs::PoseStamped& frame)
@@ -240,6 +248,69 @@ TEST(Mocap, GoodPosesReachTheWorldState)
   EXPECT_NEAR(target->pose.position.z, 0.025, 1e-9);
   EXPECT_FALSE(target->stale);
   EXPECT_FALSE(observer->state().robot_stale);
+}
+
+// object_1's rigid body has its pivot 1 cm along its x and 3 cm above its
+// centre (mocap.test): the world state has the centre, in the table frame.
+TEST(Mocap, ThePivotOffsetIsTakenOffInTheBodysFrame)
+{
+  ASSERT_TRUE(waitFor([] { return observer->object("object_1").has_value(); }, 30.0));
+  const auto centre = observer->object("object_1")->pose.position;
+  EXPECT_NEAR(centre.x, -0.01 * std::cos(0.3), 1e-9);
+  EXPECT_NEAR(centre.y, -0.1 - 0.01 * std::sin(0.3), 1e-9);
+  EXPECT_NEAR(centre.z, 0.025 - 0.03, 1e-9);
+}
+
+// The drivers publish in `world`; with the table's pose there on tf
+// (here /tf_static from this test), the estimator takes each pose from its
+// header.frame_id into the table frame: the world state does not move when
+// the stream changes frame.
+TEST(Mocap, APoseInAnotherFrameIsTransformedWithTf2)
+{
+  static tf2_ros::StaticTransformBroadcaster broadcaster;
+  geometry_msgs::TransformStamped table;
+  table.header.stamp = ros::Time::now();
+  table.header.frame_id = "world";
+  table.child_frame_id = "table";
+  table.transform.translation.x = 1.5;
+  table.transform.translation.y = -2.0;
+  table.transform.translation.z = 0.74;
+  table.transform.rotation.z = std::sin(0.25);
+  table.transform.rotation.w = std::cos(0.25);  // yaw 0.5
+  broadcaster.sendTransform(table);
+  ASSERT_TRUE(waitFor([] { return observer->object("object_1").has_value(); }, 30.0));
+  ros::WallDuration(0.5).sleep();  // the estimator's listener has the transform
+  geometry_msgs::PoseStamped in_table = stream->nominal("object_1");
+  const double c = std::cos(0.5), s = std::sin(0.5);
+  geometry_msgs::PoseStamped in_world = in_table;
+  in_world.header.frame_id = "world";
+  in_world.pose.position.x = 1.5 + c * in_table.pose.position.x - s * in_table.pose.position.y;
+  in_world.pose.position.y = -2.0 + s * in_table.pose.position.x + c * in_table.pose.position.y;
+  in_world.pose.position.z = 0.74 + in_table.pose.position.z;
+  const double yaw = 0.5 + 2 * std::atan2(in_table.pose.orientation.z, in_table.pose.orientation.w);
+  in_world.pose.orientation.z = std::sin(yaw / 2);
+  in_world.pose.orientation.w = std::cos(yaw / 2);
+  observer->watch("object_1");
+  const int states = observer->states();
+  stream->setNominal("object_1", in_world);
+  ASSERT_TRUE(waitFor([&] { return observer->states() >= states + 25; }, 5.0));
+  EXPECT_LT(observer->worstDeviation(), 1e-6) << "the pose in world did not come out where it was in the table frame";
+  EXPECT_FALSE(observer->object("object_1")->stale) << "the poses in world were rejected";
+  EXPECT_EQ(observer->diagnostic("object_1 last rejection"), "");
+  stream->setNominal("object_1", in_table);
+}
+
+TEST(Mocap, APoseInAFrameWithoutATransformIsRejectedNamingTheFrame)
+{
+  geometry_msgs::PoseStamped f = stream->nominal("target");
+  f.header.frame_id = "motive";
+  const int before = rejectedCount("target");
+  observer->watch("target");
+  stream->inject("target", f);
+  ASSERT_TRUE(waitFor([&] { return rejectedCount("target") > before; }, 5.0));
+  EXPECT_NE(observer->diagnostic("target last rejection").find("no transform from its frame 'motive'"),
+            std::string::npos)
+      << observer->diagnostic("target last rejection");
 }
 
 TEST(Mocap, AJumpOfHalfAMetreIsRejected)

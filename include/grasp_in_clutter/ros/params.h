@@ -8,6 +8,7 @@
 #include <string>
 
 #include "grasp_in_clutter/core/base/base_transform.h"
+#include "grasp_in_clutter/core/base/mocap_frames.h"
 
 namespace gic::ros_bridge
 {
@@ -37,5 +38,28 @@ inline GripperInBase mountParam(const ros::NodeHandle& nh)
   m.yaw = param(nh, "gripper_in_base/yaw", 0.0);
   return m;
 }
+
+// A planar pose {x, y, yaw} under `name`; zero where absent.
+inline PlanarPose2 planarParam(const ros::NodeHandle& nh, const std::string& name)
+{
+  return {param(nh, name + "/x", 0.0), param(nh, name + "/y", 0.0), param(nh, name + "/yaw", 0.0)};
+}
+
+// A pose {x, y, z, yaw} under `name` (the table in the mocap frame).
+inline RigidPose rigidParam(const ros::NodeHandle& nh, const std::string& name)
+{
+  RigidPose p;
+  p.position = Eigen::Vector3d(param(nh, name + "/x", 0.0), param(nh, name + "/y", 0.0), param(nh, name + "/z", 0.0));
+  p.orientation = Eigen::AngleAxisd(param(nh, name + "/yaw", 0.0), Eigen::Vector3d::UnitZ());
+  return p;
+}
+
+// pivot (top or centre) and pivots ({body: [x, y, z]}) of config/mocap.yaml.
+PivotOffsets pivotParams(const ros::NodeHandle& nh);
+
+// A rigid body's pose topic: `format` with {body} replaced
+// (mocap_node/{body}/pose for mocap_optitrack, vrpn_client_node/{body}/pose
+// for vrpn_client_ros).
+std::string bodyTopic(const std::string& format, const std::string& body);
 
 }  // namespace gic::ros_bridge

@@ -62,6 +62,8 @@ public:
   void requestStop(bool stop) { stop_requested_ = stop; }
   // Objects whose pose in the latest world state is stale (last seen pose).
   std::vector<std::string> staleObjects();
+  // The latest world state's fault (WorldState.fault), or "".
+  std::string stateFault();
   // The last run ended because the robot's state was lost for longer than the grace.
   bool stateLost() const { return state_lost_; }
   void clearStateLost() { state_lost_ = false; }

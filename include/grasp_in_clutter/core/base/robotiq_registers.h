@@ -1,0 +1,72 @@
+// The Robotiq 2F gripper's registers as its ROS driver
+// (robotiq_2f_gripper_control) has them: rPR / gPO, a position byte (0 open,
+// 255 closed), for the opening in metres the stack speaks; the fault codes of
+// gFLT in words; and the rule for writing commands. The driver's Modbus link
+// reports at about 2 Hz and locks up under a 15 Hz command stream, so a
+// command is written only when its byte changes, and at most every
+// min_write_period. ROS-free; the robotiq_adapter nodelet uses it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace gic
+{
+
+struct RobotiqOptions
+{
+  double max_opening = 0.14;     // m between the fingers at open_byte (2F-140)
+  int open_byte = 0;             // rPR of the fully open gripper
+  int closed_byte = 255;         // rPR of the closed gripper (0 m)
+  int speed = 80;                // rSP: 30 + 80/255 x 220 = 100 mm/s, the model's opening speed
+  int force = 10;                // rFR: near the 2F-140's lowest (10 N at 0), as the model assumes
+  double min_write_period = 0.1; // s: at most 10 Hz
+  double close_threshold = 0.003;  // m a request must lie below the fingers to be a closing
+};
+
+// Throws std::invalid_argument naming the bad field.
+void validate(const RobotiqOptions& o);
+
+// The position byte for an opening [m] (clamped to the stroke) and back.
+std::uint8_t positionByte(double opening, const RobotiqOptions& o);
+double openingFromByte(std::uint8_t position, const RobotiqOptions& o);
+
+// What to write for a requested opening with the fingers at `position`
+// (gPO). A closing (the request below the fingers by more than
+// close_threshold) writes closed_byte: the gripper closes until it meets the
+// object, with force rFR, holds it, and reports gOBJ 2, as the model's
+// closing pushes until it stalls. An opening writes the request's byte.
+// Within the threshold nothing new is written (the request follows the
+// fingers while the planner keeps the opening).
+std::optional<std::uint8_t> commandByte(double requested_opening, std::uint8_t position, const RobotiqOptions& o);
+
+// What to write for a requested opening with the fingers at `position`
+// (gPO). A closing (the request below the fingers by more than
+// close_threshold) writes closed_byte: the gripper closes until it meets the
+// object, with force rFR, holds it, and reports gOBJ 2, as the model's
+// closing pushes until it stalls. An opening writes the request's byte.
+// Within the threshold nothing new is written (the request follows the
+// fingers while the planner keeps the opening).
+std::optional<std::uint8_t> commandByte(double requested_opening, std::uint8_t position, const RobotiqOptions& o);
+
+// gFLT in words (the 2F-85/2F-140 manual, section 4.4); "" for 0.
+std::string robotiqFaultText(std::uint8_t fault);
+
+// Whether a command byte goes out now: it differs from the last one written,
+// and the last write is at least min_write_period ago. A changed byte held
+// back is written at the first call after the period (call it periodically).
+class RobotiqCommandGate
+{
+public:
+  explicit RobotiqCommandGate(double min_write_period) : period_(min_write_period) {}
+  bool shouldWrite(std::uint8_t position, double now);
+  void forget() { last_.reset(); }  // after a re-activation: write the next one whatever it is
+
+private:
+  double period_;
+  std::optional<std::uint8_t> last_;
+  double last_at_ = -1e9;
+};
+
+}  // namespace gic

@@ -1,0 +1,51 @@
+<!-- The real drivers' interfaces, emulated over the MuJoCo execution world,
+     so that robot.launch runs unchanged without the robot: mocap_optitrack's
+     (mocap:=optitrack) or vrpn_client_ros's (mocap:=vrpn) pose topics in
+     their `world` frame, with the table standing somewhere in it and pivots
+     off the object centres (config/emulated_drivers.yaml); the Robotiq 2F
+     driver's Robotiq2FGripperRobotOutput/Input at its slow status rate; the
+     UR driver's /joint_states and robot_program_running; the Ridgeback's
+     /cmd_vel (a body twist at base_link) and e-stop; and
+     /sim_world/ground_truth as in sim.launch.
+
+     roslaunch grasp_in_clutter emulated_drivers.launch seed:=3 uncertainty:=low
+     rosrun grasp_in_clutter make_scene seed 3 level low out scene.yaml
+     roslaunch grasp_in_clutter robot.launch scene:=scene.yaml
+
+     Faults, injected: arm drift (rostopic pub /emulator/arm_drift
+     std_msgs/Float64 0.05), the UR program stopped (/emulator/program_running
+     false), a gripper fault (/emulator/robotiq_fault std_msgs/UInt8 14), and
+     at start-up an object lying down (lying_down:=target) or Motive
+     streaming Z-up through mocap_optitrack's swap (motive_up_axis:=z). -->
+<launch>
+  <arg name="seed" default="0" doc="the random paper scene the world holds"/>
+  <arg name="scene" default="" doc="a scene file instead of the random scene 'seed'"/>
+  <arg name="uncertainty" default="none" doc="none, low, medium or high: how far the world is from the planning scene"/>
+  <arg name="mocap" default="optitrack" doc="optitrack (mocap_optitrack) or vrpn (vrpn_client_ros)"/>
+  <arg name="lying_down" default="" doc="fault: a body reported lying on its side"/>
+  <arg name="motive_up_axis" default="y" doc="fault z: Motive streams Z-up and mocap_optitrack swaps y and z anyway"/>
+  <arg name="robot_config" default="$(find grasp_in_clutter)/config/robot.yaml"/>
+  <arg name="emulator_config" default="$(find grasp_in_clutter)/config/emulated_drivers.yaml"/>
+
+  <node pkg="nodelet" type="nodelet" name="emulator_manager" args="manager" output="screen"/>
+
+  <node pkg="nodelet" type="nodelet" name="sim_world" args="load grasp_in_clutter/sim_world emulator_manager" output="screen">
+    <rosparam command="load" file="$(arg robot_config)"/>
+    <rosparam command="load" file="$(arg emulator_config)"/>
+    <param name="scene_file" value="$(arg scene)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="uncertainty" value="$(arg uncertainty)"/>
+    <param name="mocap_topic" value="mocap_node/{body}/pose" if="$(eval mocap == 'optitrack')"/>
+    <param name="mocap_topic" value="vrpn_client_node/{body}/pose" if="$(eval mocap == 'vrpn')"/>
+    <param name="lying_down" value="$(arg lying_down)"/>
+    <param name="motive_up_axis" value="$(arg motive_up_axis)"/>
+    <!-- The simulated gripper sits behind the emulated Robotiq driver. -->
+    <remap from="gripper/command" to="emulator/gripper/command"/>
+    <remap from="gripper/opening" to="emulator/gripper/opening"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="robotiq_driver" args="load grasp_in_clutter/robotiq_emulator emulator_manager" output="screen">
+    <rosparam command="load" file="$(arg robot_config)"/>
+    <param name="status_rate" value="2.0"/>
+  </node>
+</launch>

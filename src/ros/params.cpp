@@ -1,0 +1,56 @@
+#include "grasp_in_clutter/ros/params.h"
+
+#include <xmlrpcpp/XmlRpcValue.h>
+
+namespace gic::ros_bridge
+{
+
+namespace
+{
+
+double number(XmlRpc::XmlRpcValue& v)
+{
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(v);
+  throw std::invalid_argument("not a number");
+}
+
+}  // namespace
+
+PivotOffsets pivotParams(const ros::NodeHandle& nh)
+{
+  PivotOffsets pivots;
+  const std::string rule = param<std::string>(nh, "pivot", "centre");
+  if (rule != "centre" && rule != "top")
+    throw std::invalid_argument("parameter " + nh.resolveName("pivot") + " is '" + rule + "': give top or centre");
+  pivots.on_top = rule == "top";
+  XmlRpc::XmlRpcValue map;
+  if (!nh.getParam("pivots", map)) return pivots;
+  const std::string where = "parameter " + nh.resolveName("pivots");
+  if (map.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    throw std::invalid_argument(where + " must map rigid bodies to [x, y, z]");
+  for (auto& [body, value] : map)
+  {
+    if (value.getType() != XmlRpc::XmlRpcValue::TypeArray || value.size() != 3)
+      throw std::invalid_argument(where + "/" + body + " must be [x, y, z] in metres");
+    try
+    {
+      pivots.per_body[body] = Eigen::Vector3d(number(value[0]), number(value[1]), number(value[2]));
+    }
+    catch (const std::invalid_argument&)
+    {
+      throw std::invalid_argument(where + "/" + body + " must be [x, y, z] in metres");
+    }
+  }
+  return pivots;
+}
+
+std::string bodyTopic(const std::string& format, const std::string& body)
+{
+  const std::string key = "{body}";
+  const size_t at = format.find(key);
+  if (at == std::string::npos) throw std::invalid_argument("pose topic '" + format + "' has no {body}");
+  return format.substr(0, at) + body + format.substr(at + key.size());
+}
+
+}  // namespace gic::ros_bridge

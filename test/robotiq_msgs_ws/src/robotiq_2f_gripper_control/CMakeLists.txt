@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.16)
+project(robotiq_2f_gripper_control)
+find_package(catkin REQUIRED COMPONENTS message_generation)
+add_message_files(FILES Robotiq2FGripper_robot_input.msg Robotiq2FGripper_robot_output.msg)
+generate_messages()
+catkin_package(CATKIN_DEPENDS message_runtime)

@@ -1,0 +1,163 @@
+// robot.launch, unchanged, against the emulated drivers
+// (launch/emulated_drivers.launch): a goal grasps and holds the target with
+// either mocap naming, and each fault the drivers' interfaces can show ends
+// the goal with a message that names its cause, with /cmd_vel zero within
+// 0.5 s. Like an outside client, it uses only the action, /cmd_vel,
+// /sim_world/ground_truth and the emulator's fault topics. The .test files
+// pick the tests with --gtest_filter.
+#include <grasp_in_clutter/GraspInClutterAction.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/Float64.h>
+#include <std_msgs/UInt8.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "test_support.h"
+
+using grasp_in_clutter::GraspInClutterResult;
+using State = actionlib::SimpleClientGoalState;
+
+namespace
+{
+
+using Rig = gic::test::StackRig;
+Rig* rig = nullptr;
+
+// In the ground truth: the target near the gripper (the grasp point lies
+// ahead of the palm centre) and the fingers closed on it, not on air: the
+// opening at least half the target's narrowest width.
+::testing::AssertionResult targetBetweenTheFingers()
+{
+  const grasp_in_clutter::WorldState truth = rig->groundTruth();
+  for (const auto& o : truth.objects)
+  {
+    if (o.name != "target") continue;
+    const double distance = std::hypot(o.pose.position.x - truth.robot_x, o.pose.position.y - truth.robot_y);
+    const double width = o.shape == o.CYLINDER ? 2 * o.dimensions[0] : std::min(o.dimensions[0], o.dimensions[1]);
+    if (distance < 0.08 && truth.gripper_opening > 0.5 * width) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "the target is " << distance << " m from the palm centre, the opening "
+                                         << truth.gripper_opening << " m for a target " << width << " m wide";
+  }
+  return ::testing::AssertionFailure() << "no target in the ground truth";
+}
+
+bool estopPressed()
+{
+  const auto m = ros::topic::waitForMessage<std_msgs::Bool>("e_stop", ros::Duration(0.2));
+  return m && m->data;
+}
+
+void release()
+{
+  std_msgs::Bool m;
+  m.data = false;
+  rig->estop_pub.publish(m);
+  ASSERT_TRUE(rig->waitFor([] { return !estopPressed(); }, 5.0)) << "the e-stop did not release";
+}
+
+// Starts a goal, injects a fault once the base moves, and checks the goal
+// ends E_STOPPED naming `cause`, with /cmd_vel zero within 0.5 s of the press.
+void faultEndsTheGoal(const std::function<void()>& inject, const std::string& cause)
+{
+  ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
+  ASSERT_NO_FATAL_FAILURE(rig->startGoal(rig->client));
+  ros::WallTime pressed;
+  ros::Subscriber press_sub = rig->nh.subscribe<std_msgs::Bool>(
+      "e_stop", 1, [&pressed](const std_msgs::Bool::ConstPtr& m) { if (m->data) pressed = ros::WallTime::now(); });
+  inject();
+  ASSERT_TRUE(rig->waitFor([&] { return !pressed.isZero(); }, 5.0)) << "nothing pressed the e-stop for " << cause;
+  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(pressed); }, 0.5)) << "cmd_vel not zero 0.5 s after the press";
+  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(rig->client.getState(), State::ABORTED);
+  const auto result = rig->client.getResult();
+  EXPECT_EQ(result->outcome, GraspInClutterResult::E_STOPPED) << result->message;
+  EXPECT_NE(result->message.find(cause), std::string::npos) << result->message;
+  ros::WallDuration(0.5).sleep();
+  EXPECT_FALSE(rig->moving()) << "the base moves with the e-stop pressed";
+}
+
+TEST(RobotLaunch, GraspsAndHoldsTheTarget)
+{
+  ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
+  const GraspInClutterResult r = rig->run(0);
+  EXPECT_EQ(r.outcome, GraspInClutterResult::SUCCEEDED) << r.message;
+  EXPECT_TRUE(r.grasped);
+  EXPECT_TRUE(r.object_detected) << "the Robotiq's gOBJ never reported the target between the fingers";
+  EXPECT_TRUE(targetBetweenTheFingers());
+  // Held: still between the fingers a second later, and the base at rest.
+  ros::WallDuration(1.0).sleep();
+  EXPECT_TRUE(targetBetweenTheFingers());
+  EXPECT_FALSE(rig->moving());
+}
+
+TEST(RobotLaunch, AnArmThatDriftsEndsTheGoal)
+{
+  ros::Publisher drift = rig->nh.advertise<std_msgs::Float64>("emulator/arm_drift", 1, true);
+  std_msgs::Float64 rate;
+  rate.data = 0.05;  // rad/s: past the 0.02 rad tolerance in 0.4 s
+  ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { drift.publish(rate); }, "shoulder_pan_joint"));
+  rate.data = 0.0;  // back at the hold pose
+  drift.publish(rate);
+  ros::WallDuration(0.5).sleep();
+  ASSERT_NO_FATAL_FAILURE(release());
+}
+
+TEST(RobotLaunch, AStoppedRobotProgramEndsTheGoal)
+{
+  ros::Publisher program = rig->nh.advertise<std_msgs::Bool>("emulator/program_running", 1, true);
+  std_msgs::Bool running;
+  running.data = false;
+  ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { program.publish(running); }, "program"));
+  running.data = true;
+  program.publish(running);
+  ros::WallDuration(0.5).sleep();
+  ASSERT_NO_FATAL_FAILURE(release());
+}
+
+TEST(RobotLaunch, AGripperFaultEndsTheGoal)
+{
+  ros::Publisher fault = rig->nh.advertise<std_msgs::UInt8>("emulator/robotiq_fault", 1, true);
+  std_msgs::UInt8 code;
+  code.data = 0x0E;
+  ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { fault.publish(code); }, "Robotiq gripper fault 0x0E"));
+  EXPECT_NE(rig->client.getResult()->message.find("overcurrent"), std::string::npos);
+  code.data = 0;
+  fault.publish(code);
+  ros::WallDuration(1.0).sleep();  // the driver's next status says no fault
+  ASSERT_NO_FATAL_FAILURE(release());
+}
+
+// Started with the target reported lying on its side: the goal is refused
+// naming it, and the base never moves.
+TEST(RobotLaunch, AnObjectLyingDownIsRefusedByName)
+{
+  ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
+  const ros::WallTime sent = ros::WallTime::now();
+  const GraspInClutterResult r = rig->run(0);
+  EXPECT_EQ(r.outcome, GraspInClutterResult::STATE_FAULT) << r.message;
+  EXPECT_NE(r.message.find("'target'"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("not upright"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("axis"), std::string::npos) << r.message;
+  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(sent); }, 0.5));
+  EXPECT_FALSE(rig->moving());
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_robot");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  Rig r;
+  rig = &r;
+  const int result = RUN_ALL_TESTS();
+  rig = nullptr;
+  return result;
+}
