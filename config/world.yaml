@@ -18,6 +18,11 @@ physics:
   # (count_throws; docs/notebook/levers.md, "The servos"). 0 = no limit.
   servo_torque_limit: 28    # N m, the rotation
   servo_force_limit: 0      # N, x and y
+  # MuJoCo 2.2's contact and constraint buffers are fixed in size: sized per
+  # object (mjcf.h, contactBuffers), 3 x the 3.6 contacts per object a step of
+  # a 16-object scene has on average (bench_world --stages), so that a full
+  # table never overflows them (a 30-object scene: test_world's DenseScenes).
+  contacts_per_object: 12
   max_object_speed: 1.5 # m/s: faster is a contact glitch (fingers squeezing an object eject it at 1.6-3 m/s; pushes stay below 1 m/s), reported as a physics problem
 regions:
   pregrasp_half_length: 0.02   # m, along the fingers, around the grasp_point site (a target nearer the tips slips out when closing)

@@ -19,6 +19,7 @@
      streaming Z-up through mocap_optitrack's swap (motive_up_axis:=z). -->
 <launch>
   <arg name="seed" default="0" doc="the random paper scene the world holds"/>
+  <arg name="objects" default="15" doc="other objects in the random scene besides the target"/>
   <arg name="scene" default="" doc="a scene file instead of the random scene 'seed'"/>
   <arg name="uncertainty" default="none" doc="none, low, medium or high: how far the world is from the planning scene"/>
   <arg name="mocap" default="optitrack" doc="optitrack (mocap_optitrack) or vrpn (vrpn_client_ros)"/>
@@ -34,6 +35,7 @@
     <rosparam command="load" file="$(arg emulator_config)"/>
     <param name="scene_file" value="$(arg scene)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="objects" value="$(arg objects)"/>
     <param name="uncertainty" value="$(arg uncertainty)"/>
     <param name="mocap_topic" value="mocap_node/{body}/pose" if="$(eval mocap == 'optitrack')"/>
     <param name="mocap_topic" value="vrpn_client_node/{body}/pose" if="$(eval mocap == 'vrpn')"/>

@@ -5,6 +5,9 @@
 <launch>
   <arg name="scene" default="" doc="a scene file; empty: random paper scene 'seed'"/>
   <arg name="seed" default="0"/>
+  <arg name="objects" default="15" doc="other objects in the random scene besides the target (the paper's 15)"/>
+  <arg name="world_config" default="$(find grasp_in_clutter)/config/world.yaml" doc="the planning world's physics (the planner's and the estimator's)"/>
+  <arg name="execution_world_config" default="$(arg world_config)" doc="the simulated world's own physics: another file runs the plans in physics unlike the planner's"/>
   <arg name="uncertainty" default="none" doc="none, low, medium or high"/>
   <arg name="rviz" default="false"/>
   <arg name="threads" default="0" doc="planner threads, 0 = one per core"/>
@@ -20,6 +23,7 @@
   <group>
     <param name="scene_file" value="$(arg scene)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="objects" value="$(arg objects)"/>
     <param name="uncertainty" value="$(arg uncertainty)"/>
 
     <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" launch-prefix="$(arg manager_prefix)">
@@ -31,6 +35,8 @@
       <param name="seed" value="$(arg seed)"/>
       <param name="uncertainty" value="$(arg uncertainty)"/>
       <param name="speedup" value="$(arg speedup)"/>
+      <param name="objects" value="$(arg objects)"/>
+      <param name="world_config" value="$(arg execution_world_config)"/>
     </node>
 
     <node pkg="nodelet" type="nodelet" name="state_estimator" args="load grasp_in_clutter/state_estimator $(arg manager)" output="screen">
@@ -42,6 +48,8 @@
       <param name="scene_file" value="$(arg scene)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="uncertainty" value="$(arg uncertainty)"/>
+      <param name="objects" value="$(arg objects)"/>
+      <param name="world_config" value="$(arg world_config)"/>
     </node>
 
     <node pkg="nodelet" type="nodelet" name="base_controller" args="load grasp_in_clutter/base_controller $(arg manager)" output="screen">
@@ -52,6 +60,8 @@
       <param name="scene_file" value="$(arg scene)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="uncertainty" value="$(arg uncertainty)"/>
+      <param name="objects" value="$(arg objects)"/>
+      <param name="world_config" value="$(arg world_config)"/>
       <param name="threads" value="$(arg threads)"/>
       <param name="overlap" value="$(arg overlap)"/>
       <param name="overlap_lead" value="$(arg overlap_lead)" if="$(eval overlap_lead != '')"/>

@@ -122,7 +122,7 @@ SHORT_FORMS = [
      "{build}/devel/lib/grasp_in_clutter/experiment --summary-only --out docs/results/results.csv"),
     ("/usr/bin/python3 scripts/mocap_optitrack_config.py",
      "/usr/bin/python3 scripts/mocap_optitrack_config.py models/scenes/two_objects.yaml "
-     "--ids ridgeback=1,target=2,object_1=3"),
+     "--ids ridgeback=1,table=2,target=3,object_1=4"),
     ("/usr/bin/python3 scripts/run_ablation.py docs/results/ablation --table",
      "/usr/bin/python3 scripts/run_ablation.py docs/results/ablation --table"),
     ("/usr/bin/python3 scripts/compare_levers.py",
@@ -130,7 +130,8 @@ SHORT_FORMS = [
      "backoff_clear=docs/results/levers/backoff_clear_OR.csv"),
 ]
 NOT_RUN = {
-    "roslaunch grasp_in_clutter robot.launch": "the real robot",
+    "roslaunch grasp_in_clutter robot.launch": "the real robot; the robot_*.test rostests start it against the emulator",
+    "roslaunch grasp_in_clutter emulated_drivers.launch": "the robot_*.test rostests start it",
     "make demo": "the rostests run the same stack and goal (stack.test)",
     "make test": "this is make test",
     "build/devel/lib/grasp_in_clutter/bench_planner": "a benchmark: minutes, and only alone on the machine",

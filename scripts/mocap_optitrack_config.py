@@ -1,18 +1,17 @@
 #!/usr/bin/env python3
 """Writes mocap_optitrack's rigid-body config for a scene: one rigid body per
-object of the scene file and one for the base, each with its Motive
-(Trackable) ID, publishing /mocap_node/<name>/pose as the state estimator
-expects (config/mocap.yaml names the base body).
+object of the scene file, one for the base and one for the table, each with
+its Motive (Trackable) ID, publishing /mocap_node/<name>/pose in
+parent_frame_id as the state estimator expects (config/mocap.yaml names the
+base's and the table's bodies).
 
-    scripts/mocap_optitrack_config.py SCENE.yaml --ids ridgeback=1,target=2,object_1=3 \
-        [--base ridgeback] [--parent-frame world] > mocap_optitrack.yaml
+    scripts/mocap_optitrack_config.py SCENE.yaml --ids ridgeback=1,table=2,target=3,object_1=4 \
+        [--base ridgeback] [--table table] [--parent-frame world] > mocap_optitrack.yaml
 
 Then: roslaunch mocap_optitrack mocap.launch mocap_config_file:=mocap_optitrack.yaml.
-The estimator takes the poses as poses in the table frame whatever their
-frame_id says, so set Motive's ground plane on the table (its origin at the
-table's centre, z up) before recording.
-A body of the scene without an ID, an ID given twice, or a name that is not in
-the scene is an error that names it.
+--table "" leaves the table out (config/mocap.yaml's table_in_mocap then
+gives its pose). A body without an ID, an ID given twice, or a name that is
+neither in the scene nor the base or the table is an error that names it.
 """
 import argparse
 import sys
@@ -37,18 +36,19 @@ def main():
     p.add_argument("scene")
     p.add_argument("--ids", required=True, help="name=ID,... for every object and the base")
     p.add_argument("--base", default="ridgeback", help="the base's rigid body (config/mocap.yaml's robot_body)")
+    p.add_argument("--table", default="table", help="the table's rigid body (config/mocap.yaml's table_body); '' for none")
     p.add_argument("--parent-frame", default="world", help="mocap_optitrack's parent_frame_id")
     args = p.parse_args()
     with open(args.scene) as f:
         scene = yaml.safe_load(f)
-    bodies = [args.base] + [o["name"] for o in scene.get("objects", [])]
+    bodies = [args.base] + ([args.table] if args.table else []) + [o["name"] for o in scene.get("objects", [])]
     ids = parse_ids(args.ids)
     missing = [b for b in bodies if b not in ids]
     if missing:
         sys.exit("mocap_optitrack_config: no Motive ID for %s" % ", ".join(missing))
     unknown = [n for n in ids if n not in bodies]
     if unknown:
-        sys.exit("mocap_optitrack_config: %s not in %s (nor the base)" % (", ".join(unknown), args.scene))
+        sys.exit("mocap_optitrack_config: %s not in %s (nor the base or the table)" % (", ".join(unknown), args.scene))
     if len(set(ids.values())) != len(ids):
         sys.exit("mocap_optitrack_config: two bodies share a Motive ID")
     config = {"rigid_bodies": {str(ids[b]): {"pose": b + "/pose", "child_frame_id": b,

@@ -82,10 +82,13 @@ bool fromMessage(const grasp_in_clutter::WorldState& msg, const WorldModel& mode
   return true;
 }
 
-Scene sceneFromParameters(const std::string& scene_file, int seed, const std::string& uncertainty, bool planning)
+Scene sceneFromParameters(const std::string& scene_file, int seed, int other_objects, const std::string& uncertainty,
+                          bool planning)
 {
   if (!scene_file.empty()) return loadSceneFile(scene_file);
-  const Scene truth = makeRandomScene(static_cast<std::uint64_t>(seed));
+  RandomSceneOptions options;
+  options.other_objects = other_objects;
+  const Scene truth = makeRandomScene(static_cast<std::uint64_t>(seed), options);
   if (!planning) return truth;
   return makePlanningScene(truth, parseUncertaintyLevel(uncertainty), static_cast<std::uint64_t>(seed));
 }

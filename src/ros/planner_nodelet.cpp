@@ -70,7 +70,8 @@ private:
     world_options_ = loadWorldOptions(world_config);
     options_.pbsto.threads = param(pnh, "threads", options_.pbsto.threads);
     model_ = WorldModel::build(
-        sceneFromParameters(scene_file, param(pnh, "seed", 0), param<std::string>(pnh, "uncertainty", "none"), true),
+        sceneFromParameters(scene_file, param(pnh, "seed", 0), param(pnh, "objects", 15),
+                            param<std::string>(pnh, "uncertainty", "none"), true),
         world_options_, scene_file.empty() ? "random scene" : scene_file);
     state_wait_ = positiveParam(pnh, "state_wait", 3.0);
     world_ = std::make_unique<RosExecutionWorld>(
@@ -152,7 +153,8 @@ private:
     try
     {
       auto model =
-          WorldModel::build(sceneFromParameters(req.scene_file, static_cast<int>(req.seed), uncertaintyOf(req), true),
+          WorldModel::build(sceneFromParameters(req.scene_file, static_cast<int>(req.seed),
+                                                otherObjectsOf(req.objects), uncertaintyOf(req), true),
                             world_options_, req.scene_file.empty() ? "random scene" : req.scene_file);
       std::lock_guard<std::mutex> lock(model_mutex_);
       model_ = model;

@@ -88,7 +88,7 @@ private:
     if (sim_time_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 1);
     world_options_ = loadWorldOptions(param<std::string>(pnh, "world_config", defaultConfigDir() + "/world.yaml"));
     std::string problem;
-    if (!load(param<std::string>(pnh, "scene_file", ""), param(pnh, "seed", 0),
+    if (!load(param<std::string>(pnh, "scene_file", ""), param(pnh, "seed", 0), param(pnh, "objects", 15),
               param<std::string>(pnh, "uncertainty", "none"), problem))
       throw std::runtime_error(problem);
     truth_pub_ = nh.advertise<grasp_in_clutter::WorldState>("sim_world/ground_truth", 1);
@@ -191,11 +191,11 @@ private:
     joints_pub_.publish(joints_);
   }
 
-  bool load(const std::string& file, int seed, const std::string& uncertainty, std::string& problem)
+  bool load(const std::string& file, int seed, int other_objects, const std::string& uncertainty, std::string& problem)
   {
     try
     {
-      const Scene scene = sceneFromParameters(file, seed, uncertainty, false);
+      const Scene scene = sceneFromParameters(file, seed, other_objects, uncertainty, false);
       auto model = WorldModel::build(scene, world_options_, file.empty() ? "random scene" : file);
       auto world = std::make_unique<World>(model);
       world->setVelocityNoise(executionVelocityNoise(parseUncertaintyLevel(uncertainty)),
@@ -226,7 +226,8 @@ private:
   bool onLoadScene(grasp_in_clutter::LoadScene::Request& req, grasp_in_clutter::LoadScene::Response& res)
   {
     std::string problem;
-    res.success = load(req.scene_file, static_cast<int>(req.seed), uncertaintyOf(req), problem);
+    res.success =
+        load(req.scene_file, static_cast<int>(req.seed), otherObjectsOf(req.objects), uncertaintyOf(req), problem);
     res.message = res.success ? "scene loaded" : problem;
     return true;
   }
@@ -303,17 +304,9 @@ private:
     if (body == mocap_.lying_down)
       centre.orientation = centre.orientation * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());
     RigidPose p = pivotFromCentre(centre, mocap_.pivots.of(body, height));
-    if (!mocap_.frame.empty())
-    {
-      p.position = mocap_.table_in_mocap.orientation * p.position + mocap_.table_in_mocap.position;
-      p.orientation = mocap_.table_in_mocap.orientation * p.orientation;
-    }
+    if (!mocap_.frame.empty()) p = mocap_.table_in_mocap * p;
     if (mocap_.motive_z_up)  // (x, y, z) -> (x, -z, y), a quarter turn about x
-    {
-      const Eigen::Quaterniond swap(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
-      p.position = swap * p.position;
-      p.orientation = swap * p.orientation;
-    }
+      p = RigidPose{Eigen::Vector3d::Zero(), Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()))} * p;
     geometry_msgs::PoseStamped msg;
     msg.header.stamp = stamp;
     msg.header.frame_id = mocap_.frame.empty() ? frame_ : mocap_.frame;

@@ -90,7 +90,7 @@ private:
     startTableFrame(pnh);
     world_options_ = loadWorldOptions(param<std::string>(pnh, "world_config", defaultConfigDir() + "/world.yaml"));
     useScene(sceneFromParameters(param<std::string>(pnh, "scene_file", ""), param(pnh, "seed", 0),
-                                 param<std::string>(pnh, "uncertainty", "none"), true));
+                                 param(pnh, "objects", 15), param<std::string>(pnh, "uncertainty", "none"), true));
     // A new scene between goals: its objects' rigid bodies (the planner and
     // the simulator have the same service).
     load_srv_ = pnh.advertiseService("load_scene", &StateEstimatorNodelet::onLoadScene, this);
@@ -178,7 +178,8 @@ private:
   {
     try
     {
-      const Scene scene = sceneFromParameters(req.scene_file, static_cast<int>(req.seed), uncertaintyOf(req), true);
+      const Scene scene = sceneFromParameters(req.scene_file, static_cast<int>(req.seed), otherObjectsOf(req.objects),
+                                              uncertaintyOf(req), true);
       useScene(scene);
       res.success = true;
       res.message = "tracking the robot and " + std::to_string(scene.objects.size()) + " objects";

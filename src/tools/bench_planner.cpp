@@ -1,5 +1,6 @@
 // Benchmark of the planner (not a test: run it on a quiet machine and read
-// the medians). Prints one JSON object:
+// the medians). --objects N: scenes with N other objects (the paper's 15).
+// Prints one JSON object:
 //   mj_step_us          bare mj_step in the planning world of paper scene 0
 //   rollout_ms          one rollout of the six initial actions, one thread
 //   iteration_ms        one PBSTO iteration: K rollouts on the thread pool
@@ -51,6 +52,7 @@ double quantile(std::vector<double> v, double q)
 struct Args
 {
   int runs = 5, threads = 0, repeats = 9;
+  int objects = 15;  // other objects in the scenes (the paper's 15)
 };
 
 bool parseArgs(int argc, char** argv, Args& a)
@@ -65,6 +67,8 @@ bool parseArgs(int argc, char** argv, Args& a)
       a.threads = std::max(0, std::atoi(argv[++i]));
     else if (arg == "--repeats" && i + 1 < argc)
       a.repeats = std::max(1, std::atoi(argv[++i]));
+    else if (arg == "--objects" && i + 1 < argc)
+      a.objects = std::max(0, std::atoi(argv[++i]));
     else
       return false;
   }
@@ -79,10 +83,12 @@ struct Micro
 };
 
 // With a threshold nothing reaches, so that no rollout is cut short.
-Micro microBenchmarks(const gic::WorldOptions& world, gic::PlannerOptions options, int repeats)
+Micro microBenchmarks(const gic::StudySetup& setup, gic::PlannerOptions options, int repeats)
 {
   options.pbsto.cost_threshold = -1.0;
-  const auto model = gic::WorldModel::build(gic::makeRandomScene(0), world);
+  gic::RandomSceneOptions scene;
+  scene.other_objects = setup.other_objects;
+  const auto model = gic::WorldModel::build(gic::makeRandomScene(0, scene), setup.planning_world);
   gic::Pbsto planner(model, options, model->targetIndex());
   gic::World scratch(model);
   const gic::WorldState x0 = scratch.state();
@@ -132,13 +138,13 @@ struct Runs
   std::vector<double> replans, initial, replan_rollouts, line12, fresh;
 };
 
-Runs orRuns(const gic::WorldOptions& world, const gic::PlannerOptions& options, int runs)
+Runs orRuns(const gic::StudySetup& setup, const gic::PlannerOptions& options, int runs)
 {
   Runs out;
   for (int s = 0; s < runs; ++s)
   {
     const gic::RunRecord record = gic::runExperiment(
-        {static_cast<std::uint64_t>(s), gic::UncertaintyLevel::kHigh, gic::Strategy::kOnlineReplanning}, world,
+        {static_cast<std::uint64_t>(s), gic::UncertaintyLevel::kHigh, gic::Strategy::kOnlineReplanning}, setup,
         options);
     const gic::RunResult& r = record.result;
     out.initial.push_back(r.initial_plan_s);
@@ -157,14 +163,15 @@ int main(int argc, char** argv)
   Args args;
   if (!parseArgs(argc, argv, args))
   {
-    std::fprintf(stderr, "usage: bench_planner [--json] [--runs N] [--threads T] [--repeats R]\n");
+    std::fprintf(stderr, "usage: bench_planner [--json] [--runs N] [--threads T] [--repeats R] [--objects N]\n");
     return 2;
   }
-  const gic::WorldOptions world = gic::loadWorldOptions(gic::defaultConfigDir() + "/world.yaml");
+  gic::StudySetup setup(gic::loadWorldOptions(gic::defaultConfigDir() + "/world.yaml"));
+  setup.other_objects = args.objects;
   gic::PlannerOptions options = gic::loadPlannerOptions(gic::defaultConfigDir() + "/planner.yaml");
   options.pbsto.threads = args.threads;
-  const Micro m = microBenchmarks(world, options, args.repeats);
-  const Runs r = orRuns(world, options, args.runs);
+  const Micro m = microBenchmarks(setup, options, args.repeats);
+  const Runs r = orRuns(setup, options, args.runs);
   const int K = options.pbsto.samples;
   std::printf(
       "{\"threads\": %d, \"K\": %d, \"steps_per_rollout\": %d, \"mj_step_us\": %.1f, "

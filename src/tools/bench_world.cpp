@@ -8,7 +8,7 @@
 //                   timing each stage slows the step)
 // Prints one JSON object. Medians over repeats, one thread.
 //
-//   bench_world [--repeats R] [--stages]
+//   bench_world [--repeats R] [--stages] [--objects N]   (N other objects, the paper's 15)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -70,6 +70,7 @@ int main(int argc, char** argv)
 {
   int repeats = 9;
   bool stages = false;
+  gic::RandomSceneOptions scene_options;  // --objects: other objects besides the target
   for (int i = 1; i < argc; ++i)
   {
     const std::string flag = argv[i];
@@ -77,8 +78,10 @@ int main(int argc, char** argv)
       repeats = std::max(1, std::atoi(argv[++i]));
     else if (flag == "--stages")
       stages = true;
+    else if (flag == "--objects" && i + 1 < argc)
+      scene_options.other_objects = std::max(0, std::atoi(argv[++i]));
   }
-  const gic::Scene scene = gic::makeRandomScene(0);
+  const gic::Scene scene = gic::makeRandomScene(0, scene_options);
   const auto model = gic::WorldModel::build(scene, gic::loadWorldOptions(gic::defaultConfigDir() + "/world.yaml"));
   gic::World world(model);
   const int target = model->targetIndex();

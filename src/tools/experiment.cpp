@@ -2,8 +2,13 @@
 //
 //   experiment --scenes 100 --seed 0 --levels none,low,medium,high --planners OR,NR
 //              --out results.csv [--shard i/N] [--threads T] [--time-limit S]
-//              [--world-config F] [--planner-config F] [--summary-only] [--trace DIR]
+//              [--world-config F] [--execution-world-config F] [--objects N]
+//              [--planner-config F] [--summary-only] [--trace DIR]
 //
+// --objects N: random scenes with N objects besides the target (the paper's
+// 15). --world-config is the planner's physics; --execution-world-config, if
+// given, the execution world's (the "real" one), so that a study can run the
+// plans in physics unlike the planner's.
 // Runs are enumerated scene by scene (for each scene, each level, each
 // planner); --shard i/N (0 <= i < N) takes every N-th run starting at i.
 // A row is appended and flushed as soon as its run ends; a run whose key
@@ -39,6 +44,8 @@ struct Arguments
   int threads = -1;
   double time_limit = -1;
   std::string world_config = gic::defaultConfigDir() + "/world.yaml";
+  std::string execution_world_config;  // empty: world_config
+  int objects = 15;                    // other objects in each random scene
   std::string planner_config = gic::defaultConfigDir() + "/planner.yaml";
   bool summary_only = false;
   std::string trace_dir;  // one JSON trace per run (scripts/plot_run.py draws it)
@@ -47,8 +54,8 @@ struct Arguments
 constexpr const char* kUsage =
     "usage: experiment --scenes N --seed S --levels none,low,medium,high --planners OR,NR\n"
     "                  --out results.csv [--shard i/N] [--threads T] [--time-limit SECONDS]\n"
-    "                  [--world-config FILE] [--planner-config FILE] [--summary-only]\n"
-    "                  [--trace DIR]\n";
+    "                  [--world-config FILE] [--execution-world-config FILE] [--objects N]\n"
+    "                  [--planner-config FILE] [--summary-only] [--trace DIR]\n";
 
 [[noreturn]] void usageError(const std::string& why)
 {
@@ -94,6 +101,10 @@ void applyFlag(const std::string& flag, const std::string& value, Arguments& a, 
     a.threads = parseInteger(flag, value, 0);
   else if (flag == "--world-config")
     a.world_config = value;
+  else if (flag == "--execution-world-config")
+    a.execution_world_config = value;
+  else if (flag == "--objects")
+    a.objects = static_cast<int>(parseInteger(flag, value, 0));
   else if (flag == "--planner-config")
     a.planner_config = value;
   else if (flag == "--time-limit")
@@ -180,7 +191,10 @@ int main(int argc, char** argv)
   const Arguments args = parse(argc, argv);
   try
   {
-    const gic::WorldOptions world = gic::loadWorldOptions(args.world_config);
+    gic::StudySetup setup(gic::loadWorldOptions(args.world_config));
+    if (!args.execution_world_config.empty())
+      setup.execution_world = gic::loadWorldOptions(args.execution_world_config);
+    setup.other_objects = args.objects;
     gic::PlannerOptions planner = gic::loadPlannerOptions(args.planner_config);
     if (args.threads >= 0) planner.pbsto.threads = args.threads;
     if (args.time_limit > 0) planner.replan.time_limit = args.time_limit;
@@ -208,7 +222,7 @@ int main(int argc, char** argv)
       const auto start = std::chrono::steady_clock::now();
       for (size_t i = 0; i < todo.size(); ++i)
       {
-        const gic::RunRecord record = gic::runExperiment(todo[i], world, planner, {}, args.trace_dir);
+        const gic::RunRecord record = gic::runExperiment(todo[i], setup, planner, {}, args.trace_dir);
         out << gic::csvRow(record) << "\n" << std::flush;
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const std::string last = todo[i].key() + " " + gic::outcomeName(record.result.outcome);

@@ -1,7 +1,10 @@
 // Writes a random paper scene (and optionally its planning world for an
 // uncertainty level) as a scene file, to look at, edit or load elsewhere.
 //
-//   make_scene --seed N [--level none|low|medium|high] [--out scene.yaml]
+//   make_scene --seed N [--level none|low|medium|high] [--objects N] [--out scene.yaml]
+//
+// --objects: other objects besides the target (the paper's 15); more than
+// the table holds is an error that says how many were placed.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -14,13 +17,24 @@ int main(int argc, char** argv)
 {
   std::uint64_t seed = 0;
   std::string level = "none", out;
+  gic::RandomSceneOptions options;
   for (int i = 1; i < argc; i += 2)
   {
     const std::string arg = argv[i];
-    if (i + 1 >= argc || (arg != "--seed" && arg != "--level" && arg != "--out"))
+    if (i + 1 >= argc || (arg != "--seed" && arg != "--level" && arg != "--out" && arg != "--objects"))
     {
-      std::fprintf(stderr, "usage: make_scene --seed N [--level none|low|medium|high] [--out file]\n");
+      std::fprintf(stderr, "usage: make_scene --seed N [--level none|low|medium|high] [--objects N] [--out file]\n");
       return 2;
+    }
+    if (arg == "--objects")
+    {
+      char* end = nullptr;
+      options.other_objects = static_cast<int>(std::strtol(argv[i + 1], &end, 10));
+      if (*end || end == argv[i + 1] || options.other_objects < 0)
+      {
+        std::fprintf(stderr, "make_scene: --objects takes a whole number of 0 or more, not '%s'\n", argv[i + 1]);
+        return 2;
+      }
     }
     if (arg == "--seed") seed = std::strtoull(argv[i + 1], nullptr, 10);
     if (arg == "--level") level = argv[i + 1];
@@ -31,7 +45,7 @@ int main(int argc, char** argv)
     // The planning world of scene `seed` is drawn with seed `seed` too, as
     // the experiment tool does.
     const gic::Scene scene =
-        gic::makePlanningScene(gic::makeRandomScene(seed), gic::parseUncertaintyLevel(level), seed);
+        gic::makePlanningScene(gic::makeRandomScene(seed, options), gic::parseUncertaintyLevel(level), seed);
     if (out.empty())
       std::fputs(gic::sceneToYaml(scene).c_str(), stdout);
     else

@@ -27,8 +27,12 @@ bool fromMessage(const grasp_in_clutter::WorldState& msg, const WorldModel& mode
                  std::string& problem);
 
 // The scene that nodes agree on: a scene file if given, else random paper
-// scene `seed` (the planning world at `uncertainty` when `planning`).
-Scene sceneFromParameters(const std::string& scene_file, int seed, const std::string& uncertainty, bool planning);
+// scene `seed` with `other_objects` besides the target (the planning world at
+// `uncertainty` when `planning`).
+Scene sceneFromParameters(const std::string& scene_file, int seed, int other_objects, const std::string& uncertainty,
+                          bool planning);
+// A LoadScene request's other objects: 0 means the paper's 15.
+inline int otherObjectsOf(unsigned objects) { return objects == 0 ? 15 : static_cast<int>(objects); }
 
 // A name from outside (a goal, a topic) as it goes into a log line or a
 // message: whole up to 64 characters, else its start and its length.

@@ -7,6 +7,17 @@
 namespace gic
 {
 
+RigidPose operator*(const RigidPose& a, const RigidPose& b)
+{
+  return {a.position + a.orientation * b.position, a.orientation * b.orientation};
+}
+
+RigidPose inverse(const RigidPose& pose)
+{
+  const Eigen::Quaterniond q = pose.orientation.conjugate();
+  return {-(q * pose.position), q};
+}
+
 RigidPose centreFromPivot(const RigidPose& pivot, const Eigen::Vector3d& pivot_in_object)
 {
   RigidPose centre = pivot;

@@ -18,8 +18,17 @@ std::string num(double v)
 
 }  // namespace
 
+ContactBuffers contactBuffers(const Scene& scene, const PhysicsOptions& physics)
+{
+  ContactBuffers b;
+  b.contacts = physics.contacts_per_object * static_cast<int>(scene.objects.size()) + kRobotContacts;
+  b.rows = 4 * b.contacts + kRobotRows;
+  return b;
+}
+
 std::string sceneToMjcf(const Scene& scene, const PhysicsOptions& physics, const std::string& robot_mjcf_path)
 {
+  const ContactBuffers buffers = contactBuffers(scene, physics);
   std::ostringstream x;
   x << "<mujoco model=\"grasp_in_clutter_scene\">\n"
     << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
@@ -27,6 +36,7 @@ std::string sceneToMjcf(const Scene& scene, const PhysicsOptions& physics, const
     << "\" tolerance=\"" << num(physics.solver_tolerance) << "\" integrator=\"Euler\" cone=\"pyramidal\">\n"
     << "    <flag multiccd=\"" << (physics.multiccd ? "enable" : "disable") << "\"/>\n"
     << "  </option>\n"
+    << "  <size nconmax=\"" << buffers.contacts << "\" njmax=\"" << buffers.rows << "\"/>\n"
     << "  <default><geom solref=\"" << num(physics.contact_timeconst) << " 1\"/></default>\n"
     << "  <include file=\"" << robot_mjcf_path << "\"/>\n"
     << "  <worldbody>\n";

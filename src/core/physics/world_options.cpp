@@ -45,6 +45,8 @@ WorldOptions loadWorldOptions(const std::string& path)
   requireRange(physics, "servo_force_limit", p.servo_force_limit, 0.0, 1e6);
   p.servo_torque_limit = physics.number("servo_torque_limit", p.servo_torque_limit);
   requireRange(physics, "servo_torque_limit", p.servo_torque_limit, 0.0, 1e6);
+  p.contacts_per_object = physics.integer("contacts_per_object", p.contacts_per_object);
+  requireRange(physics, "contacts_per_object", p.contacts_per_object, 1, 1000);
   physics.rejectUnknownKeys();
 
   const YamlFields regions = doc.map("regions");

@@ -1,6 +1,7 @@
 #include "grasp_in_clutter/core/scene/random_scene.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -33,6 +34,13 @@ ObjectSpec randomObject(Rng& rng, const RandomSceneOptions& o, std::string name)
   return spec;
 }
 
+std::string formatTable(const TableSpec& t)
+{
+  char text[40];
+  std::snprintf(text, sizeof text, "%.2f x %.2f m", t.size_x, t.size_y);
+  return text;
+}
+
 // Conservative: the whole bounding circle must be on the table.
 bool insideTable(const ObjectSpec& o, const TableSpec& t, double margin)
 {
@@ -53,6 +61,9 @@ bool clearOfRobot(const ObjectSpec& o, const Scene& scene, double clearance)
 
 Scene makeRandomScene(std::uint64_t seed, const RandomSceneOptions& options)
 {
+  if (options.other_objects < 0)
+    throw std::invalid_argument("a random scene needs 0 or more other objects, not " +
+                                std::to_string(options.other_objects));
   Rng rng(seed);
   Scene scene;
   constexpr int kMaxTries = 10000;
@@ -72,7 +83,11 @@ Scene makeRandomScene(std::uint64_t seed, const RandomSceneOptions& options)
     ObjectSpec object = randomObject(rng, options, "object_" + std::to_string(i));
     for (int tries = 0;; ++tries)
     {
-      if (tries == kMaxTries) throw std::runtime_error("cannot place " + object.name + " without collisions");
+      if (tries == kMaxTries)
+        throw std::runtime_error("random scene " + std::to_string(seed) + ": " + std::to_string(options.other_objects) +
+                                 " other objects do not fit on the " + formatTable(scene.table) + " table: placed " +
+                                 std::to_string(i - 1) + " besides the target, then no free spot for " + object.name +
+                                 " in " + std::to_string(kMaxTries) + " tries; ask for fewer objects");
       const double half_x = 0.5 * scene.table.size_x, half_y = 0.5 * scene.table.size_y;
       object.pose = {rng.uniform(-half_x, half_x), rng.uniform(-half_y, half_y), rng.uniform(-M_PI, M_PI)};
       if (!insideTable(object, scene.table, options.edge_margin)) continue;

@@ -21,13 +21,26 @@ std::string RunSpec::key() const
   return std::to_string(scene_seed) + "," + uncertaintyLevelName(level) + "," + strategyName(strategy);
 }
 
-RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world_options, const PlannerOptions& planner_options,
+StudyWorlds buildStudyWorlds(const RunSpec& spec, const StudySetup& setup)
+{
+  RandomSceneOptions scene_options;
+  scene_options.other_objects = setup.other_objects;
+  StudyWorlds w;
+  w.truth = makeRandomScene(spec.scene_seed, scene_options);
+  w.planning = makePlanningScene(w.truth, spec.level, spec.scene_seed);
+  w.execution_model = WorldModel::build(w.truth, setup.execution_world, "execution world");
+  w.planning_model = WorldModel::build(w.planning, setup.planning_world, "planning world");
+  return w;
+}
+
+RunRecord runExperiment(const RunSpec& spec, const StudySetup& setup, const PlannerOptions& planner_options,
                         const RunHooks& hooks, const std::string& trace_dir)
 {
-  const Scene truth = makeRandomScene(spec.scene_seed);
-  const Scene planning = makePlanningScene(truth, spec.level, spec.scene_seed);
-  const auto true_model = WorldModel::build(truth, world_options, "execution world");
-  const auto planning_model = WorldModel::build(planning, world_options, "planning world");
+  const StudyWorlds worlds = buildStudyWorlds(spec, setup);
+  const Scene& truth = worlds.truth;
+  const Scene& planning = worlds.planning;
+  const auto& true_model = worlds.execution_model;
+  const auto& planning_model = worlds.planning_model;
   Pbsto planner(planning_model, planner_options, planning_model->targetIndex());
   SimExecutionWorld execution(true_model, planning, executionVelocityNoise(spec.level), spec.scene_seed * 7919 + 1);
 

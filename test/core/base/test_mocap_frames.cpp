@@ -28,6 +28,25 @@ TEST(MocapFrames, APivotOffsetIsTakenInTheObjectsOwnFrame)
   EXPECT_TRUE(back.position.isApprox(pivot.position, 1e-12));
 }
 
+// What the emulator publishes (the pivot, in a world where the table stands
+// turned and raised) and what the estimator recovers (through the table's
+// pose, then the pivot): the object's centre in the table frame.
+TEST(MocapFrames, AWorldPoseOfAPivotComesBackAsTheCentreInTheTableFrame)
+{
+  RigidPose table_in_world;
+  table_in_world.position = Eigen::Vector3d(2.0, -1.0, 0.74);
+  table_in_world.orientation = yaw(0.5);
+  RigidPose centre;
+  centre.position = Eigen::Vector3d(0.12, -0.05, 0.03);
+  centre.orientation = yaw(-1.2);
+  const Eigen::Vector3d pivot_in_object(0.0, 0.0, 0.03);  // on the top face of a 6 cm object
+  const RigidPose published = table_in_world * pivotFromCentre(centre, pivot_in_object);
+  EXPECT_NEAR(published.position.z(), 0.74 + 0.06, 1e-12) << "the top face, in the world";
+  const RigidPose recovered = centreFromPivot(inverse(table_in_world) * published, pivot_in_object);
+  EXPECT_TRUE(recovered.position.isApprox(centre.position, 1e-12));
+  EXPECT_TRUE(recovered.orientation.isApprox(centre.orientation, 1e-12));
+}
+
 TEST(MocapFrames, ABodysOwnPivotComesBeforeTheRule)
 {
   PivotOffsets pivots;

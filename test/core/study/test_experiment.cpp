@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <fstream>
 
+#include <mujoco/mujoco.h>
+
 #include "grasp_in_clutter/core/study/experiment.h"
 #include "test_helpers.h"
 
@@ -100,6 +102,48 @@ TEST(ExperimentTool, RunsResumesAndSummarises)
   EXPECT_EQ(WEXITSTATUS(std::system(bad_level.c_str())), 2);
   std::remove(out.c_str());
   std::remove((out + ".summary").c_str());
+}
+
+// --execution-world-config: the execution world gets its own physics and the
+// planner keeps the planning world's; --objects sizes both scenes.
+TEST(ExperimentSetup, TheExecutionWorldsPhysicsReachesOnlyTheExecutionWorld)
+{
+  StudySetup setup(test::worldOptions());
+  setup.execution_world.physics.timestep = 0.005;
+  setup.execution_world.physics.contact_timeconst = 0.02;
+  setup.execution_world.physics.table_friction = 0.2;
+  setup.other_objects = 20;
+  const StudyWorlds w = buildStudyWorlds({4, UncertaintyLevel::kLow, Strategy::kOnlineReplanning}, setup);
+  EXPECT_DOUBLE_EQ(w.execution_model->model()->opt.timestep, 0.005);
+  EXPECT_DOUBLE_EQ(w.planning_model->model()->opt.timestep, test::worldOptions().physics.timestep);
+  EXPECT_EQ(w.truth.objects.size(), 21u);
+  EXPECT_EQ(w.planning.objects.size(), 21u);
+  const int table = mj_name2id(w.execution_model->model(), mjOBJ_GEOM, "table");
+  EXPECT_DOUBLE_EQ(w.execution_model->model()->geom_friction[3 * table], 0.2);
+  EXPECT_DOUBLE_EQ(w.planning_model->model()->geom_friction[3 * table], test::worldOptions().physics.table_friction);
+}
+
+// The tool reads the file (a bad one is an error naming it) and passes it on.
+TEST(ExperimentTool, ReadsTheExecutionWorldConfigAndTheObjects)
+{
+  const std::string out = ::testing::TempDir() + "/exec_world.csv";
+  std::remove(out.c_str());
+  const std::string bad_file = ::testing::TempDir() + "/no_such_world.yaml";
+  const std::string bad = std::string(GIC_EXPERIMENT_BIN) + " --scenes 1 --levels none --planners OR --out " + out +
+                          " --execution-world-config " + bad_file + " > /dev/null 2> " + out + ".err";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 1);
+  std::ifstream err(out + ".err");
+  const std::string message(std::istreambuf_iterator<char>(err), {});
+  EXPECT_NE(message.find("no_such_world.yaml"), std::string::npos) << message;
+  const std::string too_many = std::string(GIC_EXPERIMENT_BIN) +
+                               " --scenes 1 --levels none --planners OR --objects 500 --out " + out + " > /dev/null 2> " +
+                               out + ".err";
+  EXPECT_EQ(WEXITSTATUS(std::system(too_many.c_str())), 1);
+  std::ifstream err2(out + ".err");
+  const std::string message2(std::istreambuf_iterator<char>(err2), {});
+  EXPECT_NE(message2.find("500 other objects do not fit"), std::string::npos) << message2;
+  std::remove(out.c_str());
+  std::remove((out + ".err").c_str());
 }
 
 TEST(ExperimentSummary, CountsSuccessesPerLevelAndPlanner)

@@ -23,6 +23,10 @@ struct RigidPose
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
 
+// Poses as transforms: a * b is b (in a's frame) in a's parent frame.
+RigidPose operator*(const RigidPose& a, const RigidPose& b);
+RigidPose inverse(const RigidPose& pose);
+
 // pivot_in_object: where the rigid body's pivot sits in the object's own
 // frame, measured from the object's centre (config/mocap.yaml, pivots). The
 // rigid body's axes are the object's (create it in Motive with the object

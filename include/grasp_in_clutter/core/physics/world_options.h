@@ -34,6 +34,11 @@ struct PhysicsOptions
   // stall effort is then its damping times the commanded velocity).
   double servo_force_limit = 0.0;
   double servo_torque_limit = 0.0;
+  // Ours: MuJoCo 2.2 keeps contacts and constraint rows in buffers of a fixed
+  // size and drops what does not fit with a warning (contact or constraint
+  // buffer full), so a step of a full table fails. They are sized from the
+  // scene (contactBuffers in mjcf.h): this many contacts per object.
+  int contacts_per_object = 12;
 };
 
 struct TaskRegionOptions

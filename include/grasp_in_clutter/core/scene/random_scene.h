@@ -11,7 +11,7 @@ namespace gic
 
 struct RandomSceneOptions
 {
-  int other_objects = 15;  // the paper: 15 objects besides the target
+  int other_objects = 15;  // the paper: 15 objects besides the target (make_scene, experiment --objects)
   // Footnote ranges (uniform).
   double box_extent_min = 0.03, box_extent_max = 0.05;
   double box_height_min = 0.036, box_height_max = 0.04;
@@ -34,8 +34,9 @@ struct RandomSceneOptions
 };
 
 // The target is objects[0], named "target"; the others object_1..object_N.
-// Throws std::runtime_error if the objects cannot be placed (not with the
-// paper's numbers).
+// Throws std::runtime_error, saying how many it placed, if the objects do not
+// fit (each gets 10000 tries at a free spot; about 40 fit on the paper's
+// table).
 Scene makeRandomScene(std::uint64_t seed, const RandomSceneOptions& options = {});
 
 }  // namespace gic

@@ -5,11 +5,13 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include "grasp_in_clutter/core/physics/world_model.h"
 #include "grasp_in_clutter/core/physics/world_options.h"
 #include "grasp_in_clutter/core/planning/planner_options.h"
 #include "grasp_in_clutter/core/planning/replanning.h"
@@ -35,11 +37,33 @@ struct RunRecord
   double replan_s_sum = 0, replan_s_sumsq = 0;
 };
 
+// What the runs of a study share besides the planner: the size of the random
+// scenes and the physics of the two worlds.
+struct StudySetup
+{
+  // The paper's study: 15 other objects, one physics for both worlds.
+  // Implicit, so that a WorldOptions reads as that study's setup.
+  StudySetup(const WorldOptions& world) : planning_world(world), execution_world(world) {}  // NOLINT
+
+  int other_objects = 15;       // experiment --objects
+  WorldOptions planning_world;  // --world-config: the planner's model
+  WorldOptions execution_world; // --execution-world-config: the "real" world the plan runs in
+};
+
+// A run's two worlds: the random scene's truth with the execution world's
+// physics, the planning scene of the level with the planning world's.
+struct StudyWorlds
+{
+  Scene truth, planning;
+  std::shared_ptr<const WorldModel> execution_model, planning_model;
+};
+StudyWorlds buildStudyWorlds(const RunSpec& spec, const StudySetup& setup);
+
 // The planning world of scene_seed at the level is drawn with seed scene_seed;
 // the execution noise and PBSTO's noise are seeded from it too, so a run is
 // reproducible (up to the wall-clock times). A non-empty trace_dir gets the
 // run's trace (RunTrace) as <trace_dir>/<scene>_<level>_<planner>.json.
-RunRecord runExperiment(const RunSpec& spec, const WorldOptions& world, const PlannerOptions& planner,
+RunRecord runExperiment(const RunSpec& spec, const StudySetup& setup, const PlannerOptions& planner,
                         const RunHooks& hooks = {}, const std::string& trace_dir = "");
 
 // CSV: one header, one row per run.
