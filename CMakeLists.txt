@@ -215,6 +215,8 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/robot_vrpn.test DEPENDENCIES test_robot)
     add_rostest(test/ros/robot_faults.test DEPENDENCIES test_robot)
     add_rostest(test/ros/robot_lying_down.test DEPENDENCIES test_robot)
+    add_rostest(test/ros/robot_static_table.test DEPENDENCIES test_robot)
+    add_rostest(test/ros/robot_z_up.test DEPENDENCIES test_robot)
   endif()
   target_compile_definitions(test_start_up PRIVATE GIC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(test_core PRIVATE

@@ -81,9 +81,19 @@ void faultEndsTheGoal(const std::function<void()>& inject, const std::string& ca
   EXPECT_FALSE(rig->moving()) << "the base moves with the e-stop pressed";
 }
 
+// Through the drivers' frames, names and pivots, the estimator's world
+// state is the simulator's: the robot within 1 mm, each object within 5 cm
+// (the planning scene's sizes differ from the truth's at low uncertainty).
+TEST(RobotLaunch, TheWorldStateIsTheGroundTruth)
+{
+  EXPECT_TRUE(rig->waitFor([] { return rig->scene.inStep(); }, 30.0))
+      << "the estimator's world state never matched the ground truth";
+}
+
 TEST(RobotLaunch, GraspsAndHoldsTheTarget)
 {
   ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
+  ASSERT_TRUE(rig->waitFor([] { return rig->scene.inStep(); }, 30.0)) << "the world state is not the ground truth";
   const GraspInClutterResult r = rig->run(0);
   EXPECT_EQ(r.outcome, GraspInClutterResult::SUCCEEDED) << r.message;
   EXPECT_TRUE(r.grasped);
@@ -144,6 +154,18 @@ TEST(RobotLaunch, AnObjectLyingDownIsRefusedByName)
   EXPECT_NE(r.message.find("not upright"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("axis"), std::string::npos) << r.message;
   EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(sent); }, 0.5));
+  EXPECT_FALSE(rig->moving());
+}
+
+// Motive set to stream Z-up while mocap_optitrack swaps y and z anyway, with
+// the table at a fixed pose in world: every object lies on its side.
+TEST(RobotLaunch, AZUpStreamIsRefusedNamingTheAxisConvention)
+{
+  ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
+  const GraspInClutterResult r = rig->run(0);
+  EXPECT_EQ(r.outcome, GraspInClutterResult::STATE_FAULT) << r.message;
+  EXPECT_NE(r.message.find("not upright"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("mocap_optitrack swaps y and z"), std::string::npos) << r.message;
   EXPECT_FALSE(rig->moving());
 }
 
