@@ -124,6 +124,9 @@ add_library(grasp_in_clutter_nodelets
 )
 target_link_libraries(grasp_in_clutter_nodelets grasp_in_clutter_core ${catkin_LIBRARIES})
 target_compile_options(grasp_in_clutter_nodelets PRIVATE -Wall -Wextra)
+# A plugin with a missing symbol fails here, not when a manager loads it (a
+# symbol lookup error kills the manager with every nodelet in it).
+target_link_options(grasp_in_clutter_nodelets PRIVATE -Wl,--no-undefined)
 add_dependencies(grasp_in_clutter_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 
 # The Robotiq 2F adapter (and the emulator of its driver) speak the driver's
@@ -137,8 +140,9 @@ if(robotiq_2f_gripper_control_FOUND)
     src/ros/robotiq_emulator_nodelet.cpp
   )
   target_include_directories(grasp_in_clutter_robotiq PRIVATE ${robotiq_2f_gripper_control_INCLUDE_DIRS})
-  target_link_libraries(grasp_in_clutter_robotiq grasp_in_clutter_core ${catkin_LIBRARIES})
+  target_link_libraries(grasp_in_clutter_robotiq grasp_in_clutter_nodelets ${catkin_LIBRARIES})
   target_compile_options(grasp_in_clutter_robotiq PRIVATE -Wall -Wextra)
+  target_link_options(grasp_in_clutter_robotiq PRIVATE -Wl,--no-undefined)
   add_dependencies(grasp_in_clutter_robotiq ${catkin_EXPORTED_TARGETS})
   install(TARGETS grasp_in_clutter_robotiq LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 else()

@@ -45,6 +45,27 @@ PivotOffsets pivotParams(const ros::NodeHandle& nh)
   return pivots;
 }
 
+RobotiqOptions robotiqParams(const ros::NodeHandle& nh)
+{
+  RobotiqOptions o;
+  o.max_opening = positiveParam(nh, "robotiq/max_opening", o.max_opening);
+  o.open_byte = param(nh, "robotiq/open_byte", o.open_byte);
+  o.closed_byte = param(nh, "robotiq/closed_byte", o.closed_byte);
+  o.speed = param(nh, "robotiq/speed", o.speed);
+  o.force = param(nh, "robotiq/force", o.force);
+  o.min_write_period = positiveParam(nh, "robotiq/min_write_period", o.min_write_period);
+  o.close_threshold = positiveParam(nh, "robotiq/close_threshold", o.close_threshold);
+  try
+  {
+    validate(o);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(nh.resolveName("robotiq") + ": " + e.what());
+  }
+  return o;
+}
+
 std::string bodyTopic(const std::string& format, const std::string& body)
 {
   const std::string key = "{body}";

@@ -55,21 +55,7 @@ private:
   {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    options_.max_opening = positiveParam(pnh, "robotiq/max_opening", options_.max_opening);
-    options_.open_byte = param(pnh, "robotiq/open_byte", options_.open_byte);
-    options_.closed_byte = param(pnh, "robotiq/closed_byte", options_.closed_byte);
-    options_.speed = param(pnh, "robotiq/speed", options_.speed);
-    options_.force = param(pnh, "robotiq/force", options_.force);
-    options_.min_write_period = positiveParam(pnh, "robotiq/min_write_period", options_.min_write_period);
-    options_.close_threshold = positiveParam(pnh, "robotiq/close_threshold", options_.close_threshold);
-    try
-    {
-      validate(options_);
-    }
-    catch (const std::invalid_argument& e)
-    {
-      throw std::invalid_argument(pnh.resolveName("robotiq") + ": " + e.what());
-    }
+    options_ = robotiqParams(pnh);
     gate_.emplace(options_.min_write_period);
     estop_ = std::make_unique<EStopButton>(nh, "robotiq adapter");
     output_pub_ = nh.advertise<RobotiqOutput>("Robotiq2FGripperRobotOutput", 1);

@@ -45,10 +45,7 @@ private:
   {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    options_.max_opening = positiveParam(pnh, "robotiq/max_opening", options_.max_opening);
-    options_.open_byte = param(pnh, "robotiq/open_byte", options_.open_byte);
-    options_.closed_byte = param(pnh, "robotiq/closed_byte", options_.closed_byte);
-    validate(options_);
+    options_ = robotiqParams(pnh);
     activation_time_ = positiveParam(pnh, "activation_time", 1.0);
     stall_time_ = positiveParam(pnh, "stall_time", 0.3);
     status_pub_ = nh.advertise<RobotiqInput>("Robotiq2FGripperRobotInput", 1);

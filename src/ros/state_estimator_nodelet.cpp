@@ -356,11 +356,17 @@ private:
     }
     state_pub_.publish(msg);
 
+    broadcastFrames(msg.header, gripper, x);
+  }
+
+  // tf: the gripper and every object in the table frame.
+  void broadcastFrames(const std_msgs::Header& header, const PlanarPose2& gripper, const WorldState& x)
+  {
     std::vector<geometry_msgs::TransformStamped> transforms;
     auto frame = [&](const std::string& child, const Eigen::Vector3d& p, const Eigen::Quaterniond& q)
     {
       geometry_msgs::TransformStamped t;
-      t.header = msg.header;
+      t.header = header;
       t.child_frame_id = child;
       t.transform.translation.x = p.x();
       t.transform.translation.y = p.y();

@@ -9,6 +9,7 @@
 
 #include "grasp_in_clutter/core/base/base_transform.h"
 #include "grasp_in_clutter/core/base/mocap_frames.h"
+#include "grasp_in_clutter/core/base/robotiq_registers.h"
 
 namespace gic::ros_bridge
 {
@@ -56,6 +57,10 @@ inline RigidPose rigidParam(const ros::NodeHandle& nh, const std::string& name)
 
 // pivot (top or centre) and pivots ({body: [x, y, z]}) of config/mocap.yaml.
 PivotOffsets pivotParams(const ros::NodeHandle& nh);
+
+// robotiq: {max_opening, open_byte, closed_byte, speed, force,
+// min_write_period, close_threshold} of config/robot.yaml, validated.
+RobotiqOptions robotiqParams(const ros::NodeHandle& nh);
 
 // A rigid body's pose topic: `format` with {body} replaced
 // (mocap_node/{body}/pose for mocap_optitrack, vrpn_client_node/{body}/pose

@@ -94,6 +94,22 @@ bool footprintsOverlap(const ObjectSpec& a, const ObjectSpec& b, double clearanc
   return a.shape == Shape::kBox ? boxCircleOverlap(a, b, clearance) : boxCircleOverlap(b, a, clearance);
 }
 
+namespace
+{
+// More objects than the table holds: said before the first overlap they make.
+void requireObjectsFit(const Scene& scene, const std::string& source)
+{
+  double footprints = 0.0;
+  for (const ObjectSpec& o : scene.objects)
+    footprints += o.shape == Shape::kBox ? o.extent_x * o.extent_y : M_PI * o.radius * o.radius;
+  const double table = scene.table.size_x * scene.table.size_y;
+  if (footprints > table)
+    throw InputError(source, "objects",
+                     std::to_string(scene.objects.size()) + " objects do not fit on the table: their footprints cover " +
+                         std::to_string(footprints) + " m^2, the table " + std::to_string(table) + " m^2");
+}
+}  // namespace
+
 void validateScene(const Scene& scene, const std::string& source)
 {
   requirePositive(scene.table.size_x, source, "table.size_x");
@@ -135,15 +151,7 @@ void validateScene(const Scene& scene, const std::string& source)
     if (std::abs(o.pose.x) > 0.5 * scene.table.size_x || std::abs(o.pose.y) > 0.5 * scene.table.size_y)
       throw InputError(source, field + ".pose", "the object's centre is off the table");
   }
-  // More objects than the table holds: said before the first overlap it makes.
-  double footprints = 0.0;
-  for (const ObjectSpec& o : scene.objects)
-    footprints += o.shape == Shape::kBox ? o.extent_x * o.extent_y : M_PI * o.radius * o.radius;
-  const double table = scene.table.size_x * scene.table.size_y;
-  if (footprints > table)
-    throw InputError(source, "objects",
-                     std::to_string(scene.objects.size()) + " objects do not fit on the table: their footprints cover " +
-                         std::to_string(footprints) + " m^2, the table " + std::to_string(table) + " m^2");
+  requireObjectsFit(scene, source);
   for (size_t i = 0; i < scene.objects.size(); ++i)
     for (size_t j = i + 1; j < scene.objects.size(); ++j)
       if (footprintsOverlap(scene.objects[i], scene.objects[j]))
