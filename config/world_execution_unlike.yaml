@@ -10,7 +10,10 @@ physics:
   timestep: 0.005
   solver_iterations: 20
   solver_tolerance: 1.0e-8
-  contact_timeconst: 0.01  # s: stiffer contacts (2 x the timestep, the least MuJoCo allows)
+  # stiffer contacts than the planner's 0.05 s; at 0.01 s (2 x the step, the
+  # stiffest MuJoCo allows) resting cylinders tumble over on their own
+  # (docs/study.md, "Physics unlike the planner's")
+  contact_timeconst: 0.02
   multiccd: true        # several contacts per convex pair: cylinders stand still
   table_friction: 0.2   # twice the planner's
   # The most the velocity servos (models/robot.xml) push with. Without a limit
