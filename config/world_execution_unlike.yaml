@@ -4,10 +4,7 @@
 # config/world.yaml. The planner keeps config/world.yaml. README, "Physics
 # unlike the planner's".
 physics:
-  # 20 ms (50 steps per 1 s action): half the planner's rollout cost of 10 ms, and
-  # still objects at rest drift < 1 mm in 10 s and the 60 s random-control run
-  # shows no warning or NaN (test/core/physics/test_physics.cpp), with contact_timeconst 0.05.
-  timestep: 0.005
+  timestep: 0.005         # s: 4 x finer than the planner's 0.02
   solver_iterations: 20
   solver_tolerance: 1.0e-8
   # stiffer contacts than the planner's 0.05 s; at 0.01 s (2 x the step, the
