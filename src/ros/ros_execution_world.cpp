@@ -154,6 +154,7 @@ WorldState RosExecutionWorld::observe()
   WorldState x;
   std::string problem;
   if (!fromMessage(*msg, *model_, x, problem)) throw std::runtime_error(problem);
+  model_->seatUprightObjects(x);  // as the study's execution world reports them
   return x;
 }
 

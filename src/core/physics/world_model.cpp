@@ -200,6 +200,12 @@ bool WorldModel::clutterBeforeObject(const WorldState& state, int object, double
   return false;
 }
 
+void WorldModel::seatUprightObjects(WorldState& state) const
+{
+  for (int i = 0; i < objectCount() && i < static_cast<int>(state.objects.size()); ++i)
+    if (state.objects[i].tilt() < kUprightTilt) state.objects[i].position.z() = 0.5 * scene().objects[i].height;
+}
+
 bool WorldModel::objectOffTable(const WorldState& state, int object) const
 {
   const Eigen::Vector3d& p = state.objects[object].position;

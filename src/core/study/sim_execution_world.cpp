@@ -29,7 +29,7 @@ WorldState SimExecutionWorld::observe()
   {
     // Only an upright object stands on its base; shifting a tilted or fallen
     // one could push it into the table, and the planning physics then blows up.
-    if (x.objects[i].tilt() < 0.3) x.objects[i].position.z() += height_offset_[i];
+    if (x.objects[i].tilt() < WorldModel::kUprightTilt) x.objects[i].position.z() += height_offset_[i];
   }
   return x;
 }

@@ -196,6 +196,21 @@ TEST(World, ClosingOnTheTargetTouchesItWithBothFingers)
   EXPECT_NEAR(world.state().robot[kGripperOpening], 0.07, 0.003);
 }
 
+// A measured height (a mocap pivot, a size estimate) does not float or sink
+// an upright object in the planning world; a tilted one keeps its pose.
+TEST(WorldModel, UprightObjectsAreSeatedAtHalfTheirHeight)
+{
+  const auto model = buildTwoObjects();
+  WorldState x = model->initialState();
+  x.objects[0].position.z() += 0.02;
+  x.objects[1].position.z() -= 0.01;
+  x.objects[1].orientation = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX());  // tilted past 0.3 rad
+  const double tilted_z = x.objects[1].position.z();
+  model->seatUprightObjects(x);
+  EXPECT_DOUBLE_EQ(x.objects[0].position.z(), 0.5 * model->scene().objects[0].height);
+  EXPECT_DOUBLE_EQ(x.objects[1].position.z(), tilted_z);
+}
+
 TEST(World, NonFiniteControlIsRefused)
 {
   const auto model = buildTwoObjects();

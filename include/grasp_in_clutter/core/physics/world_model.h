@@ -69,6 +69,12 @@ public:
   // (docs/notebook/levers.md, "Clutter before the target").
   bool clutterBeforeObject(const WorldState& state, int object, double reach = 0.0) const;
   bool objectOffTable(const WorldState& state, int object) const;
+  // An observed state as this model holds it: an upright object (tilted less
+  // than kUprightTilt) stands on its base at half its height in this model's
+  // scene, whatever height the measurement gave (a mocap pivot, a scene's
+  // size estimate); the planning physics would otherwise drop or lift it.
+  void seatUprightObjects(WorldState& state) const;
+  static constexpr double kUprightTilt = 0.3;  // rad
   bool objectToppled(const WorldState& state, int object) const;
   // Names of the objects off the table, in scene order.
   std::vector<std::string> objectsOffTable(const WorldState& state) const;
