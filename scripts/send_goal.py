@@ -13,7 +13,7 @@ from grasp_in_clutter.msg import GraspInClutterAction, GraspInClutterGoal, Grasp
 
 OUTCOMES = {getattr(GraspInClutterResult, n): n for n in
             ["UNKNOWN", "SUCCEEDED", "TIMED_OUT", "OBJECT_DROPPED", "INVALID_GOAL", "NO_STATE", "PREEMPTED",
-             "PLANNER_ERROR", "E_STOPPED", "NOT_HELD"]}
+             "PLANNER_ERROR", "E_STOPPED", "NOT_HELD", "STATE_FAULT"]}
 
 
 def main():
@@ -42,8 +42,9 @@ def main():
     if r is None:
         print("no result")
         return 1
-    print("outcome: %s (%s)\n  grasped: %s, re-plans %d, execution cost %.3g, elapsed %.1f s, initial plan %.2f s"
-          % (OUTCOMES.get(r.outcome, r.outcome), r.message, r.grasped, r.replans, r.execution_cost,
+    print("outcome: %s (%s)\n  grasped: %s (the gripper's own gOBJ: %s), re-plans %d, execution cost %.3g, "
+          "elapsed %.1f s, initial plan %.2f s"
+          % (OUTCOMES.get(r.outcome, r.outcome), r.message, r.grasped, r.object_detected, r.replans, r.execution_cost,
              r.elapsed.to_sec(), r.initial_planning_time.to_sec()))
     return 0 if r.outcome == GraspInClutterResult.SUCCEEDED else 1
 
