@@ -88,9 +88,9 @@ private:
       m.data = object;
       object_pub_.publish(m);
     }
-    active_ = status.gSTA == 3;
-    if (activation_ == Activation::kUnknown) activation_ = active_ ? Activation::kActive : Activation::kResetSent;
-    if (activation_ == Activation::kActivating && active_)
+    const bool active = status.gSTA == 3;
+    if (activation_ == Activation::kUnknown) activation_ = active ? Activation::kActive : Activation::kResetSent;
+    if (activation_ == Activation::kActivating && active)
     {
       activation_ = Activation::kActive;
       NODELET_INFO("robotiq_adapter: the gripper is active");
@@ -144,7 +144,7 @@ private:
   std::optional<RobotiqCommandGate> gate_;
   std::optional<uint8_t> target_, position_;  // the byte to write; gPO
   Activation activation_ = Activation::kUnknown;
-  bool reset_written_ = false, active_ = false, object_detected_ = false;
+  bool reset_written_ = false, object_detected_ = false;
   std::unique_ptr<EStopButton> estop_;
   ros::Publisher output_pub_, opening_pub_, object_pub_;
   ros::Subscriber input_sub_, command_sub_;  // after what they write, so destroyed before it
