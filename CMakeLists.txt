@@ -61,6 +61,7 @@ add_library(grasp_in_clutter_core
   # physics/: the MuJoCo model, world and state
   src/core/physics/mjcf.cpp
   src/core/physics/random_drive.cpp
+  src/core/physics/frozen_objects.cpp
   src/core/physics/world.cpp
   src/core/physics/world_model.cpp
   src/core/physics/world_options.cpp
@@ -168,6 +169,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/scene/test_random_scene.cpp
     test/core/scene/test_uncertainty.cpp
     test/core/physics/test_dense_scenes.cpp
+    test/core/physics/test_frozen_objects.cpp
     test/core/physics/test_world.cpp
     test/core/physics/test_physics.cpp
     test/core/physics/test_servos.cpp

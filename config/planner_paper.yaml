@@ -18,6 +18,7 @@ feasibility:
   clear_reach: 0         # its reach past the fingertips
 pbsto:
   update: best           # the weighted mean competes with the best of K
+  freeze_margin: 0       # objects out of reach frozen in a rollout
 replan:
   fresh_line: false      # a fresh straight line beside line 11's warm start
   grasp_attempts: 1      # closings before NOT_HELD

@@ -13,6 +13,9 @@
 //                       the same over Alg. 2 line 12's re-plans alone
 //   fresh_plan_p50_s    over the fresh plans after a back-off (ours,
 //                       feasibility.backoff_iterations); replan_* counts both
+//   mean_contacts       contacts per physics step of the planner's rollouts
+//                       (fewer with pbsto.freeze_margin), against
+//   full_model_mean_contacts  the same steps with every object simulated
 //   seconds_per_rollout_action
 //                       iteration_ms / (K * actions): the wall time one
 //                       simulated action costs on the pool; the study charges
@@ -80,6 +83,7 @@ struct Micro
 {
   double step_us = 0, rollout_ms = 0, iteration_ms = 0;
   int steps = 0, actions = 0, threads = 0;
+  double full_contacts = 0, rollout_contacts = 0;  // mean contacts per physics step
 };
 
 // With a threshold nothing reaches, so that no rollout is cut short.
@@ -92,6 +96,14 @@ Micro microBenchmarks(const gic::StudySetup& setup, gic::PlannerOptions options,
   gic::Pbsto planner(model, options, model->targetIndex());
   gic::World scratch(model);
   const gic::WorldState x0 = scratch.state();
+  gic::World planning(model);  // a planner worker's world: frozen as the planner freezes
+  if (options.pbsto.freeze_margin > 0.0)
+  {
+    planning.enableFreezing(options.pbsto.freeze_margin);
+    planning.freezeOutOfReach();
+  }
+  const gic::Snapshot planning_start = planning.snapshot();
+  long long full_steps = 0, full_contacts = 0;
   const auto controls = gic::straightLineControls(*model, x0, model->targetIndex(), options.replan.initial_actions,
                                                   options.replan.initial_speed, 1.0);
   Micro m;
@@ -108,14 +120,19 @@ Micro microBenchmarks(const gic::StudySetup& setup, gic::PlannerOptions options,
     for (const gic::Control& u : controls)
     {
       d->ctrl[0] = u[0], d->ctrl[1] = u[1], d->ctrl[2] = u[2];
-      for (int s = 0; s < model->stepsFor(1.0); ++s) mj_step(model->model(), d);
+      for (int s = 0; s < model->stepsFor(1.0); ++s)
+      {
+        mj_step(model->model(), d);
+        ++full_steps;
+        full_contacts += d->ncon;
+      }
     }
     step_us.push_back(1e6 * seconds(t) / m.steps);
 
     gic::Trajectory trajectory;
     trajectory.controls = controls;
     t = Clock::now();
-    planner.rollout(scratch, start, trajectory, false);
+    planner.rollout(planning, planning_start, trajectory, false);
     rollout_ms.push_back(1e3 * seconds(t));
 
     constexpr int kIterations = 5;
@@ -129,6 +146,8 @@ Micro microBenchmarks(const gic::StudySetup& setup, gic::PlannerOptions options,
   m.step_us = quantile(step_us, 0.5);
   m.rollout_ms = quantile(rollout_ms, 0.5);
   m.iteration_ms = quantile(iteration_ms, 0.5);
+  m.full_contacts = static_cast<double>(full_contacts) / full_steps;
+  m.rollout_contacts = planner.contactCount().mean();
   return m;
 }
 
@@ -180,11 +199,12 @@ int main(int argc, char** argv)
       "\"replan_p95_s\": %.4f, \"initial_plan_p50_s\": %.3f, \"or_runs\": %d, "
       "\"rollouts_per_replan\": %.0f, \"seconds_per_rollout_action\": %.6f, "
       "\"line12_replans\": %zu, \"line12_replan_p50_s\": %.4f, \"line12_replan_p95_s\": %.4f, "
-      "\"fresh_plans\": %zu, \"fresh_plan_p50_s\": %.4f}\n",
+      "\"fresh_plans\": %zu, \"fresh_plan_p50_s\": %.4f, \"mean_contacts\": %.1f, "
+      "\"full_model_mean_contacts\": %.1f}\n",
       m.threads, K, m.steps, m.step_us, m.rollout_ms, m.iteration_ms, K * m.rollout_ms / (m.threads * m.iteration_ms),
       m.rollout_ms / (m.steps * m.step_us / 1000.0), r.replans.size(), quantile(r.replans, 0.5),
       quantile(r.replans, 0.95), quantile(r.initial, 0.5), args.runs, quantile(r.replan_rollouts, 0.5),
       m.iteration_ms / 1000.0 / (K * static_cast<double>(m.actions)), r.line12.size(), quantile(r.line12, 0.5),
-      quantile(r.line12, 0.95), r.fresh.size(), quantile(r.fresh, 0.5));
+      quantile(r.line12, 0.95), r.fresh.size(), quantile(r.fresh, 0.5), m.rollout_contacts, m.full_contacts);
   return 0;
 }

@@ -57,6 +57,7 @@ public:
   // next control) while a late re-plan is still running; until this is
   // called, the action's own control.
   void setFollowUp(const Control& next) override;
+  bool timeRunsWhilePlanning() const override { return true; }
 
   // Set from the action server's thread: ends execute() early.
   void requestStop(bool stop) { stop_requested_ = stop; }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 namespace gic
 {
@@ -69,6 +70,7 @@ void World::readState(WorldState& state) const
 
 void World::setState(const WorldState& state)
 {
+  if (frozen_) frozen_->setFrozen({}, data_);  // first: waking moves an object, the state puts it back
   mjtNum* q = data_->qpos;
   for (int j = 0; j < 3; ++j) q[model_->robotQpos(j)] = state.robot[j];
   q[model_->robotQpos(3)] = q[model_->robotQpos(4)] = 0.5 * state.robot[kGripperOpening];
@@ -94,6 +96,7 @@ void World::setState(const WorldState& state)
   const int first_act = model()->nu - model()->na;
   for (int a = std::max(first_act, 3); a < model()->nu; ++a)
     data_->act[a - first_act] = 0.5 * state.robot[kGripperOpening];
+  if (frozen_) frozen_->startRollout(data_);
   mj_forward(model(), data_);
 }
 
@@ -132,11 +135,17 @@ Snapshot World::snapshot() const
   copyOut(data_->ctrl, m->nu, s.ctrl);
   copyOut(data_->qacc_warmstart, m->nv, s.qacc_warmstart);
   s.time = data_->time;
+  if (frozen_) s.frozen = frozen_->frozen();
   return s;
 }
 
 void World::restore(const Snapshot& s)
 {
+  // First: waking moves an object, the snapshot puts it back.
+  if (frozen_)
+    frozen_->setFrozen(s.frozen, data_);
+  else if (std::find(s.frozen.begin(), s.frozen.end(), 1) != s.frozen.end())
+    throw std::logic_error("World::restore: a snapshot with frozen objects into a world that does not freeze");
   std::copy(s.qpos.begin(), s.qpos.end(), data_->qpos);
   std::copy(s.qvel.begin(), s.qvel.end(), data_->qvel);
   std::copy(s.act.begin(), s.act.end(), data_->act);
@@ -144,6 +153,7 @@ void World::restore(const Snapshot& s)
   std::copy(s.qacc_warmstart.begin(), s.qacc_warmstart.end(), data_->qacc_warmstart);
   data_->time = s.time;
   std::memset(data_->warning, 0, sizeof data_->warning);
+  if (frozen_) frozen_->startRollout(data_);
   mj_forward(model(), data_);
   // mj_forward re-normalizes quaternions in qpos (a last-bit change) and its
   // constraint solver overwrites the warm start: put both back so the next
@@ -152,8 +162,22 @@ void World::restore(const Snapshot& s)
   std::copy(s.qacc_warmstart.begin(), s.qacc_warmstart.end(), data_->qacc_warmstart);
 }
 
+void World::enableFreezing(double margin)
+{
+  if (noise_beta_ > 0.0) throw std::logic_error("World::enableFreezing: an execution world (noise) does not freeze");
+  frozen_ = std::make_unique<FrozenObjects>(*model_, margin);
+  setState(state());
+}
+
+void World::freezeOutOfReach()
+{
+  if (!frozen_) throw std::logic_error("World::freezeOutOfReach: enableFreezing first");
+  frozen_->freezeOutOfReach(data_);
+}
+
 void World::setVelocityNoise(double beta, std::uint64_t seed)
 {
+  if (frozen_ && beta > 0.0) throw std::logic_error("World::setVelocityNoise: a world that freezes is noise-free");
   noise_beta_ = beta;
   noise_rng_ = Rng(seed);
 }
@@ -246,7 +270,10 @@ StepResult World::stepPhysics(const Control& u, int steps)
   {
     if (limited) limitServoEffort(u);
     mj_step(model(), data_);
+    ++contacts_.steps;
+    contacts_.contacts += data_->ncon;
     if (noise_beta_ > 0.0) addVelocityNoise();
+    if (frozen_) frozen_->wakeNear(data_);
     if (auto problem = findProblem())
     {
       result.ok = false;

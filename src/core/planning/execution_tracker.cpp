@@ -167,6 +167,14 @@ std::optional<Outcome> ExecutionTracker::executeRest()
   return std::nullopt;
 }
 
+std::optional<Outcome> ExecutionTracker::catchUp(const Control& follow_up, double overrun)
+{
+  if (!world_.timeRunsWhilePlanning()) return execute(follow_up, overrun);
+  robot_s_ += overrun;
+  observe();
+  return std::nullopt;
+}
+
 bool ExecutionTracker::targetInPregrasp() const
 {
   return planner_.graspReady(current_);

@@ -38,7 +38,11 @@ Pbsto::Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOpti
     samples_(options.pbsto.samples),
     cut_(options.pbsto.samples, 0)
 {
-  for (int w = 0; w < pool_.size(); ++w) worlds_.push_back(std::make_unique<World>(model_));
+  for (int w = 0; w < pool_.size(); ++w)
+  {
+    worlds_.push_back(std::make_unique<World>(model_));
+    if (options.pbsto.freeze_margin > 0.0) worlds_.back()->enableFreezing(options.pbsto.freeze_margin);
+  }
   // The robot's velocity limits (actuator ctrlrange); the opening rate is
   // split over two fingers.
   const mjtNum* range = model_->model()->actuator_ctrlrange;
@@ -126,6 +130,17 @@ WorldState Pbsto::predict(const WorldState& earlier, const WorldState& x, double
   if (window > 0.0) world.setVelocitiesFrom(earlier, x, window);
   if (!world.stepPhysics(u, world.worldModel().stepsFor(rest)).ok) return x;
   return world.state();
+}
+
+ContactCount Pbsto::contactCount() const
+{
+  ContactCount total;
+  for (const auto& world : worlds_)
+  {
+    total.steps += world->contactCount().steps;
+    total.contacts += world->contactCount().contacts;
+  }
+  return total;
 }
 
 bool Pbsto::reachesGoal(const WorldState& final_state, double cost) const
@@ -298,7 +313,8 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
   PbstoResult result;
   World& first = *worlds_.front();
   first.setState(x0);
-  const Snapshot start = first.snapshot();  // every rollout starts here
+  if (options_.pbsto.freeze_margin > 0.0) first.freezeOutOfReach();
+  const Snapshot start = first.snapshot();  // every rollout starts here, frozen alike
   result.plan.controls = initial;
   alternatives_.resize(alternatives.size());
   for (size_t a = 0; a < alternatives.size(); ++a) alternatives_[a].controls = alternatives[a];

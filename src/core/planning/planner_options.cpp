@@ -129,6 +129,7 @@ void readFeasibility(const YamlFields& doc, FeasibilityOptions& f)
   s.flag("reject_unsafe", f.reject_unsafe);
   s.nonNegative("backoff_distance", f.backoff_distance);
   s.atLeast("backoff_iterations", f.backoff_iterations, 0);
+  s.nonNegative("backoff_follow_speed", f.backoff_follow_speed);
   s.nonNegative("backoff_clear_distance", f.backoff_clear_distance);
   s.atLeast("stuck_replans", f.stuck_replans, 0);
   s.flag("clear_before_target", f.clear_before_target);
@@ -160,6 +161,7 @@ void readPbsto(const YamlFields& doc, PbstoOptions& p)
   s.atLeast("min_steps", p.min_steps, 1);
   s.positive("control_duration", p.control_duration);
   s.atLeast("threads", p.threads, 0);
+  s.nonNegative("freeze_margin", p.freeze_margin);
   s.finish();
 }
 

@@ -21,25 +21,34 @@ const char* strategyName(Strategy strategy)
 namespace
 {
 
+// Straight back along the gripper's heading at `speed` [m/s].
+Control backAlongHeading(const WorldState& x, double speed)
+{
+  const double heading = x.robot[kRobotRotation];
+  return Control(-speed * std::cos(heading), -speed * std::sin(heading), 0.0, 0.0);
+}
+
 // No candidate of the last PBSTO call was safe (feasibility.reject_unsafe):
 // rather than execute the least bad one, move the gripper straight back along
 // its heading, as a careful operator would, and let the caller plan afresh.
 // Ours (feasibility.backoff_clear_distance): farther, when another object is
 // between the fingers, until the fingertips are past it.
-std::optional<Outcome> backOff(const Pbsto& planner, ExecutionTracker& tracker)
+Control backOffControl(const Pbsto& planner, const WorldState& x)
 {
   const FeasibilityOptions& f = planner.options().feasibility;
   constexpr double kClearance = 0.01;  // m between the fingertips and the object left behind
   double distance = f.backoff_distance;
   if (f.backoff_clear_distance > 0.0)
   {
-    const double clear = planner.model().backOffToClearFingers(tracker.current(), planner.cost().target());
+    const double clear = planner.model().backOffToClearFingers(x, planner.cost().target());
     if (clear > 0.0) distance = std::max(distance, std::min(clear + kClearance, f.backoff_clear_distance));
   }
-  const double dt = planner.options().pbsto.control_duration;
-  const double speed = distance / dt;
-  const double heading = tracker.current().robot[kRobotRotation];
-  return tracker.execute(Control(-speed * std::cos(heading), -speed * std::sin(heading), 0.0, 0.0), dt);
+  return backAlongHeading(x, distance / planner.options().pbsto.control_duration);
+}
+
+std::optional<Outcome> backOff(const Pbsto& planner, ExecutionTracker& tracker)
+{
+  return tracker.execute(backOffControl(planner, tracker.current()), planner.options().pbsto.control_duration);
 }
 
 bool mustBackOff(const Pbsto& planner, const PbstoResult& plan)
@@ -251,16 +260,66 @@ private:
   std::optional<Outcome> backOffAndPlanAfresh()
   {
     afresh_ = false;
+    if (o_.replan.overlap) return backOffWhilePlanningAfresh();
     if (auto end = backOff(planner_, tracker_)) return end;
     if (tracker_.targetInPregrasp()) return std::nullopt;
+    return planAfresh(tracker_.current());
+  }
+
+  // Ours (replan.overlap): the back-off is scripted, so its end is predicted
+  // once it is under way, and the fresh plan is made from that prediction
+  // while it runs: the robot does not wait. A plan not ready at the back-off's
+  // end comes `overrun` seconds late (the same rule as a late re-plan); the
+  // robot goes on backing off slowly until then
+  // (feasibility.backoff_follow_speed) and the plan starts where it is.
+  std::optional<Outcome> backOffWhilePlanningAfresh()
+  {
+    const double dt = o_.pbsto.control_duration, window = o_.replan.overlap_velocity_window;
+    const double lead = dt - 2.0 * window;  // all of the back-off after its first observations
+    const Control back = backOffControl(planner_, tracker_.current());
+    if (auto end = tracker_.executeToLead(back, dt, lead, window)) return end;
+    const WorldState predicted =
+        planner_.predict(tracker_.beforeLead(), tracker_.current(), tracker_.leadWindow(), back, tracker_.leadRest());
+    const Control slow = backAlongHeading(predicted, o_.feasibility.backoff_follow_speed);
+    tracker_.setFollowUp(slow);
+    if (planner_.graspReady(predicted))  // the loop grasps, or plans afresh where the robot is
+    {
+      if (auto end = tracker_.executeRest()) return end;
+      return tracker_.targetInPregrasp() ? std::nullopt : planAfresh(tracker_.current());
+    }
+    tracker_.report(Phase::kReplanning, plan_.plan.cost, 0.0);
+    FreshStart start = freshStart(planner_.model(), predicted, target_, o_, skip_straight_, failed_);
+    skip_straight_ = false;
+    double overrun = 0.0;
+    PbstoResult fresh = tracker_.timeOverlappedFreshPlanning(
+        [&] {
+          return planner_.optimize(predicted, start.first, o_.feasibility.backoff_iterations, nextSeed(),
+                                   start.others);
+        },
+        lead, overrun);
+    if (auto end = tracker_.executeRest()) return end;
+    // As for an overlapped re-plan: a prediction that did not hold is the
+    // paper's case, a plan from the state observed.
+    if (stateDeviation(predicted, tracker_.current()) > o_.replan.state_deviation_threshold)
+    {
+      ++tracker_.result().fallback_replans;
+      return planAfresh(tracker_.current());
+    }
+    if (overrun > 0.0)
+      if (auto end = tracker_.catchUp(slow, overrun)) return end;
+    plan_ = std::move(fresh);
+    return std::nullopt;
+  }
+
+  // The fresh plan itself, from x, the robot waiting for it.
+  std::optional<Outcome> planAfresh(const WorldState& x)
+  {
     tracker_.report(Phase::kReplanning, plan_.plan.cost, 0.0);
     if (auto end = tracker_.checkBudget()) return end;
-    const WorldState& now = tracker_.current();
-    FreshStart start = freshStart(planner_.model(), now, target_, o_, skip_straight_, failed_);
+    FreshStart start = freshStart(planner_.model(), x, target_, o_, skip_straight_, failed_);
     skip_straight_ = false;
     plan_ = tracker_.timePlanning(
-        [&]
-        { return planner_.optimize(now, start.first, o_.feasibility.backoff_iterations, nextSeed(), start.others); },
+        [&] { return planner_.optimize(x, start.first, o_.feasibility.backoff_iterations, nextSeed(), start.others); },
         /*fresh=*/true);
     return std::nullopt;
   }

@@ -61,11 +61,22 @@ TEST(Pbsto, PredictedStatesMatchAReplayOfTheControls)
   Pbsto planner(scene.model, plannerOptions(2), 0);
   const PbstoResult r = planner.optimize(scene.x0, scene.controls, 5, 3);
   ASSERT_EQ(r.plan.states.size(), r.plan.controls.size() + 1);
-  World world(scene.model);
-  world.setState(scene.x0);
-  for (const Control& u : r.plan.controls) ASSERT_TRUE(world.step(u, 1.0).ok);
-  EXPECT_EQ(world.state().robot, r.plan.states.back().robot);
-  EXPECT_EQ(world.state().objects[0].position, r.plan.states.back().objects[0].position);
+  // Bit for bit in a world that freezes as a planner's worker does
+  // (pbsto.freeze_margin), and to a tenth of a millimetre in the full model.
+  World frozen(scene.model), full(scene.model);
+  frozen.enableFreezing(planner.options().pbsto.freeze_margin);
+  frozen.setState(scene.x0);
+  frozen.freezeOutOfReach();
+  full.setState(scene.x0);
+  for (const Control& u : r.plan.controls)
+  {
+    ASSERT_TRUE(frozen.step(u, 1.0).ok);
+    ASSERT_TRUE(full.step(u, 1.0).ok);
+  }
+  EXPECT_EQ(frozen.state().robot, r.plan.states.back().robot);
+  EXPECT_EQ(frozen.state().objects[0].position, r.plan.states.back().objects[0].position);
+  EXPECT_LT((full.state().robot - r.plan.states.back().robot).norm(), 1e-4);
+  EXPECT_LT((full.state().objects[0].position - r.plan.states.back().objects[0].position).norm(), 1e-4);
 }
 
 TEST(Pbsto, SameResultForAnyNumberOfThreads)

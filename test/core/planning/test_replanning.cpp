@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "grasp_in_clutter/core/planning/execution_tracker.h"
 #include "grasp_in_clutter/core/planning/replanning.h"
@@ -380,6 +381,11 @@ bool isBackOff(const Control& u, const PlannerOptions& o)
   return u[kRobotY] < -0.9 * o.feasibility.backoff_distance && u[kRobotRotation] == 0.0;
 }
 
+std::function<bool(const Control&)> isBackOffFn(const PlannerOptions& o)
+{
+  return [o](const Control& u) { return isBackOff(u, o); };
+}
+
 // A run of `strategy` from boxBeforeTheTarget: its straight back-offs, its actions, its message.
 struct BackOffCount
 {
@@ -573,6 +579,93 @@ TEST(OnlineReplanning, AReplanLongerThanTheLeadIsLateAndTheOldPlanRunsOn)
   const size_t until = std::min(plans.size() > 1 ? taken_after[1] : executed.size(), plans[0].controls.size());
   EXPECT_GE(until, 2u);
   for (size_t t = 0; t < until; ++t) EXPECT_EQ(executed[t], plans[0].controls[t]) << "action " << t;
+}
+
+// replan.overlap, a back-off (test::boxBeforeTheTarget): the fresh plan
+// after it is made while it runs. The world records whether an action is
+// under way when each plan arrives.
+class ActionWatchingWorld : public CountingWorld
+{
+public:
+  using CountingWorld::CountingWorld;
+  bool startAction(const Control& u, double duration, double run_for, std::string& problem) override
+  {
+    current = u, under_way = true, action_duration = duration;
+    return CountingWorld::startAction(u, duration, run_for, problem);
+  }
+  bool continueAction(double until, std::string& problem) override
+  {
+    if (until >= action_duration) under_way = false;
+    return CountingWorld::continueAction(until, problem);
+  }
+  Control current = Control::Zero();
+  bool under_way = false;
+  double action_duration = 0.0;
+};
+
+struct BackOffRun
+{
+  RunResult result;
+  std::vector<Control> executed;
+  int plans_during_back_off = 0, fresh_plans = 0;
+};
+
+BackOffRun runBackingOff(const PlannerOptions& o)
+{
+  const Scene scene = test::boxBeforeTheTarget();
+  const auto model = WorldModel::build(scene, test::worldOptions());
+  Pbsto planner(model, o, model->targetIndex());
+  ActionWatchingWorld world(model, scene, 0.0, 1);
+  BackOffRun run;
+  RunHooks hooks;
+  hooks.on_step = [&](const Control& u, const WorldState&) { run.executed.push_back(u); };
+  hooks.on_plan = [&](const Trajectory&)
+  { run.plans_during_back_off += world.under_way && isBackOff(world.current, o); };
+  run.result = runOnlineReplanning(planner, world, 1, hooks);
+  run.fresh_plans = static_cast<int>(std::count(run.result.replan_fresh.begin(), run.result.replan_fresh.end(), true));
+  return run;
+}
+
+bool baseStands(const Control& u)
+{
+  return u[kRobotX] == 0.0 && u[kRobotY] == 0.0 && u[kRobotRotation] == 0.0;
+}
+
+TEST(OnlineReplanning, ABackOffsFreshPlanIsMadeWhileItRuns)
+{
+  PlannerOptions o = straightLineOnly(true, 20.0);
+  o.replan.overlap = true;
+  const BackOffRun run = runBackingOff(o);
+  ASSERT_GE(run.fresh_plans, 1) << run.result.message;
+  EXPECT_EQ(run.plans_during_back_off, run.fresh_plans) << "every fresh plan arrives while its back-off runs";
+  EXPECT_EQ(run.result.late_replans, 0);
+  EXPECT_EQ(std::count_if(run.executed.begin(), run.executed.end(), isBackOffFn(o)), run.fresh_plans);
+  for (size_t t = 0; t < run.executed.size(); ++t)
+    EXPECT_FALSE(baseStands(run.executed[t])) << "action " << t << " of " << run.result.message;
+  // Blocking, the same run waits for its fresh plans after the back-off.
+  o.replan.overlap = false;
+  EXPECT_EQ(runBackingOff(o).plans_during_back_off, 0);
+}
+
+// A fresh plan that is late for the back-off's end (every rollout action
+// charged 1 s, so that every plan is late and the run times out): the
+// robot goes on backing off slowly, for as long as the plan is late, and
+// then takes it; it never stands.
+TEST(OnlineReplanning, ALateFreshPlanKeepsTheRobotBackingOffSlowly)
+{
+  PlannerOptions o = straightLineOnly(true, 60.0);
+  o.replan.overlap = true;
+  o.replan.charge_per_rollout_action = 1.0;
+  const BackOffRun run = runBackingOff(o);
+  ASSERT_GE(run.fresh_plans, 1) << run.result.message;
+  EXPECT_GE(run.result.late_replans, run.fresh_plans);
+  const double slow = o.feasibility.backoff_follow_speed;
+  const auto creeping = [&](const Control& u)
+  { return std::abs(u[kRobotY] + slow) < 1e-12 && std::abs(u[kRobotX]) < 1e-12 && u[kRobotRotation] == 0.0; };
+  EXPECT_GE(std::count_if(run.executed.begin(), run.executed.end(), creeping), run.fresh_plans);
+
+  for (size_t t = 0; t < run.executed.size(); ++t)
+    EXPECT_FALSE(baseStands(run.executed[t])) << "action " << t << " of " << run.result.message;
 }
 
 // replan.overlap_velocity_window: the prediction from the lead point starts

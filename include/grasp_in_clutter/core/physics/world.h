@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "grasp_in_clutter/core/common/rng.h"
+#include "grasp_in_clutter/core/physics/frozen_objects.h"
 #include "grasp_in_clutter/core/physics/world_model.h"
 #include "grasp_in_clutter/core/physics/world_state.h"
 
@@ -22,6 +23,14 @@ struct Snapshot
 {
   std::vector<mjtNum> qpos, qvel, act, ctrl, qacc_warmstart;
   mjtNum time = 0.0;
+  std::vector<char> frozen;  // per object (FrozenObjects); empty: none
+};
+
+// The contacts the physics steps have had: their mean says what a step costs.
+struct ContactCount
+{
+  long long steps = 0, contacts = 0;
+  double mean() const { return steps > 0 ? static_cast<double>(contacts) / steps : 0.0; }
 };
 
 struct StepResult
@@ -39,7 +48,8 @@ public:
   World& operator=(const World&) = delete;
 
   const WorldModel& worldModel() const { return *model_; }
-  const mjModel* model() const { return model_->model(); }
+  // The model stepped: the shared one, or this world's copy when it freezes.
+  const mjModel* model() const { return frozen_ ? frozen_->model() : model_->model(); }
   mjData* data() { return data_; }
   const mjData* data() const { return data_; }
   double time() const { return data_->time; }
@@ -49,7 +59,7 @@ public:
   WorldState state() const;
   // The same into an existing state, without allocating once it has the size.
   void readState(WorldState& out) const;
-  // Poses as given, all velocities zero.
+  // Poses as given, all velocities zero, every object awake.
   void setState(const WorldState& state);
   // After setState(now): the velocities of the robot's x, y, rotation and of
   // every object from the poses' change since `earlier`, `window` seconds
@@ -58,9 +68,19 @@ public:
   Snapshot snapshot() const;
   void restore(const Snapshot& snapshot);
 
+  // Ours (pbsto.freeze_margin), planning worlds only: from now on this world
+  // steps its own copy of the model, in which freezeOutOfReach() freezes the
+  // objects out of the gripper's reach (frozen_objects.h); they wake as
+  // moving bodies come near, and snapshots keep which are frozen.
+  void enableFreezing(double margin);
+  void freezeOutOfReach();
+  int frozenCount() const { return frozen_ ? frozen_->frozenCount() : 0; }
+
+  const ContactCount& contactCount() const { return contacts_; }
+
   // Eq. (3): from now on add N(0, beta^2) to the robot's x, y, rotation
   // velocities and to all six velocities of every object after each physics
-  // step. beta = 0 switches the noise off.
+  // step. beta = 0 switches the noise off. Not in a world that freezes.
   void setVelocityNoise(double beta, std::uint64_t seed);
 
   // Applies u for `duration` seconds (the paper's Delta_t). Stops early and
@@ -87,6 +107,8 @@ private:
 
   std::shared_ptr<const WorldModel> model_;
   mjData* data_ = nullptr;
+  std::unique_ptr<FrozenObjects> frozen_;
+  ContactCount contacts_;
   double noise_beta_ = 0.0;
   Rng noise_rng_{0};
 };

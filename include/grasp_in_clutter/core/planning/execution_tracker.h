@@ -4,6 +4,7 @@
 // success, closing the gripper, and the zero-velocity stop on every way out.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <string>
@@ -64,6 +65,29 @@ public:
     if (hooks_.on_plan) hooks_.on_plan(result.plan);
     return result;
   }
+
+  // Ours (replan.overlap): a fresh plan made while a back-off runs. Counted
+  // as a fresh re-plan and charged nothing to the budget: the robot does not
+  // wait for it. `overrun` [s]: how late it is for the back-off's end, its
+  // charged (or wall) time over `lead`, 0 when on time; the caller then
+  // catches up (catchUp) and uses it.
+  template <typename F>
+  PbstoResult timeOverlappedFreshPlanning(F&& plan, double lead, double& overrun)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    PbstoResult result = plan();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    overrun = std::max(0.0, charged(wall, result) - lead);
+    recordReplan(wall, result, 0.0, true);
+    result_.late_replans += overrun > 0.0;
+    result_.unstable_rollouts += result.unstable_rollouts;
+    if (hooks_.on_plan) hooks_.on_plan(result.plan);
+    return result;
+  }
+  // What the robot did while a plan came `overrun` seconds late: it ran
+  // `follow_up` (setFollowUp). A world whose time stands still while the
+  // caller plans runs it now; in one whose time runs, it already happened.
+  std::optional<Outcome> catchUp(const Control& follow_up, double overrun);
 
   // Executes u for Delta_t and observes. Returns an outcome if the run ends
   // here (an object dropped, the world failed, time ran out, a stop).

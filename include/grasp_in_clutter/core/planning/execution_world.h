@@ -52,6 +52,9 @@ public:
     pending_done_ = until;
     return part <= 0.0 || execute(pending_control_, part, problem);
   }
+  // True when the robot goes on moving while the caller plans (the ROS
+  // world); false when time stands still meanwhile (the in-process world).
+  virtual bool timeRunsWhilePlanning() const { return false; }
   // Seconds of the current action applied so far, as the world ran them.
   // The in-process world runs whole physics steps, so its parts end on the
   // step nearest the time asked for; velocities differenced from two

@@ -99,6 +99,9 @@ public:
   // them once (as mujoco_mpc's agent keeps its planner), not once per goal.
   void setTarget(int target);
 
+  // The contacts of every physics step the workers have run (benchmarks).
+  ContactCount contactCount() const;
+
   const CostModel& cost() const { return cost_; }
   const WorldModel& model() const { return *model_; }
   int threads() const { return pool_.size(); }

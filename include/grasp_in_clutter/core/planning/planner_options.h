@@ -63,6 +63,10 @@ struct PbstoOptions
   int min_steps = 2;              // n_min
   double control_duration = 1.0;  // Delta_t [s]
   int threads = 0;                // 0: one per core; results do not depend on it
+  // Ours (lever): a rollout freezes the objects farther than this from every
+  // moving body [m] and wakes them as one comes near (frozen_objects.h):
+  // the same prediction for less physics. 0: every object simulated.
+  double freeze_margin = 0.03;
 };
 
 struct ReplanOptions
@@ -112,6 +116,10 @@ struct FeasibilityOptions
   // action [m]; the plan afresh runs this many PBSTO iterations.
   double backoff_distance = 0.05;
   int backoff_iterations = 10;
+  // With replan.overlap, a fresh plan not ready at the back-off's end: the
+  // robot goes on backing off this slowly until it is [m/s], rather than
+  // stand still.
+  double backoff_follow_speed = 0.02;
   // Lever: > 0, a back-off goes farther when it must, until no other object
   // is between the fingers (WorldModel::backOffToClearFingers), at most this
   // far [m], so that an object caught before the palm is left behind.

@@ -1,0 +1,201 @@
+#include "grasp_in_clutter/core/physics/frozen_objects.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace gic
+{
+
+namespace
+{
+
+// An awake object counts as moving once it is this far from where the
+// rollout started [m]: resting objects creep less than that over a horizon.
+constexpr double kMoved = 0.001;
+
+}  // namespace
+
+FrozenObjects::FrozenObjects(const WorldModel& world, double margin) : world_(world), margin_(margin)
+{
+  const mjModel* shared = world.model();
+  const double step_reach = world.options().physics.max_object_speed * shared->opt.timestep;
+  if (!(margin > 0.0) || margin < step_reach)
+    throw std::invalid_argument("pbsto.freeze_margin: " + std::to_string(margin) +
+                                " m is less than a body can move in one physics step (physics.max_object_speed x "
+                                "timestep = " +
+                                std::to_string(step_reach) + " m)");
+  model_ = mj_copyModel(nullptr, shared);
+  std::vector<char> object_body(shared->nbody, 0);
+  for (int i = 0; i < world.objectCount(); ++i) object_body[world.objectAddress(i).body] = 1;
+  for (int g = 0; g < shared->ngeom; ++g)
+  {
+    const int body = shared->geom_bodyid[g];
+    if (body != 0 && !object_body[body]) robot_geoms_.push_back(g);
+  }
+  const int n = world.objectCount();
+  frozen_.assign(n, 0);
+  start_xy_.assign(2 * n, 0.0);
+  measureRestingHeights();
+}
+
+// An object stands on the table a little lower than half its height: the
+// contacts are soft. Measured once, on the scene's initial state settled for a
+// second, so that an upright object woken later stands where the full model
+// would have let it settle.
+void FrozenObjects::measureRestingHeights()
+{
+  mjData* d = mj_makeData(model_);
+  const WorldState initial = world_.initialState();
+  mj_resetData(model_, d);
+  for (int j = 0; j < 3; ++j) d->qpos[world_.robotQpos(j)] = initial.robot[j];
+  d->qpos[world_.robotQpos(3)] = d->qpos[world_.robotQpos(4)] = 0.5 * initial.robot[kGripperOpening];
+  for (int i = 0; i < world_.objectCount(); ++i)
+  {
+    mjtNum* p = d->qpos + world_.objectAddress(i).qpos;
+    const ObjectPose& pose = initial.objects[i];
+    p[0] = pose.position.x(), p[1] = pose.position.y(), p[2] = pose.position.z();
+    p[3] = pose.orientation.w(), p[4] = pose.orientation.x(), p[5] = pose.orientation.y(), p[6] = pose.orientation.z();
+  }
+  const int steps = world_.stepsFor(1.0);
+  for (int s = 0; s < steps; ++s) mj_step(model_, d);
+  resting_height_.resize(world_.objectCount());
+  for (int i = 0; i < world_.objectCount(); ++i) resting_height_[i] = d->qpos[world_.objectAddress(i).qpos + 2];
+  mj_deleteData(d);
+}
+
+FrozenObjects::~FrozenObjects()
+{
+  mj_deleteModel(model_);
+}
+
+double FrozenObjects::planarExtent(const mjData* d, int geom) const
+{
+  const mjtNum* size = model_->geom_size + 3 * geom;
+  const mjtNum* R = d->geom_xmat + 9 * geom;  // row-major: column j is the geom's axis j
+  const auto horizontal = [&](int axis) { return std::hypot(R[axis], R[3 + axis]); };
+  switch (model_->geom_type[geom])
+  {
+    case mjGEOM_SPHERE: return size[0];
+    case mjGEOM_CAPSULE:
+    case mjGEOM_CYLINDER: return size[0] + size[1] * horizontal(2);
+    case mjGEOM_BOX:
+    {
+      double farthest = 0.0;  // over the corners (+-1, +-1, +-1), by symmetry four
+      for (int s1 = -1; s1 <= 1; s1 += 2)
+        for (int s2 = -1; s2 <= 1; s2 += 2)
+        {
+          const double x = size[0] * R[0] + s1 * size[1] * R[1] + s2 * size[2] * R[2];
+          const double y = size[0] * R[3] + s1 * size[1] * R[4] + s2 * size[2] * R[5];
+          farthest = std::max(farthest, std::hypot(x, y));
+        }
+      return farthest;
+    }
+    default: return model_->geom_rbound[geom];
+  }
+}
+
+void FrozenObjects::freeze(int object, mjData* d)
+{
+  const WorldModel::ObjectAddress& a = world_.objectAddress(object);
+  const int first = model_->body_geomadr[a.body], count = model_->body_geomnum[a.body];
+  for (int g = first; g < first + count; ++g) model_->geom_contype[g] = model_->geom_conaffinity[g] = 0;
+  // Its weight held: it stays where it rests, as it would on the table.
+  const double mass = model_->body_subtreemass[a.body];
+  for (int k = 0; k < 3; ++k) d->xfrc_applied[6 * a.body + k] = -mass * model_->opt.gravity[k];
+  for (int k = 0; k < 6; ++k) d->qvel[a.dof + k] = 0.0;
+  frozen_[object] = 1;
+  ++frozen_count_;
+}
+
+void FrozenObjects::wake(int object, mjData* d)
+{
+  const WorldModel::ObjectAddress& a = world_.objectAddress(object);
+  const mjModel* shared = world_.model();
+  const int first = model_->body_geomadr[a.body], count = model_->body_geomnum[a.body];
+  for (int g = first; g < first + count; ++g)
+  {
+    model_->geom_contype[g] = shared->geom_contype[g];
+    model_->geom_conaffinity[g] = shared->geom_conaffinity[g];
+  }
+  for (int k = 0; k < 6; ++k) d->xfrc_applied[6 * a.body + k] = 0.0;
+  // Upright, it has been at rest all along: it stands at its settled height.
+  mjtNum* p = d->qpos + a.qpos;
+  const Eigen::Quaterniond q(p[3], p[4], p[5], p[6]);
+  const double tilt = std::acos(std::clamp((q.normalized() * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+  if (tilt < WorldModel::kUprightTilt) p[2] = resting_height_[object];
+  frozen_[object] = 0;
+  --frozen_count_;
+}
+
+void FrozenObjects::startRollout(const mjData* d)
+{
+  for (int i = 0; i < world_.objectCount(); ++i)
+  {
+    const mjtNum* p = d->qpos + world_.objectAddress(i).qpos;
+    start_xy_[2 * i] = p[0];
+    start_xy_[2 * i + 1] = p[1];
+  }
+}
+
+void FrozenObjects::freezeOutOfReach(mjData* d)
+{
+  for (int i = 0; i < world_.objectCount(); ++i)
+    if (!frozen_[i]) freeze(i, d);
+  startRollout(d);
+  // Only what the gripper reaches wakes; those keep their pose as given.
+  std::vector<double> z(world_.objectCount());
+  for (int i = 0; i < world_.objectCount(); ++i) z[i] = d->qpos[world_.objectAddress(i).qpos + 2];
+  wakeNear(d);
+  for (int i = 0; i < world_.objectCount(); ++i)
+    if (!frozen_[i]) d->qpos[world_.objectAddress(i).qpos + 2] = z[i];
+}
+
+void FrozenObjects::setFrozen(const std::vector<char>& frozen, mjData* d)
+{
+  for (int i = 0; i < world_.objectCount(); ++i)
+  {
+    const bool want = i < static_cast<int>(frozen.size()) && frozen[i];
+    if (want && !frozen_[i]) freeze(i, d);
+    if (!want && frozen_[i]) wake(i, d);
+  }
+}
+
+void FrozenObjects::wakeNear(mjData* d)
+{
+  if (frozen_count_ == 0) return;
+  movers_.clear();
+  for (int g : robot_geoms_) movers_.push_back({d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], planarExtent(d, g)});
+  for (int i = 0; i < world_.objectCount(); ++i)
+  {
+    if (frozen_[i]) continue;
+    const WorldModel::ObjectAddress& a = world_.objectAddress(i);
+    const mjtNum* p = d->qpos + a.qpos;
+    if (std::hypot(p[0] - start_xy_[2 * i], p[1] - start_xy_[2 * i + 1]) < kMoved) continue;
+    const int first = model_->body_geomadr[a.body], count = model_->body_geomnum[a.body];
+    for (int g = first; g < first + count; ++g)
+      movers_.push_back({d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], planarExtent(d, g)});
+  }
+  // A woken object is not a mover until it has moved: one pass is enough.
+  for (int i = 0; i < world_.objectCount(); ++i)
+  {
+    if (!frozen_[i]) continue;
+    const int body = world_.objectAddress(i).body;
+    const int first = model_->body_geomadr[body], count = model_->body_geomnum[body];
+    bool near = false;
+    for (int g = first; g < first + count && !near; ++g)
+    {
+      const double extent = planarExtent(d, g) + margin_;
+      for (const Mover& m : movers_)
+        if (std::hypot(m.x - d->geom_xpos[3 * g], m.y - d->geom_xpos[3 * g + 1]) < m.extent + extent)
+        {
+          near = true;
+          break;
+        }
+    }
+    if (near) wake(i, d);
+  }
+}
+
+}  // namespace gic

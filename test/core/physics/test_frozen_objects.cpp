@@ -1,0 +1,157 @@
+// Ours (pbsto.freeze_margin): objects out of the gripper's reach are frozen
+// in a planning rollout and wake as a moving body comes near
+// (frozen_objects.h). What matters is that the prediction stays the full
+// model's where anything moves.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "grasp_in_clutter/core/physics/world.h"
+#include "grasp_in_clutter/core/planning/straight_line.h"
+#include "grasp_in_clutter/core/scene/random_scene.h"
+#include "test_helpers.h"
+
+namespace gic
+{
+namespace
+{
+
+constexpr double kMargin = 0.03;
+
+// The gripper (at y = -0.29, heading +y) pushes the target at the centre;
+// a box stands far to the side of its path.
+std::shared_ptr<const WorldModel> buildPushAndFarBox()
+{
+  Scene s;
+  s.objects = {test::cylinder("target", 0.0, 0.0), test::box("far_box", 0.22, 0.2)};
+  return WorldModel::build(s, test::worldOptions());
+}
+
+double largestObjectGap(const WorldState& a, const WorldState& b)
+{
+  double gap = 0.0;
+  for (size_t i = 0; i < a.objects.size(); ++i)
+    gap = std::max(gap, (a.objects[i].position - b.objects[i].position).norm());
+  return gap;
+}
+
+TEST(FrozenObjects, ObjectsOutOfReachFreezeAndStayWhereTheyRest)
+{
+  const auto model = buildPushAndFarBox();
+  World world(model);
+  world.enableFreezing(kMargin);
+  world.freezeOutOfReach();
+  EXPECT_EQ(world.frozenCount(), 2);  // the fingertips are 0.2 m from the target
+  const WorldState before = world.state();
+  ASSERT_TRUE(world.step(Control::Zero(), 5.0).ok);
+  EXPECT_EQ(world.frozenCount(), 2);
+  EXPECT_LT(largestObjectGap(before, world.state()), 1e-9);
+  EXPECT_EQ(world.data()->ncon, 0);  // no contact left: the robot touches nothing either
+}
+
+TEST(FrozenObjects, APushPredictsWhatTheFullModelDoes)
+{
+  const auto model = buildPushAndFarBox();
+  World full(model), frozen(model);
+  frozen.enableFreezing(kMargin);
+  frozen.freezeOutOfReach();
+  const WorldState start = full.state();
+  const Control push(0.0, 0.05, 0.0, 0.0);
+  for (int t = 0; t < 6; ++t)
+  {
+    ASSERT_TRUE(full.step(push, 1.0).ok);
+    ASSERT_TRUE(frozen.step(push, 1.0).ok);
+    const WorldState a = full.state(), b = frozen.state();
+    EXPECT_LT((a.robot - b.robot).norm(), 1e-5) << "after action " << t;
+    EXPECT_LT(largestObjectGap(a, b), 1e-4) << "after action " << t;
+  }
+  EXPECT_EQ(frozen.frozenCount(), 1);  // the target woke; the box never came within reach
+  EXPECT_GT((full.state().objects[0].position - start.objects[0].position).norm(), 0.05);  // it was pushed
+}
+
+// On random 15-object scenes: every object still frozen at the end is one
+// that the full model moved by less than a millimetre, and the gripper ends
+// where the full model puts it.
+TEST(FrozenObjects, OnlyObjectsThatStayPutAreLeftFrozen)
+{
+  RandomSceneOptions options;
+  for (std::uint64_t seed = 0; seed < 4; ++seed)
+  {
+    const auto model = WorldModel::build(makeRandomScene(seed, options), test::worldOptions());
+    World full(model), frozen(model);
+    frozen.enableFreezing(kMargin);
+    frozen.freezeOutOfReach();
+    const WorldState start = full.state();
+    const auto controls = straightLineControls(*model, start, model->targetIndex(), 8, 0.06, 1.0);
+    for (const Control& u : controls)
+    {
+      ASSERT_TRUE(full.step(u, 1.0).ok);
+      ASSERT_TRUE(frozen.step(u, 1.0).ok);
+    }
+    const Snapshot end = frozen.snapshot();
+    const WorldState a = full.state(), b = frozen.state();
+    EXPECT_GT(frozen.frozenCount(), 0) << "scene " << seed;
+    for (int i = 0; i < model->objectCount(); ++i)
+    {
+      if (!end.frozen[i]) continue;
+      EXPECT_EQ(b.objects[i].position, start.objects[i].position) << "scene " << seed << ", object " << i;
+      EXPECT_LT((a.objects[i].position - start.objects[i].position).norm(), 1e-3)
+          << "scene " << seed << ": the full model moved object " << i << ", which stayed frozen";
+    }
+    EXPECT_LT((a.robot - b.robot).norm(), 1e-3) << "scene " << seed;
+  }
+}
+
+TEST(FrozenObjects, ARestoredSnapshotFreezesTheSameAndRunsTheSame)
+{
+  const auto model = buildPushAndFarBox();
+  World world(model);
+  world.enableFreezing(kMargin);
+  world.freezeOutOfReach();
+  const Snapshot start = world.snapshot();
+  const Control push(0.0, 0.05, 0.0, 0.0);
+  ASSERT_TRUE(world.step(push, 5.0).ok);
+  ASSERT_EQ(world.frozenCount(), 1);
+  const WorldState first = world.state();
+  world.restore(start);
+  EXPECT_EQ(world.frozenCount(), 2);
+  ASSERT_TRUE(world.step(push, 5.0).ok);
+  EXPECT_EQ(world.state().robot, first.robot);
+  EXPECT_EQ(largestObjectGap(world.state(), first), 0.0);
+}
+
+TEST(FrozenObjects, SetStateWakesEverything)
+{
+  const auto model = buildPushAndFarBox();
+  World world(model);
+  world.enableFreezing(kMargin);
+  world.freezeOutOfReach();
+  world.setState(world.state());
+  EXPECT_EQ(world.frozenCount(), 0);
+}
+
+TEST(FrozenObjects, AMarginShorterThanOneStepsReachIsRefused)
+{
+  const auto model = buildPushAndFarBox();
+  World world(model);
+  try
+  {
+    world.enableFreezing(0.01);  // max_object_speed 1.5 m/s x 20 ms = 3 cm
+    FAIL() << "expected std::invalid_argument";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("pbsto.freeze_margin"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FrozenObjects, AWorldWithExecutionNoiseDoesNotFreeze)
+{
+  const auto model = buildPushAndFarBox();
+  World world(model);
+  world.setVelocityNoise(0.01, 1);
+  EXPECT_THROW(world.enableFreezing(kMargin), std::logic_error);
+}
+
+}  // namespace
+}  // namespace gic
