@@ -73,6 +73,7 @@ add_library(grasp_in_clutter_core
   src/core/planning/replanning.cpp
   src/core/planning/state_deviation.cpp
   src/core/planning/straight_line.cpp
+  src/core/planning/adaptive_lead.cpp
   src/core/planning/approach_paths.cpp
   src/core/planning/fresh_start.cpp
   src/core/planning/thread_pool.cpp
@@ -173,6 +174,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/physics/test_world.cpp
     test/core/physics/test_physics.cpp
     test/core/physics/test_servos.cpp
+    test/core/planning/test_adaptive_lead.cpp
     test/core/planning/test_cost.cpp
     test/core/planning/test_approach_paths.cpp
     test/core/planning/test_fresh_start.cpp

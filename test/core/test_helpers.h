@@ -59,6 +59,7 @@ inline std::string optionsText(const PlannerOptions& o)
   const FeasibilityOptions& f = o.feasibility;
   out << "feasibility.reject_unsafe: " << f.reject_unsafe << "\nfeasibility.backoff_distance: " << f.backoff_distance
       << "\nfeasibility.backoff_iterations: " << f.backoff_iterations
+      << "\nfeasibility.backoff_follow_speed: " << f.backoff_follow_speed
       << "\nfeasibility.backoff_clear_distance: " << f.backoff_clear_distance
       << "\nfeasibility.stuck_replans: " << f.stuck_replans
       << "\nfeasibility.clear_before_target: " << f.clear_before_target
@@ -68,7 +69,7 @@ inline std::string optionsText(const PlannerOptions& o)
       << "\npbsto.weight_sharpness: " << p.weight_sharpness << "\npbsto.sampling_stddev: " << p.sampling_stddev
       << "\npbsto.noise_scale: " << list(p.noise_scale) << "\npbsto.cost_threshold: " << p.cost_threshold
       << "\npbsto.min_steps: " << p.min_steps << "\npbsto.control_duration: " << p.control_duration
-      << "\npbsto.threads: " << p.threads << "\n";
+      << "\npbsto.threads: " << p.threads << "\npbsto.freeze_margin: " << p.freeze_margin << "\n";
   const ReplanOptions& r = o.replan;
   out << "replan.many_iterations: " << r.many_iterations << "\nreplan.few_iterations: " << r.few_iterations
       << "\nreplan.fresh_line: " << r.fresh_line
@@ -77,7 +78,8 @@ inline std::string optionsText(const PlannerOptions& o)
       << "\nreplan.time_limit: " << r.time_limit << "\nreplan.close_duration: " << r.close_duration
       << "\nreplan.close_rate: " << r.close_rate << "\nreplan.grasp_attempts: " << r.grasp_attempts
       << "\nreplan.charge_per_rollout_action: " << r.charge_per_rollout_action << "\nreplan.overlap: " << r.overlap
-      << "\nreplan.overlap_lead: " << r.overlap_lead
+      << "\nreplan.overlap_lead: " << r.overlap_lead << "\nreplan.overlap_lead_factor: " << r.overlap_lead_factor
+      << "\nreplan.overlap_lead_max: " << r.overlap_lead_max
       << "\nreplan.overlap_velocity_window: " << r.overlap_velocity_window << "\n";
   return out.str();
 }

@@ -40,7 +40,8 @@ ExecutionTracker::ExecutionTracker(ExecutionWorld& world, const Pbsto& planner, 
     cost_(planner.cost()),
     options_(planner.options().replan),
     time_limit_(time_limit),
-    hooks_(hooks)
+    hooks_(hooks),
+    lead_(options_)
 {
 }
 

@@ -183,8 +183,15 @@ void readReplan(const YamlFields& doc, ReplanOptions& r, double control_duration
   s.flag("overlap", r.overlap);
   s.positive("overlap_lead", r.overlap_lead);
   s.nonNegative("overlap_velocity_window", r.overlap_velocity_window);
+  s.nonNegative("overlap_lead_factor", r.overlap_lead_factor);
+  s.positive("overlap_lead_max", r.overlap_lead_max);
   if (r.overlap_lead + r.overlap_velocity_window >= control_duration)
     s.fail("overlap_lead",
+           "with overlap_velocity_window, must be shorter than pbsto.control_duration "
+           "(the lead is part of one action)");
+  if (r.overlap_lead_max < r.overlap_lead) s.fail("overlap_lead_max", "must be at least overlap_lead");
+  if (r.overlap_lead_factor > 0.0 && r.overlap_lead_max + r.overlap_velocity_window >= control_duration)
+    s.fail("overlap_lead_max",
            "with overlap_velocity_window, must be shorter than pbsto.control_duration "
            "(the lead is part of one action)");
   s.finish();

@@ -164,7 +164,7 @@ private:
     return std::nullopt;
   }
 
-  // Ours (replan.overlap): observes overlap_lead before u_0's end, predicts
+  // Ours (replan.overlap): observes the lead (adaptive_lead.h) before u_0's end, predicts
   // the end (Pbsto::predict), shifts the plan (lines 5-6) and applies lines
   // 8-10 to the prediction; if they ask for a re-plan, runs line 12 from the
   // prediction before the rest of the action.
@@ -173,8 +173,8 @@ private:
     const ReplanOptions& r = o_.replan;
     Trajectory& p = plan_.plan;
     const Control u0 = p.controls.front();
-    if (auto end = tracker_.executeToLead(u0, o_.pbsto.control_duration, r.overlap_lead, r.overlap_velocity_window))
-      return end;
+    const double lead = tracker_.overlapLead();
+    if (auto end = tracker_.executeToLead(u0, o_.pbsto.control_duration, lead, r.overlap_velocity_window)) return end;
     step.predicted =
         planner_.predict(tracker_.beforeLead(), tracker_.current(), tracker_.leadWindow(), u0, tracker_.leadRest());
     p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
@@ -194,7 +194,7 @@ private:
             return planner_.optimize(*step.predicted, warmStart(planner_, p), r.few_iterations, nextSeed(),
                                      replanAlternatives(planner_, *step.predicted));
           },
-          r.overlap_lead);
+          lead);
       step.late = !step.replan;
     }
     return tracker_.executeRest();

@@ -229,6 +229,8 @@ TEST(PlannerOptionsFile, BadValuesAndUnknownKeysAreNamed)
   expectRefused("pbsto: {noise_scale: [1, 1]}", {bad, "pbsto.noise_scale", "4 numbers"});
   expectRefused("replan: {close_rate: 0.1}", {bad, "replan.close_rate", "negative"});
   expectRefused("replan: {overlap_lead: 1.0}", {bad, "replan.overlap_lead", "control_duration"});
+  expectRefused("replan: {overlap_lead: 0.3, overlap_lead_max: 0.2}", {bad, "replan.overlap_lead_max", "at least"});
+  expectRefused("replan: {overlap_lead_max: 0.97}", {bad, "replan.overlap_lead_max", "control_duration"});
   // A lever that was removed is an unknown key now, as is a typo.
   expectRefused("pbsto: {settle_time: 0.2}", {bad, "pbsto.settle_time", "unknown field"});
   expectRefused("replan: {many_iteration: 50}", {bad, "replan.many_iteration", "unknown field"});
@@ -253,6 +255,7 @@ TEST(PlannerOptionsFile, PaperConfigSwitchesOffEveryLeverAndNothingElse)
   levers_off.feasibility.clear_before_target = false;
   levers_off.feasibility.clear_reach = 0.0;
   levers_off.pbsto.update = PbstoUpdate::kBestOfK;
+  levers_off.pbsto.freeze_margin = 0.0;
   levers_off.replan.fresh_line = false;
   levers_off.replan.grasp_attempts = 1;
   EXPECT_EQ(test::optionsText(paper), test::optionsText(levers_off));

@@ -559,6 +559,7 @@ TEST(OnlineReplanning, AReplanLongerThanTheLeadIsLateAndTheOldPlanRunsOn)
   PlannerOptions o = plannerOptions();
   o.replan.overlap = true;
   o.replan.overlap_lead = 0.01;
+  o.replan.overlap_lead_factor = 0.0;  // a fixed lead
   o.replan.charge_per_rollout_action = 0.0024;
   Rig s(twoObjects(), o);
   std::vector<Trajectory> plans;    // the plans taken (on_plan is not called for a late one)

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "grasp_in_clutter/core/physics/world_model.h"
+#include "grasp_in_clutter/core/planning/adaptive_lead.h"
 #include "grasp_in_clutter/core/planning/cost.h"
 #include "grasp_in_clutter/core/planning/execution_world.h"
 #include "grasp_in_clutter/core/planning/pbsto.h"
@@ -57,7 +58,9 @@ public:
     const auto start = std::chrono::steady_clock::now();
     PbstoResult result = plan();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const bool late = charged(wall, result) > lead;
+    const double seconds = charged(wall, result);
+    const bool late = seconds > lead;
+    lead_.record(seconds);
     recordReplan(wall, result, 0.0, false);
     result_.late_replans += late;
     result_.unstable_rollouts += result.unstable_rollouts;
@@ -65,6 +68,9 @@ public:
     if (hooks_.on_plan) hooks_.on_plan(result.plan);
     return result;
   }
+
+  // The lead for the next overlapped re-plan (adaptive_lead.h).
+  double overlapLead() const { return lead_.lead(); }
 
   // Ours (replan.overlap): a fresh plan made while a back-off runs. Counted
   // as a fresh re-plan and charged nothing to the budget: the robot does not
@@ -136,6 +142,7 @@ private:
   double time_limit_;
   RunHooks hooks_;
   RunResult result_;
+  AdaptiveLead lead_;
   WorldState current_;
   Control previous_control_ = Control::Zero();
   double planning_s_ = 0.0;  // all planning charged to the budget, initial included

@@ -98,7 +98,11 @@ struct ReplanOptions
   // result is dropped. false: the paper's Alg. 2, the robot waiting for each
   // re-plan (the study's setting; the ROS stack turns it on).
   bool overlap = false;
-  double overlap_lead = 0.3;  // s, in (0, pbsto.control_duration)
+  double overlap_lead = 0.3;  // s, in (0, pbsto.control_duration); the least lead with the factor below
+  // The lead follows the recent re-plan times (adaptive_lead.h): this many
+  // times their 95th percentile, at most overlap_lead_max [s]. 0: fixed.
+  double overlap_lead_factor = 2.0;
+  double overlap_lead_max = 0.6;
   // The prediction starts from the poses observed at the lead point and the
   // velocities of their change over this last window before it [s]; 0: from rest.
   double overlap_velocity_window = 0.05;
