@@ -13,7 +13,7 @@
   <arg name="threads" default="0" doc="planner threads, 0 = one per core"/>
   <arg name="overlap" default="true" doc="OR re-plans while the action runs (issue 10); false: the paper's blocking Alg. 2"/>
   <arg name="overlap_lead" default="" doc="s before an action's end its overlapped re-plan starts (a longer one is late); empty: replan.overlap_lead of config/planner.yaml"/>
-  <arg name="coast_limit" default="" doc="s a late re-plan may run past its action's end before the command stream zeroes (a hung planner); empty: the planner's 0.5 s"/>
+  <arg name="coast_limit" default="" doc="s a late plan may run past its action's end, the robot slowing down, before the command stream zeroes (a hung planner); empty: the planner's 2 s"/>
   <arg name="manager" default="grasp_in_clutter_manager"/>
   <arg name="manager_prefix" default="" doc="a launch-prefix for the manager, e.g. gdb -ex run --args"/>
   <arg name="use_sim_time" default="false" doc="the simulator publishes /clock"/>

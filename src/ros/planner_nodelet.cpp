@@ -7,6 +7,7 @@
 // stop hook, every abort carries a sentence, and the robot is commanded to
 // zero on every way out. Publishes the planned gripper path and markers, and
 // on /diagnostics whether a goal runs, its progress and the last outcome.
+#include <algorithm>
 #include <actionlib/server/simple_action_server.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <grasp_in_clutter/GraspInClutterAction.h>
@@ -77,7 +78,7 @@ private:
     world_ = std::make_unique<RosExecutionWorld>(
         nh, model_, positiveParam(pnh, "command_rate", 20.0), positiveParam(pnh, "state_timeout", 0.5),
         positiveParam(pnh, "robot_grace", 3.0), param<std::string>(pnh, "robot_body", "ridgeback"),
-        positiveParam(pnh, "coast_limit", 0.5));
+        positiveParam(pnh, "coast_limit", 2.0));
     subscribeEStop(nh);
     // The Robotiq adapter's gOBJ, reported beside the mocap's verdict.
     object_sub_ = nh.subscribe<std_msgs::Bool>("gripper/object_detected", 1,
@@ -289,6 +290,7 @@ private:
     result.object_detected = object_detected_;
     result.replans = r.replans;
     result.late_replans = r.late_replans;
+    result.fresh_plans = static_cast<std::uint32_t>(std::count(r.replan_fresh.begin(), r.replan_fresh.end(), true));
     result.execution_cost = r.execution_cost;
     result.elapsed = ros::Duration(r.elapsed_s);
     result.initial_planning_time = ros::Duration(r.initial_plan_s);

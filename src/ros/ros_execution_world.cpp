@@ -2,6 +2,7 @@
 
 #include <grasp_in_clutter/GripperVelocity.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "grasp_in_clutter/ros/conversions.h"
@@ -49,9 +50,16 @@ void RosExecutionWorld::streamWhileCoasting()
           coasting_ = false;
           publish(Control::Zero());
         }
+        else if (ros::Time::now() < action_end_)
+        {
+          publish(coast_command_);
+        }
         else
         {
-          publish(ros::Time::now() < action_end_ ? coast_command_ : follow_up_);
+          // A late plan: the robot slows down, from the follow-up's speed at
+          // the action's end to none at the coast limit, rather than stop.
+          const double late = (ros::Time::now() - action_end_).toSec();
+          publish(follow_up_ * std::max(0.0, 1.0 - late / coast_limit_));
         }
       }
     }

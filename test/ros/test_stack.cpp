@@ -171,11 +171,12 @@ StreamStats streamUntilClosing(const std::vector<Rig::Command>& commands)
   return s;
 }
 
-// One OR goal, recording the command stream; checks that it succeeded and
-// that from the first move to the closing the stream never paused.
-void graspWithoutPausing(GraspInClutterResult& r)
+// One OR goal on paper scene `seed`, recording the command stream; checks
+// that it succeeded and that from the first move to the closing the stream
+// never paused.
+void graspWithoutPausing(GraspInClutterResult& r, int seed = 3)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
+  ASSERT_NO_FATAL_FAILURE(rig->reload(seed));
   std::vector<Rig::Command> commands;
   const ros::WallTime sent = ros::WallTime::now();
   r = runRecorded(commands);
@@ -201,6 +202,18 @@ TEST(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream)
 {
   GraspInClutterResult r;
   graspWithoutPausing(r);
+}
+
+constexpr int kBackingOffScene = 2;
+
+// Run by backoff.test only, on a scene in which OR backs off from clutter
+// and plans afresh: the fresh plan is made while the back-off runs
+// (replan.overlap), so that the stream does not pause for the fresh plan.
+TEST(StackBackOff, PlansAfreshWhileBackingOffWithoutPausingTheCommandStream)
+{
+  GraspInClutterResult r;
+  ASSERT_NO_FATAL_FAILURE(graspWithoutPausing(r, kBackingOffScene));
+  EXPECT_GE(r.fresh_plans, 1u) << "no back-off: the scene shows nothing";
 }
 
 // Run by late.test only, whose planner observes 1 ms before each action's

@@ -24,8 +24,9 @@ class RosExecutionWorld : public ExecutionWorld
 public:
   // robot_grace: how long an action waits, robot at zero, for the robot's
   // tracking to come back before the run ends; robot_body names it.
-  // coast_limit: how long past an action's end its control streams on while
-  // a late re-plan runs, before the stream commands zero.
+  // coast_limit: how long past an action's end the follow-up streams on
+  // while a late plan runs, slowing down to none at the limit, before the
+  // stream commands zero (a hung planner).
   RosExecutionWorld(ros::NodeHandle& nh, std::shared_ptr<const WorldModel> planning_model, double command_rate,
                     double state_timeout, double robot_grace, std::string robot_body, double coast_limit);
 
