@@ -16,6 +16,11 @@
 //   mean_contacts       contacts per physics step of the planner's rollouts
 //                       (fewer with pbsto.freeze_margin), against
 //   full_model_mean_contacts  the same steps with every object simulated
+//   prediction_gap_p50_m, _p95_m, _max_m
+//                       per plan taken in those runs, how far its predicted
+//                       end is from a replay of its controls in the full
+//                       model (gripper and objects, the largest gap): what
+//                       freezing objects out of reach changes
 //   seconds_per_rollout_action
 //                       iteration_ms / (K * actions): the wall time one
 //                       simulated action costs on the pool; the study charges
@@ -155,17 +160,46 @@ Micro microBenchmarks(const gic::StudySetup& setup, gic::PlannerOptions options,
 struct Runs
 {
   std::vector<double> replans, initial, replan_rollouts, line12, fresh;
+  // Per plan taken: how far its predicted end is from the full model's
+  // replay of its controls (the largest of the gripper's and every object's
+  // position gap) [m]: what pbsto.freeze_margin changes in a prediction.
+  std::vector<double> prediction_gap;
 };
+
+double predictionGap(const std::shared_ptr<const gic::WorldModel>& model, const gic::Trajectory& plan)
+{
+  gic::World full(model);
+  full.setState(plan.states.front());
+  for (const gic::Control& u : plan.controls)
+    if (!full.step(u, 1.0).ok) return -1.0;
+  const gic::WorldState replay = full.state(), &predicted = plan.states.back();
+  double gap = (replay.robot.head<2>() - predicted.robot.head<2>()).norm();
+  for (size_t i = 0; i < replay.objects.size(); ++i)
+    gap = std::max(gap, (replay.objects[i].position - predicted.objects[i].position).norm());
+  return gap;
+}
 
 Runs orRuns(const gic::StudySetup& setup, const gic::PlannerOptions& options, int runs)
 {
   Runs out;
   for (int s = 0; s < runs; ++s)
   {
-    const gic::RunRecord record = gic::runExperiment(
-        {static_cast<std::uint64_t>(s), gic::UncertaintyLevel::kHigh, gic::Strategy::kOnlineReplanning}, setup,
-        options);
+    const gic::RunSpec spec{static_cast<std::uint64_t>(s), gic::UncertaintyLevel::kHigh,
+                            gic::Strategy::kOnlineReplanning};
+    std::vector<gic::Trajectory> plans;
+    gic::RunHooks hooks;
+    hooks.on_plan = [&](const gic::Trajectory& t)
+    {
+      if (t.stable && !t.controls.empty()) plans.push_back(t);
+    };
+    const gic::RunRecord record = gic::runExperiment(spec, setup, options, hooks);
     const gic::RunResult& r = record.result;
+    const auto planning_model = gic::buildStudyWorlds(spec, setup).planning_model;
+    for (const gic::Trajectory& t : plans)
+    {
+      const double gap = predictionGap(planning_model, t);
+      if (gap >= 0.0) out.prediction_gap.push_back(gap);
+    }
     out.initial.push_back(r.initial_plan_s);
     out.replans.insert(out.replans.end(), r.replan_s.begin(), r.replan_s.end());
     out.replan_rollouts.insert(out.replan_rollouts.end(), r.replan_rollouts.begin(), r.replan_rollouts.end());
@@ -200,11 +234,14 @@ int main(int argc, char** argv)
       "\"rollouts_per_replan\": %.0f, \"seconds_per_rollout_action\": %.6f, "
       "\"line12_replans\": %zu, \"line12_replan_p50_s\": %.4f, \"line12_replan_p95_s\": %.4f, "
       "\"fresh_plans\": %zu, \"fresh_plan_p50_s\": %.4f, \"mean_contacts\": %.1f, "
-      "\"full_model_mean_contacts\": %.1f}\n",
+      "\"full_model_mean_contacts\": %.1f, \"plans_replayed\": %zu, \"prediction_gap_p50_m\": %.2e, "
+      "\"prediction_gap_p95_m\": %.2e, \"prediction_gap_max_m\": %.2e}\n",
       m.threads, K, m.steps, m.step_us, m.rollout_ms, m.iteration_ms, K * m.rollout_ms / (m.threads * m.iteration_ms),
       m.rollout_ms / (m.steps * m.step_us / 1000.0), r.replans.size(), quantile(r.replans, 0.5),
       quantile(r.replans, 0.95), quantile(r.initial, 0.5), args.runs, quantile(r.replan_rollouts, 0.5),
       m.iteration_ms / 1000.0 / (K * static_cast<double>(m.actions)), r.line12.size(), quantile(r.line12, 0.5),
-      quantile(r.line12, 0.95), r.fresh.size(), quantile(r.fresh, 0.5), m.rollout_contacts, m.full_contacts);
+      quantile(r.line12, 0.95), r.fresh.size(), quantile(r.fresh, 0.5), m.rollout_contacts, m.full_contacts,
+      r.prediction_gap.size(), quantile(r.prediction_gap, 0.5), quantile(r.prediction_gap, 0.95),
+      quantile(r.prediction_gap, 1.0));
   return 0;
 }

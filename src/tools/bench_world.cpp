@@ -8,7 +8,12 @@
 //                   timing each stage slows the step)
 // Prints one JSON object. Medians over repeats, one thread.
 //
-//   bench_world [--repeats R] [--stages] [--objects N]   (N other objects, the paper's 15)
+//   frozen              with --freeze M: World::step of the same push in the
+//                       full model and in one that freezes the objects out
+//                       of reach (pbsto.freeze_margin M): each one's step time,
+//                       mean contacts and stage times in microseconds
+//
+//   bench_world [--repeats R] [--stages] [--objects N] [--freeze M]   (N other objects, the paper's 15)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -64,12 +69,57 @@ void printStageShares(const gic::WorldModel& model, gic::World& world, const std
       1.0 - (position + velocity + solver) / total);
 }
 
+// The push by World::step, full or frozen: the median step time, the mean
+// contacts, and a separate pass with MuJoCo's stage timers.
+void printWorldStep(const std::shared_ptr<const gic::WorldModel>& model, const std::vector<gic::Control>& controls,
+                    double freeze_margin, int repeats)
+{
+  gic::World world(model);
+  if (freeze_margin > 0.0)
+  {
+    world.enableFreezing(freeze_margin);
+    world.freezeOutOfReach();
+  }
+  const gic::Snapshot start = world.snapshot();
+  std::vector<double> step_us;
+  const long long steps_before = world.contactCount().steps, contacts_before = world.contactCount().contacts;
+  for (int r = 0; r < repeats; ++r)
+  {
+    world.restore(start);
+    const long long steps = world.contactCount().steps;
+    const auto t0 = Clock::now();
+    for (const gic::Control& u : controls) world.step(u, 1.0);
+    step_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() /
+                      (world.contactCount().steps - steps));
+  }
+  const double contacts = static_cast<double>(world.contactCount().contacts - contacts_before) /
+                          (world.contactCount().steps - steps_before);
+  const int frozen_at_end = world.frozenCount();
+  world.restore(start);
+  mjcb_time = microseconds;
+  mjData* d = world.data();
+  for (int t = 0; t < mjNTIMER; ++t) d->timer[t].duration = 0, d->timer[t].number = 0;
+  for (const gic::Control& u : controls) world.step(u, 1.0);
+  mjcb_time = nullptr;
+  const mjTimerStat* timer = d->timer;
+  const double n = timer[mjTIMER_STEP].number;
+  const double collision = timer[mjTIMER_POS_COLLISION].duration, make = timer[mjTIMER_POS_MAKE].duration;
+  const double position = timer[mjTIMER_POSITION].duration, velocity = timer[mjTIMER_VELOCITY].duration;
+  const double solver = timer[mjTIMER_CONSTRAINT].duration, total = timer[mjTIMER_STEP].duration;
+  std::printf(
+      "{\"world_step_us\": %.2f, \"mean_contacts\": %.1f, \"frozen_at_end\": %d, \"stage_us\": {\"collision\": %.1f, "
+      "\"make_constraints\": %.1f, \"other_position\": %.1f, \"velocity\": %.1f, \"solver\": %.1f, \"rest\": %.1f}}",
+      median(step_us), contacts, frozen_at_end, collision / n, make / n, (position - collision - make) / n,
+      velocity / n, solver / n, (total - position - velocity - solver) / n);
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
   int repeats = 9;
   bool stages = false;
+  double freeze_margin = 0.0;  // --freeze: also the push in a world that freezes
   gic::RandomSceneOptions scene_options;  // --objects: other objects besides the target
   for (int i = 1; i < argc; ++i)
   {
@@ -80,6 +130,8 @@ int main(int argc, char** argv)
       stages = true;
     else if (flag == "--objects" && i + 1 < argc)
       scene_options.other_objects = std::max(0, std::atoi(argv[++i]));
+    else if (flag == "--freeze" && i + 1 < argc)
+      freeze_margin = std::atof(argv[++i]);
   }
   const gic::Scene scene = gic::makeRandomScene(0, scene_options);
   const auto model = gic::WorldModel::build(scene, gic::loadWorldOptions(gic::defaultConfigDir() + "/world.yaml"));
@@ -123,6 +175,13 @@ int main(int argc, char** argv)
       model->objectCount(), model->model()->opt.timestep, repeats, contacts / steps, iterations / steps,
       median(step_us), median(sim_rate));
   if (stages) printStageShares(*model, world, controls);
+  if (freeze_margin > 0.0)
+  {
+    std::printf(", \"full\": ");
+    printWorldStep(model, controls, 0.0, repeats);
+    std::printf(", \"frozen\": ");
+    printWorldStep(model, controls, freeze_margin, repeats);
+  }
   std::printf("}\n");
   return 0;
 }

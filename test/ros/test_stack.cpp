@@ -191,7 +191,8 @@ void graspWithoutPausing(GraspInClutterResult& r, int seed = 3)
   EXPECT_LT(s.largest_gap, 0.1) << "over " << s.commands << " commands and " << r.replans << " re-plans ("
                                 << r.late_replans << " late)";
   EXPECT_EQ(s.zeros, 0);
-  std::cout << "command stream: largest gap " << s.largest_gap << " s over " << s.commands << " commands, " << r.replans
+  std::cout << "command stream: largest gap " << s.largest_gap << " s over " << s.commands << " commands (" << s.zeros
+            << " zero), " << r.replans
             << " re-plans (" << r.late_replans << " late), goal to result " << wall << " s wall" << std::endl;
 }
 

@@ -12,8 +12,13 @@ namespace
 {
 
 // An awake object counts as moving once it is this far from where the
-// rollout started [m]: resting objects creep less than that over a horizon.
+// rollout started [m], or turned this much [rad] (a box turning on the spot
+// sweeps its corners): resting objects creep less than that over a horizon.
 constexpr double kMoved = 0.001;
+constexpr double kTurned = 0.01;
+// Only an object this close to upright [rad] is stood at its resting height
+// when it wakes; one leaning on another keeps its pose.
+constexpr double kStandingTilt = 0.02;
 
 }  // namespace
 
@@ -36,7 +41,7 @@ FrozenObjects::FrozenObjects(const WorldModel& world, double margin) : world_(wo
   }
   const int n = world.objectCount();
   frozen_.assign(n, 0);
-  start_xy_.assign(2 * n, 0.0);
+  start_pose_.assign(7 * n, 0.0);
   measureRestingHeights();
 }
 
@@ -124,7 +129,7 @@ void FrozenObjects::wake(int object, mjData* d)
   mjtNum* p = d->qpos + a.qpos;
   const Eigen::Quaterniond q(p[3], p[4], p[5], p[6]);
   const double tilt = std::acos(std::clamp((q.normalized() * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
-  if (tilt < WorldModel::kUprightTilt) p[2] = resting_height_[object];
+  if (tilt < kStandingTilt) p[2] = resting_height_[object];
   frozen_[object] = 0;
   --frozen_count_;
 }
@@ -134,8 +139,7 @@ void FrozenObjects::startRollout(const mjData* d)
   for (int i = 0; i < world_.objectCount(); ++i)
   {
     const mjtNum* p = d->qpos + world_.objectAddress(i).qpos;
-    start_xy_[2 * i] = p[0];
-    start_xy_[2 * i + 1] = p[1];
+    std::copy(p, p + 7, start_pose_.begin() + 7 * i);
   }
 }
 
@@ -172,7 +176,12 @@ void FrozenObjects::wakeNear(mjData* d)
     if (frozen_[i]) continue;
     const WorldModel::ObjectAddress& a = world_.objectAddress(i);
     const mjtNum* p = d->qpos + a.qpos;
-    if (std::hypot(p[0] - start_xy_[2 * i], p[1] - start_xy_[2 * i + 1]) < kMoved) continue;
+    const double* s = start_pose_.data() + 7 * i;
+    const double moved = std::sqrt((p[0] - s[0]) * (p[0] - s[0]) + (p[1] - s[1]) * (p[1] - s[1]) + (p[2] - s[2]) * (p[2] - s[2]));
+    // The angle between the two orientations: 2 acos |<q, q_start>|.
+    const double dot = std::abs(p[3] * s[3] + p[4] * s[4] + p[5] * s[5] + p[6] * s[6]);
+    const double turned = 2.0 * std::acos(std::min(1.0, dot));
+    if (moved < kMoved && turned < kTurned) continue;
     const int first = model_->body_geomadr[a.body], count = model_->body_geomnum[a.body];
     for (int g = first; g < first + count; ++g)
       movers_.push_back({d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], planarExtent(d, g)});

@@ -207,9 +207,13 @@ std::optional<RunResult> ExecutionTracker::grasp()
                       std::to_string(grasp_attempts_) + (grasp_attempts_ == 1 ? " attempt)" : " attempts)"));
   closing_terminal_.reset();  // the run goes on from the re-opened gripper
   // Open again at the closing rate, long enough to reach the full opening.
+  // With replan.overlap the robot never stands: it backs off slowly meanwhile
+  // (feasibility.backoff_follow_speed), as before the fresh plan that follows.
   const double open_time = (model_.scene().robot.gripper - current_.robot[kGripperOpening]) / -options_.close_rate;
-  if (auto end = execute(Control(0.0, 0.0, 0.0, -options_.close_rate), std::max(open_time, options_.close_duration)))
-    return finish(*end, "");
+  const double back = options_.overlap ? planner_.options().feasibility.backoff_follow_speed : 0.0;
+  const double heading = current_.robot[kRobotRotation];
+  const Control reopen(-back * std::cos(heading), -back * std::sin(heading), 0.0, -options_.close_rate);
+  if (auto end = execute(reopen, std::max(open_time, options_.close_duration))) return finish(*end, "");
   return std::nullopt;
 }
 

@@ -212,9 +212,24 @@ private:
       afresh_ = skip_straight_ = true;
       return std::nullopt;
     }
-    if (tookOverlappedReplan(overlap, now)) return std::nullopt;
+    const bool missed = overlap.predicted && !tookOverlappedReplan(overlap, now);
+    if (overlap.predicted && !missed)
+    {
+      missed_in_a_row_ = 0;
+      return std::nullopt;
+    }
     if (!off_course) return std::nullopt;  // line 14: n <- n - 1 (the shift above)
-    if (overlap.predicted) ++tracker_.result().fallback_replans;
+    if (missed)
+    {
+      // The prediction did not hold. Ours: rather than stop the robot for a
+      // re-plan from the state observed, the plan in force runs on, as after
+      // a late re-plan, and the next action's re-plan starts from its own
+      // prediction (lines 8-10 then see the deviation); only a second miss
+      // in a row re-plans from the observed state, the robot waiting.
+      ++tracker_.result().fallback_replans;
+      if (++missed_in_a_row_ < 2) return std::nullopt;
+      missed_in_a_row_ = 0;
+    }
     tracker_.report(Phase::kReplanning, plan_.plan.cost, stateDeviation(plan_.plan.states.front(), now));
     if (auto end = tracker_.checkBudget()) return end;
     plan_ = tracker_.timePlanning([&] {  // lines 11-12 (ours: a fresh straight line beside the warm start)
@@ -228,7 +243,7 @@ private:
   // Overlapped: when the prediction held (the observed end within SD_thresh
   // of it), take the re-plan made from it, or go on with the plan in force if
   // none was needed or it came late (its next control runs, as on the robot).
-  // Otherwise (false) the paper's re-plan from the observed state.
+  // Otherwise false: the prediction missed (replanIfNeeded).
   bool tookOverlappedReplan(OverlappedAction& overlap, const WorldState& now)
   {
     if (!overlap.predicted || stateDeviation(*overlap.predicted, now) > o_.replan.state_deviation_threshold)
@@ -298,13 +313,11 @@ private:
         },
         lead, overrun);
     if (auto end = tracker_.executeRest()) return end;
-    // As for an overlapped re-plan: a prediction that did not hold is the
-    // paper's case, a plan from the state observed.
+    // A prediction that did not hold is counted; the plan is taken all the
+    // same, and the next action's overlapped re-plan starts from its own
+    // prediction, rather than the robot stopping for a plan from the state observed.
     if (stateDeviation(predicted, tracker_.current()) > o_.replan.state_deviation_threshold)
-    {
       ++tracker_.result().fallback_replans;
-      return planAfresh(tracker_.current());
-    }
     if (overrun > 0.0)
       if (auto end = tracker_.catchUp(slow, overrun)) return end;
     plan_ = std::move(fresh);
@@ -335,6 +348,7 @@ private:
   bool afresh_ = false;         // ours: back off, then plan afresh
   bool skip_straight_ = false;  // ours: that plan leaves the straight line out
   int stuck_ = 0;               // re-plans in a row whose plan does not reach the goal
+  int missed_in_a_row_ = 0;     // overlapped predictions in a row that did not hold
 };
 
 // Alg. 3 with our levers, one run.

@@ -66,7 +66,7 @@ private:
   std::vector<char> frozen_;  // per object
   std::vector<double> resting_height_;  // per object: its centre's z standing upright at rest
   int frozen_count_ = 0;
-  std::vector<double> start_xy_;       // per object: x, y where the rollout started
+  std::vector<double> start_pose_;  // per object: its qpos (position, quaternion) where the rollout started
   struct Mover
   {
     double x, y, extent;

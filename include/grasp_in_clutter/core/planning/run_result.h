@@ -29,7 +29,7 @@ struct RunResult
   bool grasped = false;      // after closing, the target is held
   int replans = 0;           // PBSTO calls after the initial plan
   int late_replans = 0;      // overlapped re-plans not ready at the action's end (replan.overlap)
-  int fallback_replans = 0;  // overlap: the observed end deviated from the prediction; re-planned from it
+  int fallback_replans = 0;  // overlap: the observed end deviated from the prediction (the plan in force ran on)
   int executed_actions = 0;
   // Eq. (2) over the executed (observed) trajectory: the running terms of
   // every action, c_g at x_n, its last state, which is where the gripper
