@@ -303,15 +303,8 @@ private:
       return tracker_.targetInPregrasp() ? std::nullopt : planAfresh(tracker_.current());
     }
     tracker_.report(Phase::kReplanning, plan_.plan.cost, 0.0);
-    FreshStart start = freshStart(planner_.model(), predicted, target_, o_, skip_straight_, failed_);
-    skip_straight_ = false;
     double overrun = 0.0;
-    PbstoResult fresh = tracker_.timeOverlappedFreshPlanning(
-        [&] {
-          return planner_.optimize(predicted, start.first, o_.feasibility.backoff_iterations, nextSeed(),
-                                   start.others);
-        },
-        lead, overrun);
+    PbstoResult fresh = tracker_.timeOverlappedFreshPlanning([&] { return freshPlan(predicted); }, lead, overrun);
     if (auto end = tracker_.executeRest()) return end;
     // A prediction that did not hold is counted; the plan is taken all the
     // same, and the next action's overlapped re-plan starts from its own
@@ -324,17 +317,21 @@ private:
     return std::nullopt;
   }
 
-  // The fresh plan itself, from x, the robot waiting for it.
+  // A fresh plan from x, the robot waiting for it.
   std::optional<Outcome> planAfresh(const WorldState& x)
   {
     tracker_.report(Phase::kReplanning, plan_.plan.cost, 0.0);
     if (auto end = tracker_.checkBudget()) return end;
+    plan_ = tracker_.timePlanning([&] { return freshPlan(x); }, /*fresh=*/true);
+    return std::nullopt;
+  }
+
+  // PBSTO from a fresh start at x (fresh_start.h).
+  PbstoResult freshPlan(const WorldState& x)
+  {
     FreshStart start = freshStart(planner_.model(), x, target_, o_, skip_straight_, failed_);
     skip_straight_ = false;
-    plan_ = tracker_.timePlanning(
-        [&] { return planner_.optimize(x, start.first, o_.feasibility.backoff_iterations, nextSeed(), start.others); },
-        /*fresh=*/true);
-    return std::nullopt;
+    return planner_.optimize(x, start.first, o_.feasibility.backoff_iterations, nextSeed(), start.others);
   }
 
   Pbsto& planner_;
