@@ -21,6 +21,9 @@
 //                       end is from a replay of its controls in the full
 //                       model (gripper and objects, the largest gap): what
 //                       freezing objects out of reach changes
+//   chaos_gap_p50_m, _p95_m, _max_m
+//                       the same replay with every object's start moved by
+//                       1 µm: how far the pushes themselves carry a difference
 //   seconds_per_rollout_action
 //                       iteration_ms / (K * actions): the wall time one
 //                       simulated action costs on the pool; the study charges
@@ -164,12 +167,20 @@ struct Runs
   // replay of its controls (the largest of the gripper's and every object's
   // position gap) [m]: what pbsto.freeze_margin changes in a prediction.
   std::vector<double> prediction_gap;
+  // The same replay with every object's start moved by 1 µm: how much the
+  // pushes themselves amplify a difference.
+  std::vector<double> chaos_gap;
 };
 
-double predictionGap(const std::shared_ptr<const gic::WorldModel>& model, const gic::Trajectory& plan)
+// nudge [m]: every object's start moved by this along x first, for the
+// chaos of the pushes themselves: how far a micrometre grows by a plan's end.
+double predictionGap(const std::shared_ptr<const gic::WorldModel>& model, const gic::Trajectory& plan,
+                     double nudge = 0.0)
 {
   gic::World full(model);
-  full.setState(plan.states.front());
+  gic::WorldState start = plan.states.front();
+  for (gic::ObjectPose& o : start.objects) o.position.x() += nudge;
+  full.setState(start);
   for (const gic::Control& u : plan.controls)
     if (!full.step(u, 1.0).ok) return -1.0;
   const gic::WorldState replay = full.state(), &predicted = plan.states.back();
@@ -197,8 +208,12 @@ Runs orRuns(const gic::StudySetup& setup, const gic::PlannerOptions& options, in
     const auto planning_model = gic::buildStudyWorlds(spec, setup).planning_model;
     for (const gic::Trajectory& t : plans)
     {
-      const double gap = predictionGap(planning_model, t);
-      if (gap >= 0.0) out.prediction_gap.push_back(gap);
+      const double gap = predictionGap(planning_model, t), chaos = predictionGap(planning_model, t, 1e-6);
+      if (gap >= 0.0 && chaos >= 0.0)
+      {
+        out.prediction_gap.push_back(gap);
+        out.chaos_gap.push_back(chaos);
+      }
     }
     out.initial.push_back(r.initial_plan_s);
     out.replans.insert(out.replans.end(), r.replan_s.begin(), r.replan_s.end());
@@ -235,13 +250,15 @@ int main(int argc, char** argv)
       "\"line12_replans\": %zu, \"line12_replan_p50_s\": %.4f, \"line12_replan_p95_s\": %.4f, "
       "\"fresh_plans\": %zu, \"fresh_plan_p50_s\": %.4f, \"mean_contacts\": %.1f, "
       "\"full_model_mean_contacts\": %.1f, \"plans_replayed\": %zu, \"prediction_gap_p50_m\": %.2e, "
-      "\"prediction_gap_p95_m\": %.2e, \"prediction_gap_max_m\": %.2e}\n",
+      "\"prediction_gap_p95_m\": %.2e, \"prediction_gap_max_m\": %.2e, \"chaos_gap_p50_m\": %.2e, "
+      "\"chaos_gap_p95_m\": %.2e, \"chaos_gap_max_m\": %.2e}\n",
       m.threads, K, m.steps, m.step_us, m.rollout_ms, m.iteration_ms, K * m.rollout_ms / (m.threads * m.iteration_ms),
       m.rollout_ms / (m.steps * m.step_us / 1000.0), r.replans.size(), quantile(r.replans, 0.5),
       quantile(r.replans, 0.95), quantile(r.initial, 0.5), args.runs, quantile(r.replan_rollouts, 0.5),
       m.iteration_ms / 1000.0 / (K * static_cast<double>(m.actions)), r.line12.size(), quantile(r.line12, 0.5),
       quantile(r.line12, 0.95), r.fresh.size(), quantile(r.fresh, 0.5), m.rollout_contacts, m.full_contacts,
       r.prediction_gap.size(), quantile(r.prediction_gap, 0.5), quantile(r.prediction_gap, 0.95),
-      quantile(r.prediction_gap, 1.0));
+      quantile(r.prediction_gap, 1.0), quantile(r.chaos_gap, 0.5), quantile(r.chaos_gap, 0.95),
+      quantile(r.chaos_gap, 1.0));
   return 0;
 }
