@@ -1,11 +1,12 @@
 // The planner's execution world on ROS (RosExecutionWorld) alone, driven as
 // overlapped re-planning drives it: what its command stream publishes past
 // an action's end while the caller has not yet said what follows, after it
-// has, and once the coast limit is over.
+// has (both slowing down), and once the coast limit is over.
 #include <grasp_in_clutter/GripperVelocity.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "grasp_in_clutter/core/scene/random_scene.h"
@@ -57,7 +58,18 @@ private:
   ros::Subscriber sub_;
 };
 
-TEST(RosExecutionWorld, PastAnActionsEndItsControlRunsOnUntilTheFollowUpThenZeroesAtTheCoastLimit)
+// Past the action's end, a command is `v` scaled by what is left of the
+// coast limit when it was sent, 1 - t / limit: the robot slows down to none
+// at the limit rather than stop. It was sent at most two command periods
+// before it arrived.
+bool slowedDown(const Command& c, const Control& v, const ros::Time& end)
+{
+  const double t = (c.arrived - end).toSec(), scale = c.u.norm() / v.norm();
+  const double least = 1.0 - t / kCoastLimit, most = 1.0 - (t - 2.0 / kCommandRate) / kCoastLimit;
+  return c.u.isApprox(scale * v, 1e-6) && scale >= least - 1e-3 && scale <= std::min(1.0, most) + 1e-3;
+}
+
+TEST(RosExecutionWorld, PastAnActionsEndItsControlSlowsDownUntilTheFollowUpThenZeroesAtTheCoastLimit)
 {
   ros::NodeHandle nh;
   const auto model = WorldModel::build(makeRandomScene(0), loadWorldOptions(defaultConfigDir() + "/world.yaml"));
@@ -80,13 +92,13 @@ TEST(RosExecutionWorld, PastAnActionsEndItsControlRunsOnUntilTheFollowUpThenZero
   // no follow-up yet.
   ASSERT_TRUE(test::waitFor([&] { return recorder.from(end).size() >= 3; }, 2.0)) << "the stream stopped";
   for (const Command& c : recorder.from(end))
-    EXPECT_TRUE(c.u.isApprox(u)) << (c.arrived - end).toSec() << " s past the end: " << c.u.transpose()
-                                 << " instead of the action's own control";
+    EXPECT_TRUE(slowedDown(c, u, end)) << (c.arrived - end).toSec() << " s past the end: " << c.u.transpose()
+                                       << " is not the action's own control, slowed down";
   world.setFollowUp(next);
   const ros::Time said = ros::Time::now();  // after: a tick before it may still carry u
   ASSERT_TRUE(test::waitFor([&] { return recorder.from(said).size() >= 2; }, 2.0)) << "the stream stopped";
   const std::vector<Command> after = recorder.from(said);
-  EXPECT_TRUE(after.back().u.isApprox(next)) << after.back().u.transpose();
+  EXPECT_TRUE(slowedDown(after.back(), next, end)) << after.back().u.transpose();
   // The late re-plan never comes: zero within two periods of the coast limit.
   ASSERT_TRUE(test::waitFor(
       [&]
@@ -100,7 +112,8 @@ TEST(RosExecutionWorld, PastAnActionsEndItsControlRunsOnUntilTheFollowUpThenZero
   const Command& zero = tail.back();
   EXPECT_GE((zero.arrived - end).toSec(), kCoastLimit - 1e-3);
   EXPECT_LT((zero.arrived - end).toSec(), kCoastLimit + 2.0 / kCommandRate);
-  for (size_t i = 0; i + 1 < tail.size(); ++i) EXPECT_TRUE(tail[i].u.isApprox(next)) << i;
+  for (size_t i = 0; i + 1 < tail.size(); ++i) EXPECT_TRUE(slowedDown(tail[i], next, end)) << i;
+  for (size_t i = 0; i + 2 < tail.size(); ++i) EXPECT_GE(tail[i].u.norm(), tail[i + 1].u.norm()) << i;
   EXPECT_TRUE(world.continueAction(duration, problem)) << problem;  // late: nothing left to run
 }
 
