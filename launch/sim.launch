@@ -6,6 +6,7 @@
   <arg name="scene" default="" doc="a scene file; empty: random paper scene 'seed'"/>
   <arg name="seed" default="0"/>
   <arg name="objects" default="15" doc="other objects in the random scene besides the target (the paper's 15)"/>
+  <arg name="planner_config" default="$(find grasp_in_clutter)/config/planner.yaml" doc="the planner's settings"/>
   <arg name="world_config" default="$(find grasp_in_clutter)/config/world.yaml" doc="the planning world's physics (the planner's and the estimator's)"/>
   <arg name="execution_world_config" default="$(arg world_config)" doc="the simulated world's own physics: another file runs the plans in physics unlike the planner's"/>
   <arg name="uncertainty" default="none" doc="none, low, medium or high"/>
@@ -62,6 +63,7 @@
       <param name="uncertainty" value="$(arg uncertainty)"/>
       <param name="objects" value="$(arg objects)"/>
       <param name="world_config" value="$(arg world_config)"/>
+      <param name="planner_config" value="$(arg planner_config)"/>
       <param name="threads" value="$(arg threads)"/>
       <param name="overlap" value="$(arg overlap)"/>
       <param name="overlap_lead" value="$(arg overlap_lead)" if="$(eval overlap_lead != '')"/>

@@ -1,16 +1,19 @@
 #!/bin/bash
 # The command stream across back-offs, before and after, quiet and busy
-# (issue 29). One OR goal on paper scene 2 (it backs off) per run, through
-# the simulated stack (test/ros/backoff.test), for this build and a baseline
-# worktree's, alternated; then the same beside a 2-thread experiment process.
+# (issue 29). One OR goal per run through the simulated stack
+# (test/ros/backoff.test: paper scene 13, backing off after two re-plans that
+# miss; the README's figures were taken on scene 2 with the shipped planner,
+# before the test was made to back off whatever the timing), for this build
+# and a baseline worktree's, alternated; then the same beside a 2-thread
+# experiment process.
 # Prints the test's "command stream:" lines (largest gap, zero commands,
 # re-plans, wall time).
 #
 #   scripts/busy_machine_check.sh BASELINE_WORKTREE BASELINE_TEST [RUNS]
 #
 # BASELINE_TEST: a test file in the baseline's test/ros that runs one goal
-# on scene 2 and prints the same line (before issue 29 the stack test's goal
-# ran scene 3: reload(2) and the zero count were patched in by hand).
+# on the same scene and prints the same line (before issue 29 the stack
+# test's goal ran scene 3: the scene and the zero count were patched in by hand).
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
 base=$1 base_test=$2 runs=${3:-3}

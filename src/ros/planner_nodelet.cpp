@@ -7,7 +7,6 @@
 // stop hook, every abort carries a sentence, and the robot is commanded to
 // zero on every way out. Publishes the planned gripper path and markers, and
 // on /diagnostics whether a goal runs, its progress and the last outcome.
-#include <algorithm>
 #include <actionlib/server/simple_action_server.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <grasp_in_clutter/GraspInClutterAction.h>
@@ -20,7 +19,10 @@
 #include <visualization_msgs/MarkerArray.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -81,8 +83,16 @@ private:
         positiveParam(pnh, "coast_limit", 2.0));
     subscribeEStop(nh);
     // The Robotiq adapter's gOBJ, reported beside the mocap's verdict.
+    object_report_wait_ = positiveParam(pnh, "object_report_wait", 1.0);
     object_sub_ = nh.subscribe<std_msgs::Bool>("gripper/object_detected", 1,
-                                               [this](const std_msgs::Bool::ConstPtr& m) { object_detected_ = m->data; });
+                                               [this](const std_msgs::Bool::ConstPtr& m)
+                                               {
+                                                 {
+                                                   std::lock_guard<std::mutex> lock(object_mutex_);
+                                                   object_detected_ = m->data;
+                                                 }
+                                                 object_reported_.notify_all();
+                                               });
     // A new planning scene between goals (the simulator's load_scene has its twin).
     scene_srv_ = pnh.advertiseService("load_scene", &PlannerNodelet::onLoadScene, this);
     path_pub_ = nh.advertise<nav_msgs::Path>("grasp_in_clutter/planned_path", 1, true);
@@ -281,13 +291,25 @@ private:
     return hooks;
   }
 
+  // The gripper's gOBJ at the goal's end. After a grasp the Robotiq may not
+  // have reported the stalled fingers yet (its status comes at a few Hz):
+  // wait up to ~object_report_wait for it, if a gripper reports at all.
+  bool objectDetected(bool grasped)
+  {
+    std::unique_lock<std::mutex> lock(object_mutex_);
+    if (grasped && object_sub_.getNumPublishers() > 0)
+      object_reported_.wait_for(lock, std::chrono::duration<double>(object_report_wait_),
+                                [this] { return object_detected_; });
+    return object_detected_;
+  }
+
   // The action's result for a run that ended.
   void finishRun(const RunResult& r)
   {
     using R = GraspInClutterResult;
     R result;
     result.grasped = r.grasped;
-    result.object_detected = object_detected_;
+    result.object_detected = objectDetected(r.grasped);
     result.replans = r.replans;
     result.late_replans = r.late_replans;
     result.fresh_plans = static_cast<std::uint32_t>(std::count(r.replan_fresh.begin(), r.replan_fresh.end(), true));
@@ -353,7 +375,11 @@ private:
   std::unique_ptr<RosExecutionWorld> world_;
   std::unique_ptr<Server> server_;
   ros::Publisher path_pub_, marker_pub_;
-  std::atomic<bool> shutting_down_{false}, estopped_{false}, object_detected_{false};
+  std::atomic<bool> shutting_down_{false}, estopped_{false};
+  std::mutex object_mutex_;  // the gripper's gOBJ, as the adapter reports it
+  std::condition_variable object_reported_;
+  bool object_detected_ = false;
+  double object_report_wait_ = 1.0;
   std::mutex status_mutex_;  // the diagnostics' view of the goals
   std::string status_ = "waiting for a goal", last_message_, estop_reason_;
   uint8_t last_outcome_ = GraspInClutterResult::UNKNOWN;

@@ -205,7 +205,7 @@ TEST(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream)
   graspWithoutPausing(r);
 }
 
-constexpr int kBackingOffScene = 2;
+constexpr int kBackingOffScene = 13;
 
 // Run by backoff.test only, on a scene in which OR backs off from clutter
 // and plans afresh: the fresh plan is made while the back-off runs
