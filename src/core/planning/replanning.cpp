@@ -212,14 +212,13 @@ private:
       afresh_ = skip_straight_ = true;
       return std::nullopt;
     }
-    const bool missed = overlap.predicted && !tookOverlappedReplan(overlap, now);
-    if (overlap.predicted && !missed)
+    if (tookOverlappedReplan(overlap, now))
     {
       missed_in_a_row_ = 0;
       return std::nullopt;
     }
     if (!off_course) return std::nullopt;  // line 14: n <- n - 1 (the shift above)
-    if (missed)
+    if (overlap.predicted && stateDeviation(*overlap.predicted, now) > o_.replan.state_deviation_threshold)
     {
       // The prediction did not hold. Ours: rather than stop the robot for a
       // re-plan from the state observed, the plan in force runs on, as after
