@@ -50,9 +50,10 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 # by the core_layers_one_way check of `make test`.
 # It must not include ROS headers: the core_is_ros_free check of `make test`.
 add_library(grasp_in_clutter_core
-  # common/: errors, random numbers, number text, strict YAML
+  # common/: errors, random numbers, number text, strict YAML, thread priority
   src/core/common/number_format.cpp
   src/core/common/yaml_fields.cpp
+  src/core/common/thread_priority.cpp
   # scene/: scenes, scene files, random scenes, uncertainty
   src/core/scene/random_scene.cpp
   src/core/scene/scene.cpp
@@ -161,10 +162,13 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/send_goal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The launch files' launch-prefix: $(find grasp_in_clutter)/scripts/realtime.sh
+install(PROGRAMS scripts/realtime.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core
+    test/core/common/test_thread_priority.cpp
     test/core/scene/test_scene.cpp
     test/core/scene/test_scene_file.cpp
     test/core/scene/test_random_scene.cpp
@@ -208,6 +212,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/late.test DEPENDENCIES test_stack grasp_in_clutter_nodelets)
   add_rostest(test/ros/coast.test DEPENDENCIES test_stack grasp_in_clutter_nodelets)
   add_rostest(test/ros/backoff.test DEPENDENCIES test_stack grasp_in_clutter_nodelets)
+  add_rostest(test/ros/busy.test DEPENDENCIES test_stack experiment grasp_in_clutter_nodelets)
   add_nodelet_rostest(test_faults test/ros/faults.test test/ros/test_faults.cpp)
   add_nodelet_rostest(test_no_state test/ros/no_state.test test/ros/test_no_state.cpp)
   add_nodelet_rostest(test_arm_monitor test/ros/arm_monitor.test test/ros/test_arm_monitor.cpp)

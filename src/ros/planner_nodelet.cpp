@@ -28,6 +28,7 @@
 #include <optional>
 #include <utility>
 
+#include "grasp_in_clutter/core/common/thread_priority.h"
 #include "grasp_in_clutter/core/planning/replanning.h"
 #include "grasp_in_clutter/ros/conversions.h"
 #include "grasp_in_clutter/ros/memory_policy.h"
@@ -210,6 +211,7 @@ private:
 
   void execute(const GraspInClutterGoalConstPtr& goal)
   {
+    runAtNormalPriority();  // a goal plans: it must not starve the command stream (thread_priority.h)
     std::lock_guard<std::mutex> lock(model_mutex_);
     world_->requestStop(false);
     world_->clearStateLost();

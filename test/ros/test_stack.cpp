@@ -16,7 +16,9 @@
 #include <iostream>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "test_support.h"
@@ -138,14 +140,27 @@ bool isZero(const grasp_in_clutter::GripperVelocity& v)
   return v.x_dot == 0.0 && v.y_dot == 0.0 && v.rotation_dot == 0.0 && v.opening_dot == 0.0;
 }
 
-// The planner's command stream from the first move to the first closing of
-// the fingers: its largest gap and its zero commands.
+// The planner's command stream from the first move to the last closing of
+// the fingers, outside the closings: its largest gap and its zero commands.
+// A closing runs from a command that closes the fingers to the next command
+// that moves the robot without closing (the re-open of a grasp that held
+// nothing); the stop that ends a closing is part of it.
 struct StreamStats
 {
   double largest_gap = 0.0;
   int zeros = 0, commands = 0;
-  bool closed = false;  // the fingers closed in it
+  int closings = 0;
+  bool closed = false;     // the fingers closed in it
+  std::string where;       // the largest gap: when, and the commands either side
+  std::string first_zero;  // when the first zero command came, and the command before it
 };
+
+std::string describe(const grasp_in_clutter::GripperVelocity& v)
+{
+  std::ostringstream s;
+  s << "(" << v.x_dot << ", " << v.y_dot << ", " << v.rotation_dot << ", " << v.opening_dot << ")";
+  return s.str();
+}
 
 // The index of the first command that moves the robot; size() if none does.
 size_t firstMove(const std::vector<Rig::Command>& commands)
@@ -155,28 +170,60 @@ size_t firstMove(const std::vector<Rig::Command>& commands)
   return first;
 }
 
-StreamStats streamUntilClosing(const std::vector<Rig::Command>& commands)
+bool closes(const grasp_in_clutter::GripperVelocity& v) { return v.opening_dot < 0.0; }
+
+StreamStats streamOutsideClosings(const std::vector<Rig::Command>& commands)
 {
   StreamStats s;
   const size_t first = firstMove(commands);
-  if (first == commands.size()) return s;
-  size_t t = first + 1;
-  for (; t < commands.size() && commands[t].velocity.opening_dot >= 0.0; ++t)
+  size_t last_closing = commands.size();
+  for (size_t t = first; t < commands.size(); ++t)
+    if (closes(commands[t].velocity)) last_closing = t;
+  if (first == commands.size() || last_closing == commands.size()) return s;
+  s.closed = true;
+  s.commands = static_cast<int>(last_closing - first);
+  const auto since_first = [&](size_t t) { return (commands[t].arrived - commands[first].arrived).toSec(); };
+  bool closing = false;
+  for (size_t t = first + 1; t <= last_closing; ++t)
   {
-    s.largest_gap = std::max(s.largest_gap, (commands[t].arrived - commands[t - 1].arrived).toSec());
-    s.zeros += isZero(commands[t].velocity);
+    const auto& v = commands[t].velocity;
+    if (closes(v))
+    {
+      s.closings += !closing;
+      closing = true;
+      continue;
+    }
+    if (closing && isZero(v)) continue;  // the stop that ends the closing
+    const bool after_closing = closing;
+    closing = false;
+    if (after_closing) continue;  // no gap is measured across a closing
+    const double gap = (commands[t].arrived - commands[t - 1].arrived).toSec();
+    if (gap > s.largest_gap)
+    {
+      s.largest_gap = gap;
+      std::ostringstream w;
+      w << since_first(t - 1) << " s after the first move, between " << describe(commands[t - 1].velocity) << " and "
+        << describe(v);
+      s.where = w.str();
+    }
+    if (isZero(v) && s.zeros++ == 0)
+    {
+      std::ostringstream w;
+      w << since_first(t) << " s after the first move, after " << describe(commands[t - 1].velocity);
+      s.first_zero = w.str();
+    }
   }
-  s.commands = static_cast<int>(t - first);
-  s.closed = t < commands.size();
   return s;
 }
 
-// One OR goal on paper scene `seed`, recording the command stream; checks
-// that it succeeded and that from the first move to the closing the stream
-// never paused.
-void graspWithoutPausing(GraspInClutterResult& r, int seed = 3)
+constexpr int kLaunchedScene = -1;
+
+// One OR goal on paper scene `seed` (kLaunchedScene: the scene the stack was
+// launched with, untouched), recording the command stream; checks that it
+// succeeded and that from the first move to the closing the stream never paused.
+void graspWithoutPausing(GraspInClutterResult& r, int seed = 3, StreamStats* stats = nullptr)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload(seed));
+  if (seed != kLaunchedScene) ASSERT_NO_FATAL_FAILURE(rig->reload(seed));
   std::vector<Rig::Command> commands;
   const ros::WallTime sent = ros::WallTime::now();
   r = runRecorded(commands);
@@ -185,15 +232,16 @@ void graspWithoutPausing(GraspInClutterResult& r, int seed = 3)
   EXPECT_EQ(rig->client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
   EXPECT_EQ(offTable(rig->groundTruth()), 0);
   EXPECT_GE(r.replans, 1u) << "no re-plan: the stream test shows nothing";
-  const StreamStats s = streamUntilClosing(commands);
+  const StreamStats s = streamOutsideClosings(commands);
   EXPECT_GT(s.commands, 0) << "the planner never moved the robot";
   EXPECT_TRUE(s.closed) << "the fingers never closed";
-  EXPECT_LT(s.largest_gap, 0.1) << "over " << s.commands << " commands and " << r.replans << " re-plans ("
-                                << r.late_replans << " late)";
-  EXPECT_EQ(s.zeros, 0);
-  std::cout << "command stream: largest gap " << s.largest_gap << " s over " << s.commands << " commands (" << s.zeros
-            << " zero), " << r.replans
-            << " re-plans (" << r.late_replans << " late), goal to result " << wall << " s wall" << std::endl;
+  EXPECT_LT(s.largest_gap, 0.1) << "at " << s.where << ", over " << s.commands << " commands and " << r.replans
+                                << " re-plans (" << r.late_replans << " late)";
+  EXPECT_EQ(s.zeros, 0) << "the first at " << s.first_zero;
+  std::cout << "command stream: largest gap " << s.largest_gap << " s (at " << s.where << ") over " << s.commands << " commands (" << s.zeros
+            << " zero), " << r.replans << " re-plans (" << r.late_replans << " late, " << r.fresh_plans
+            << " fresh), goal to result " << wall << " s wall" << std::endl;
+  if (stats) *stats = s;
 }
 
 // Overlapped re-planning (the planner's ~overlap, on by default): from the
@@ -205,21 +253,46 @@ TEST(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream)
   graspWithoutPausing(r);
 }
 
-constexpr int kBackingOffScene = 13;
-
-// Run by backoff.test only, on a scene in which OR backs off from clutter
-// and plans afresh: the fresh plan is made while the back-off runs
-// (replan.overlap), so that the stream does not pause for the fresh plan.
+// Run by backoff.test and busy.test only, on a scene in which every approach
+// meets clutter before the target, with the gripper jammed for the first
+// closing, so that OR plans afresh at least once whatever the timing: after
+// the grasp that held nothing it re-opens, backs off and plans afresh. Each
+// fresh plan is made while its back-off runs (replan.overlap), so that the
+// stream never pauses for it, even beside a competing load.
 TEST(StackBackOff, PlansAfreshWhileBackingOffWithoutPausingTheCommandStream)
 {
+  std_msgs::Bool jam;
+  jam.data = true;
+  rig->jam_pub.publish(jam);
+  // Freed once the first closing is over: at the first command after it
+  // that does not close the fingers (the re-open).
+  std::thread free_gripper(
+      []
+      {
+        const bool reopened = rig->waitFor(
+            []
+            {
+              std::lock_guard<std::mutex> lock(rig->mutex);
+              bool closed = false;
+              for (const auto& c : rig->commands)
+              {
+                if (closes(c.velocity)) closed = true;
+                else if (closed && !isZero(c.velocity)) return true;
+              }
+              return false;
+            },
+            150.0);
+        std_msgs::Bool free;
+        free.data = false;
+        rig->jam_pub.publish(free);
+        EXPECT_TRUE(reopened) << "the jammed closing was never followed by a re-open";
+      });
   GraspInClutterResult r;
-  ASSERT_NO_FATAL_FAILURE(graspWithoutPausing(r, kBackingOffScene));
-  // Run alone, every goal here backed off (7 to 27 re-plans, 1 or more fresh
-  // plans); under `make test` two goals in two did not, for a reason not yet
-  // found (docs/notebook/rollout_cost.md, "Open"). Until then the count is
-  // reported rather than required; the core tests require the behaviour.
-  ::testing::Test::RecordProperty("fresh_plans", static_cast<int>(r.fresh_plans));
-  std::cout << "fresh plans: " << r.fresh_plans << std::endl;
+  StreamStats s;
+  graspWithoutPausing(r, kLaunchedScene, &s);
+  free_gripper.join();
+  EXPECT_GE(s.closings, 2) << "the jammed closing and the one that held";
+  EXPECT_GE(r.fresh_plans, 1u) << "the goal never planned afresh: the test shows nothing";
 }
 
 // Run by late.test only, whose planner observes 1 ms before each action's

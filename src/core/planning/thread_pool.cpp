@@ -1,5 +1,7 @@
 #include "grasp_in_clutter/core/planning/thread_pool.h"
 
+#include "grasp_in_clutter/core/common/thread_priority.h"
+
 namespace gic
 {
 
@@ -35,6 +37,7 @@ void ThreadPool::parallelFor(int count, const std::function<void(int, int)>& tas
 
 void ThreadPool::work(int worker)
 {
+  runAtNormalPriority();  // rollouts are the load, never real-time (thread_priority.h)
   unsigned seen = 0;
   std::unique_lock<std::mutex> lock(mutex_);
   while (true)
