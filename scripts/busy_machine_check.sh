@@ -9,11 +9,11 @@
 # re-plans, wall time).
 #
 #   scripts/busy_machine_check.sh [RUNS]
-set -u
+set -u  # (unset while ROS's setup.bash is sourced: it reads unset variables)
 here=$(cd "$(dirname "$0")/.." && pwd)
 runs=${1:-3}
 run() {  # label, realtime priority
-  (cd "$here" && source build/devel/setup.bash &&
+  (cd "$here" && set +u && source build/devel/setup.bash &&
      timeout 400 rostest --text grasp_in_clutter backoff.test realtime_priority:="$2" 2>&1 |
      grep -E "command stream|Failure|Expected" | sed "s#^#$1 #")
 }

@@ -78,10 +78,15 @@ private:
                             param<std::string>(pnh, "uncertainty", "none"), true),
         world_options_, scene_file.empty() ? "random scene" : scene_file);
     state_wait_ = positiveParam(pnh, "state_wait", 3.0);
+    const double coast_limit = positiveParam(pnh, "coast_limit", 2.0);
     world_ = std::make_unique<RosExecutionWorld>(
-        nh, model_, positiveParam(pnh, "command_rate", 20.0), positiveParam(pnh, "state_timeout", 0.5),
-        positiveParam(pnh, "robot_grace", 3.0), param<std::string>(pnh, "robot_body", "ridgeback"),
-        positiveParam(pnh, "coast_limit", 2.0));
+        nh, model_, positiveParam(pnh, "command_rate", 50.0), positiveParam(pnh, "state_timeout", 0.5),
+        positiveParam(pnh, "robot_grace", 3.0), param<std::string>(pnh, "robot_body", "ridgeback"), coast_limit);
+    const double overrun_max = options_.feasibility.backoff_plan_overrun_max;
+    if (options_.replan.overlap && (overrun_max == 0.0 || overrun_max >= coast_limit))
+      NODELET_WARN("planner: feasibility.backoff_plan_overrun_max (%.2f s, 0 = none) is not below ~coast_limit "
+                   "(%.2f s): a late fresh plan can outlast the coast limit, and the robot stops for it",
+                   overrun_max, coast_limit);
     subscribeEStop(nh);
     // The Robotiq adapter's gOBJ, reported beside the mocap's verdict.
     object_report_wait_ = positiveParam(pnh, "object_report_wait", 1.0);

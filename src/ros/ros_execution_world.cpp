@@ -22,7 +22,7 @@ RosExecutionWorld::RosExecutionWorld(ros::NodeHandle& nh, std::shared_ptr<const 
 {
   command_pub_ = nh.advertise<grasp_in_clutter::GripperVelocity>("gripper_velocity", 1);
   state_sub_ = nh.subscribe("world_state", 1, &RosExecutionWorld::onState, this);
-  streamer_ = std::thread([this] { streamWhileCoasting(); });
+  streamer_ = std::thread([this] { stream(); });
 }
 
 RosExecutionWorld::~RosExecutionWorld()
@@ -32,14 +32,21 @@ RosExecutionWorld::~RosExecutionWorld()
 }
 
 // Wall-clock rate: the thread must end at shutdown even when /clock stops.
-void RosExecutionWorld::streamWhileCoasting()
+void RosExecutionWorld::stream()
 {
   ros::WallRate rate(command_rate_);
   while (!shutdown_)
   {
     {
       std::lock_guard<std::mutex> lock(command_mutex_);
-      if (coasting_)
+      if (holding_)
+      {
+        if (ros::Time::now() < held_until_)
+          publish(held_command_);
+        else
+          holding_ = false;  // what follows is the caller's: coast(), the next action, or stop()
+      }
+      else if (coasting_)
       {
         // A stop, a lost robot, or a re-plan so late that the planner may
         // have hung: zero now (the executor ends or pauses the run when it
@@ -91,7 +98,7 @@ bool RosExecutionWorld::continueAction(double until, std::string& problem)
 {
   {
     std::lock_guard<std::mutex> lock(command_mutex_);
-    coasting_ = false;
+    holding_ = coasting_ = false;
   }
   const ros::Time part_end = action_start_ + ros::Duration(until);
   pending_done_ = until;
@@ -116,8 +123,19 @@ void RosExecutionWorld::setFollowUp(const Control& next)
 void RosExecutionWorld::coast(const Control& u)
 {
   std::lock_guard<std::mutex> lock(command_mutex_);
+  holding_ = false;
   coast_command_ = u;
   coasting_ = true;
+  publish(u);  // no wait for the command thread's next period
+}
+
+void RosExecutionWorld::streamHeld(const Control& u, ros::Time until)
+{
+  std::lock_guard<std::mutex> lock(command_mutex_);
+  coasting_ = false;
+  held_command_ = u;
+  held_until_ = until;
+  holding_ = true;
   publish(u);  // no wait for the command thread's next period
 }
 
@@ -198,6 +216,7 @@ bool RosExecutionWorld::hold(const Control& u, double duration, std::string& pro
   ros::Rate rate(command_rate_);
   const ros::Duration period(1.0 / command_rate_);
   ros::Time end = ros::Time::now() + ros::Duration(duration);
+  streamHeld(u, end);
   while (ros::Time::now() < end)
   {
     if (stop_requested_ || !ros::ok())
@@ -231,9 +250,9 @@ bool RosExecutionWorld::hold(const Control& u, double duration, std::string& pro
         rate.sleep();
       }
       end += ros::Time::now() - paused;
+      streamHeld(u, end);
       ROS_INFO("planner: rigid body '%s' tracked again: resuming", robot_body_.c_str());
     }
-    publish(u);
     // The last period ends with the action, not after it: the next command
     // (the next action's, or the coasting stream's) follows at once.
     if (end - ros::Time::now() < period)
@@ -269,7 +288,7 @@ bool RosExecutionWorld::closeGripper(int object, const Control& closing, double 
 void RosExecutionWorld::stop()
 {
   std::lock_guard<std::mutex> lock(command_mutex_);
-  coasting_ = false;
+  holding_ = coasting_ = false;
   publish(Control::Zero());
 }
 

@@ -60,6 +60,7 @@ inline std::string optionsText(const PlannerOptions& o)
   out << "feasibility.reject_unsafe: " << f.reject_unsafe << "\nfeasibility.backoff_distance: " << f.backoff_distance
       << "\nfeasibility.backoff_iterations: " << f.backoff_iterations
       << "\nfeasibility.backoff_follow_speed: " << f.backoff_follow_speed
+      << "\nfeasibility.backoff_plan_overrun_max: " << f.backoff_plan_overrun_max
       << "\nfeasibility.backoff_clear_distance: " << f.backoff_clear_distance
       << "\nfeasibility.stuck_replans: " << f.stuck_replans
       << "\nfeasibility.clear_before_target: " << f.clear_before_target

@@ -73,8 +73,10 @@ public:
 private:
   void onState(const grasp_in_clutter::WorldState::ConstPtr& msg);
   void publish(const Control& u);
-  // Publishes u at the command rate for `duration`; false if stopped.
+  // Streams u for `duration` (the command thread publishes it, stream());
+  // false if stopped.
   bool hold(const Control& u, double duration, std::string& problem);
+  void streamHeld(const Control& u, ros::Time until);  // the command thread streams u until `until`
 
   std::shared_ptr<const WorldModel> model_;
   double coast_limit_;
@@ -89,11 +91,18 @@ private:
   ros::Time latest_arrival_;
   std::atomic<bool> stop_requested_{false};
 
-  // The command thread of overlapped re-planning: publishes coast_command_
-  // while coasting_ (between the parts of an action: startAction, continueAction).
-  void streamWhileCoasting();
+  // The command thread: the one thread that streams the commands at the
+  // command rate, so that it alone needs to be on time (real-time under
+  // scripts/realtime.sh, while the goal's thread plans at normal priority).
+  // It publishes held_command_ until held_until_ (hold), and coast_command_
+  // while coasting_ (between the parts of an action: startAction,
+  // continueAction), then the follow-up.
+  void stream();
   void coast(const Control& u);  // start the stream with u
-  std::mutex command_mutex_;     // a zero from stop() is never followed by a stale coast command
+  std::mutex command_mutex_;     // a zero from stop() is never followed by a stale command
+  bool holding_ = false;
+  Control held_command_ = Control::Zero();
+  ros::Time held_until_;
   bool coasting_ = false;
   Control coast_command_ = Control::Zero();
   Control follow_up_ = Control::Zero();  // from action_end_ on (startAction: its own control)

@@ -308,7 +308,8 @@ void Pbsto::keepCheapestSample(int best, PbstoResult& result)
 }
 
 PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& initial, int max_iterations,
-                            std::uint64_t seed, const std::vector<std::vector<Control>>& alternatives)
+                            std::uint64_t seed, const std::vector<std::vector<Control>>& alternatives,
+                            const Enough& enough)
 {
   PbstoResult result;
   World& first = *worlds_.front();
@@ -331,7 +332,7 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
     if (returnSampleAtGoal(batch, result, best)) return result;  // lines 8-9
     keepCheapestSample(best, result);                            // lines 10-13
     if (result.iterations >= max_iterations || reachesGoal(result.plan)) break;
-    if (interrupt_ && interrupt_())
+    if ((interrupt_ && interrupt_()) || (enough && enough(result)))
     {
       result.interrupted = true;
       break;

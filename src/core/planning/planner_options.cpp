@@ -130,6 +130,7 @@ void readFeasibility(const YamlFields& doc, FeasibilityOptions& f)
   s.nonNegative("backoff_distance", f.backoff_distance);
   s.atLeast("backoff_iterations", f.backoff_iterations, 0);
   s.nonNegative("backoff_follow_speed", f.backoff_follow_speed);
+  s.nonNegative("backoff_plan_overrun_max", f.backoff_plan_overrun_max);
   s.nonNegative("backoff_clear_distance", f.backoff_clear_distance);
   s.atLeast("stuck_replans", f.stuck_replans, 0);
   s.flag("clear_before_target", f.clear_before_target);

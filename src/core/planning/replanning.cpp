@@ -303,7 +303,8 @@ private:
     }
     tracker_.report(Phase::kReplanning, plan_.plan.cost, 0.0);
     double overrun = 0.0;
-    PbstoResult fresh = tracker_.timeOverlappedFreshPlanning([&] { return freshPlan(predicted); }, lead, overrun);
+    PbstoResult fresh = tracker_.timeOverlappedFreshPlanning(
+        [&](const Pbsto::Enough& too_late) { return freshPlan(predicted, too_late); }, lead, overrun);
     if (auto end = tracker_.executeRest()) return end;
     // A prediction that did not hold is counted; the plan is taken all the
     // same, and the next action's overlapped re-plan starts from its own
@@ -326,11 +327,11 @@ private:
   }
 
   // PBSTO from a fresh start at x (fresh_start.h).
-  PbstoResult freshPlan(const WorldState& x)
+  PbstoResult freshPlan(const WorldState& x, const Pbsto::Enough& enough = {})
   {
     FreshStart start = freshStart(planner_.model(), x, target_, o_, skip_straight_, failed_);
     skip_straight_ = false;
-    return planner_.optimize(x, start.first, o_.feasibility.backoff_iterations, nextSeed(), start.others);
+    return planner_.optimize(x, start.first, o_.feasibility.backoff_iterations, nextSeed(), start.others, enough);
   }
 
   Pbsto& planner_;

@@ -113,6 +113,29 @@ TEST(Pbsto, AnInterruptEndsTheIterationsEarly)
   EXPECT_EQ(planner.optimize(scene.x0, scene.controls, 5, 1).iterations, 5);
 }
 
+// Ours (Pbsto::Enough): polled between iterations with the result so far,
+// whose work grows; true ends the optimisation there, as the interrupt does.
+TEST(Pbsto, EnoughEndsTheIterationsWithTheWorkSoFar)
+{
+  OffsetScene scene;
+  PlannerOptions o = plannerOptions(2);
+  o.pbsto.cost_threshold = -1.0;  // nothing reaches the goal: all 50 iterations would run
+  Pbsto planner(scene.model, o, 0);
+  std::vector<int> work;
+  const PbstoResult r = planner.optimize(scene.x0, scene.controls, 50, 1, {},
+                                         [&](const PbstoResult& so_far)
+                                         {
+                                           work.push_back(so_far.rollout_actions);
+                                           return work.size() >= 2;
+                                         });
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.iterations, 2);
+  ASSERT_EQ(work.size(), 2u);
+  EXPECT_GT(work[0], 0);
+  EXPECT_GT(work[1], work[0]);
+  EXPECT_EQ(r.rollout_actions, work[1]);
+}
+
 TEST(Pbsto, StopsAtTheGoalAndCutsTheSequenceShort)
 {
   // The target 10 cm ahead of the grasp point: two 0.05 m/s actions reach it,

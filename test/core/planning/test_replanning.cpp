@@ -669,6 +669,36 @@ TEST(OnlineReplanning, ALateFreshPlanKeepsTheRobotBackingOffSlowly)
     EXPECT_FALSE(baseStands(run.executed[t])) << "action " << t << " of " << run.result.message;
 }
 
+// feasibility.backoff_plan_overrun_max: a fresh plan more than this late
+// for the back-off's end stops iterating and is taken with the iterations it
+// has (every rollout action charged 1 s, so that one batch is already far
+// past the limit); without the limit it runs all of backoff_iterations
+// (nothing reaches the goal, so that none stops early).
+TEST(OnlineReplanning, AFreshPlanPastTheOverrunLimitStopsIterating)
+{
+  PlannerOptions o = straightLineOnly(true, 60.0);
+  o.replan.overlap = true;
+  o.replan.charge_per_rollout_action = 1.0;
+  o.feasibility.backoff_iterations = 3;
+  o.pbsto.cost_threshold = -1.0;
+  const auto freshRollouts = [](const RunResult& r)
+  {
+    std::vector<int> rollouts;
+    for (size_t i = 0; i < r.replan_fresh.size(); ++i)
+      if (r.replan_fresh[i]) rollouts.push_back(r.replan_rollouts[i]);
+    return rollouts;
+  };
+  const int one_batch = o.pbsto.samples + 1 + 1;  // the samples, line 1's sequence, the weighted mean
+  o.feasibility.backoff_plan_overrun_max = 1.0;
+  const std::vector<int> limited = freshRollouts(runBackingOff(o).result);
+  ASSERT_FALSE(limited.empty());
+  for (int n : limited) EXPECT_LE(n, one_batch);
+  o.feasibility.backoff_plan_overrun_max = 0.0;
+  const std::vector<int> unlimited = freshRollouts(runBackingOff(o).result);
+  ASSERT_FALSE(unlimited.empty());
+  EXPECT_GT(*std::max_element(unlimited.begin(), unlimited.end()), one_batch);
+}
+
 // replan.overlap_velocity_window: the prediction from the lead point starts
 // with the velocities of the poses' change over the window. A box observed
 // 2.5 cm further on than 50 ms before slides on (0.5 m/s against friction

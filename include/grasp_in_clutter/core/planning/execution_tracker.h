@@ -74,17 +74,23 @@ public:
 
   // Ours (replan.overlap): a fresh plan made while a back-off runs. Counted
   // as a fresh re-plan and charged nothing to the budget: the robot does not
-  // wait for it. `overrun` [s]: how late it is for the back-off's end, its
-  // charged (or wall) time over `lead`, 0 when on time; the caller then
-  // catches up (catchUp) and uses it.
+  // wait for it. `plan(enough)` makes it, polling `enough` between PBSTO's
+  // iterations (Pbsto::Enough): true once it is more than
+  // feasibility.backoff_plan_overrun_max late. `overrun` [s]: how late it is
+  // for the back-off's end, its charged (or wall) time over `lead`, 0 when
+  // on time; the caller then catches up (catchUp) and uses it.
   template <typename F>
   PbstoResult timeOverlappedFreshPlanning(F&& plan, double lead, double& overrun)
   {
     const auto start = std::chrono::steady_clock::now();
-    PbstoResult result = plan();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    overrun = std::max(0.0, charged(wall, result) - lead);
-    recordReplan(wall, result, 0.0, true);
+    const auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    const double overrun_max = planner_.options().feasibility.backoff_plan_overrun_max;
+    const Pbsto::Enough too_late = [&](const PbstoResult& so_far)
+    { return overrun_max > 0.0 && charged(wall(), so_far) > lead + overrun_max; };
+    PbstoResult result = plan(too_late);
+    const double seconds = wall();
+    overrun = std::max(0.0, charged(seconds, result) - lead);
+    recordReplan(seconds, result, 0.0, true);
     result_.late_replans += overrun > 0.0;
     result_.unstable_rollouts += result.unstable_rollouts;
     if (hooks_.on_plan) hooks_.on_plan(result.plan);

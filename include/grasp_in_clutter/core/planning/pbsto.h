@@ -62,8 +62,13 @@ public:
   // OR's re-plans pass a fresh straight line here, so that a warm start that
   // has gone stale (the target pushed away) is not refined for ever; initial
   // plans pass the approach paths (approach_paths.h).
+  // enough (ours, may be empty): polled between iterations with the result
+  // so far; true ends the optimisation there with the best plan so far
+  // (`interrupted`), as the interrupt does: a plan that would come too late.
+  using Enough = std::function<bool(const PbstoResult& so_far)>;
   PbstoResult optimize(const WorldState& x0, const std::vector<Control>& initial, int max_iterations,
-                       std::uint64_t seed, const std::vector<std::vector<Control>>& alternatives = {});
+                       std::uint64_t seed, const std::vector<std::vector<Control>>& alternatives = {},
+                       const Enough& enough = {});
 
   // Rolls out trajectory.controls from `start` in `world` and fills its
   // states and cost. With cut_at_threshold, stops at the first t >= n_min

@@ -124,6 +124,11 @@ struct FeasibilityOptions
   // robot goes on backing off this slowly until it is [m/s], rather than
   // stand still.
   double backoff_follow_speed = 0.02;
+  // With replan.overlap, a fresh plan that is this late for the back-off's
+  // end [s] (charged, or wall, time) stops iterating and is taken as it is,
+  // so that the slow back-off does not run into the ROS planner's
+  // ~coast_limit (2 s), which stops the robot. 0: no limit.
+  double backoff_plan_overrun_max = 1.0;
   // Lever: > 0, a back-off goes farther when it must, until no other object
   // is between the fingers (WorldModel::backOffToClearFingers), at most this
   // far [m], so that an object caught before the palm is left behind.
