@@ -8,6 +8,7 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "grasp_in_clutter/core/physics/world_model.h"
 #include "grasp_in_clutter/core/planning/adaptive_lead.h"
@@ -55,18 +56,13 @@ public:
   template <typename F>
   std::optional<PbstoResult> timeOverlappedPlanning(F&& plan, double lead)
   {
-    const auto start = std::chrono::steady_clock::now();
-    PbstoResult result = plan();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double seconds = charged(wall, result);
+    auto [result, seconds] = runOverlapped([&](const auto&) { return plan(); }, false);
     const bool late = seconds > lead;
     lead_.record(seconds);
-    recordReplan(wall, result, 0.0, false);
     result_.late_replans += late;
-    result_.unstable_rollouts += result.unstable_rollouts;
     if (late) return std::nullopt;
     if (hooks_.on_plan) hooks_.on_plan(result.plan);
-    return result;
+    return std::move(result);
   }
 
   // The lead for the next overlapped re-plan (adaptive_lead.h).
@@ -82,19 +78,18 @@ public:
   template <typename F>
   PbstoResult timeOverlappedFreshPlanning(F&& plan, double lead, double& overrun)
   {
-    const auto start = std::chrono::steady_clock::now();
-    const auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     const double overrun_max = planner_.options().feasibility.backoff_plan_overrun_max;
-    const Pbsto::Enough too_late = [&](const PbstoResult& so_far)
-    { return overrun_max > 0.0 && charged(wall(), so_far) > lead + overrun_max; };
-    PbstoResult result = plan(too_late);
-    const double seconds = wall();
-    overrun = std::max(0.0, charged(seconds, result) - lead);
-    recordReplan(seconds, result, 0.0, true);
+    auto [result, seconds] = runOverlapped(
+        [&](const auto& wall)
+        {
+          return plan(Pbsto::Enough([&](const PbstoResult& so_far)
+                                    { return overrun_max > 0.0 && charged(wall(), so_far) > lead + overrun_max; }));
+        },
+        true);
+    overrun = std::max(0.0, seconds - lead);
     result_.late_replans += overrun > 0.0;
-    result_.unstable_rollouts += result.unstable_rollouts;
     if (hooks_.on_plan) hooks_.on_plan(result.plan);
-    return result;
+    return std::move(result);
   }
   // What the robot did while a plan came `overrun` seconds late: it ran
   // `follow_up` (setFollowUp). A world whose time stands still while the
@@ -141,6 +136,21 @@ private:
   double elapsed() const;
 
   ExecutionWorld& world_;
+  // An overlapped plan, `plan(wall)` with wall() its wall time so far:
+  // recorded as a re-plan charged nothing; returns it with its charged time.
+  template <typename F>
+  std::pair<PbstoResult, double> runOverlapped(F&& plan, bool fresh)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    PbstoResult result = plan(wall);
+    const double seconds = wall();
+    recordReplan(seconds, result, 0.0, fresh);
+    result_.unstable_rollouts += result.unstable_rollouts;
+    const double charged_s = charged(seconds, result);
+    return {std::move(result), charged_s};
+  }
+
   const Pbsto& planner_;
   const WorldModel& model_;
   const CostModel& cost_;
