@@ -90,7 +90,7 @@ struct ReplanOptions
   // robot; the planner nodelet always uses 0). > 0: this many seconds per
   // simulated rollout action, so that a study's outcomes do not depend on
   // how busy the machine is.
-  double charge_per_rollout_action = 0.0024;
+  double charge_per_rollout_action = 0.0015;
   // Ours, OR: re-plan while the action runs. At overlap_lead seconds before
   // an action ends, observe, predict the state at its end (Pbsto::predict)
   // and re-plan from that while the action goes on; a re-plan that does not
