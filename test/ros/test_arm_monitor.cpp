@@ -16,6 +16,7 @@
 #include <string>
 #include <thread>
 
+#include "rostest_main.h"
 #include "test_support.h"
 
 using grasp_in_clutter::GraspInClutterResult;
@@ -148,15 +149,4 @@ TEST(ArmMonitor, AStoppedProgramPressesTheEStop)
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_arm_monitor");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  Driver d;
-  driver = &d;
-  const int result = RUN_ALL_TESTS();
-  driver = nullptr;
-  return result;
-}
+int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_arm_monitor", driver); }

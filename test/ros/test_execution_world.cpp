@@ -12,6 +12,7 @@
 #include "grasp_in_clutter/core/scene/random_scene.h"
 #include "grasp_in_clutter/ros/conversions.h"
 #include "grasp_in_clutter/ros/ros_execution_world.h"
+#include "rostest_main.h"
 #include "test_support.h"
 
 namespace gic::ros_bridge
@@ -120,11 +121,4 @@ TEST(RosExecutionWorld, PastAnActionsEndItsControlSlowsDownUntilTheFollowUpThenZ
 }  // namespace
 }  // namespace gic::ros_bridge
 
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_execution_world");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  return RUN_ALL_TESTS();
-}
+int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_execution_world"); }

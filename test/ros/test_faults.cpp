@@ -16,6 +16,7 @@
 #include <deque>
 #include <mutex>
 
+#include "rostest_main.h"
 #include "test_support.h"
 
 using grasp_in_clutter::GraspInClutterAction;
@@ -277,15 +278,4 @@ TEST(Faults, ThePlannerGoingAwayMidGoalLeavesTheBaseAtZero)
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_faults");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  Rig r;
-  rig = &r;
-  const int result = RUN_ALL_TESTS();
-  rig = nullptr;
-  return result;
-}
+int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_faults", rig); }

@@ -17,6 +17,7 @@
 #include <functional>
 #include <string>
 
+#include "rostest_main.h"
 #include "test_support.h"
 
 using grasp_in_clutter::GraspInClutterResult;
@@ -171,15 +172,4 @@ TEST(RobotLaunch, AZUpStreamIsRefusedNamingTheAxisConvention)
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_robot");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  Rig r;
-  rig = &r;
-  const int result = RUN_ALL_TESTS();
-  rig = nullptr;
-  return result;
-}
+int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_robot", rig); }

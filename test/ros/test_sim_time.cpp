@@ -8,6 +8,7 @@
 
 #include <cstdio>
 
+#include "rostest_main.h"
 #include "test_support.h"
 
 using grasp_in_clutter::GraspInClutterAction;
@@ -50,12 +51,4 @@ TEST(SimTime, AGoalGraspsOnSimTime)
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_sim_time");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  return RUN_ALL_TESTS();
-}
+int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_sim_time"); }

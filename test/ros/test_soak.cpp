@@ -17,6 +17,7 @@
 #include <mutex>
 #include <vector>
 
+#include "rostest_main.h"
 #include "test_support.h"
 
 using grasp_in_clutter::GraspInClutterAction;
@@ -113,11 +114,4 @@ TEST(Soak, GoalsInARowOnOneStack)
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_soak");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  return RUN_ALL_TESTS();
-}
+int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_soak"); }

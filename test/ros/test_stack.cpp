@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "rostest_main.h"
 #include "test_support.h"
 
 using grasp_in_clutter::GraspInClutterAction;
@@ -384,15 +385,4 @@ TEST(Stack, EStopDuringAReplanZeroesTheCommandStreamWithinHalfASecond)
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_stack");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  Rig r;
-  rig = &r;
-  const int result = RUN_ALL_TESTS();
-  rig = nullptr;
-  return result;
-}
+int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_stack", rig); }
