@@ -134,8 +134,6 @@ private:
   std::optional<Outcome> runPart(Act&& act, double duration);
   void endAction(const Control& u, const WorldState& before);
   double elapsed() const;
-
-  ExecutionWorld& world_;
   // An overlapped plan, `plan(wall)` with wall() its wall time so far:
   // recorded as a re-plan charged nothing; returns it with its charged time.
   template <typename F>
@@ -151,6 +149,7 @@ private:
     return {std::move(result), charged_s};
   }
 
+  ExecutionWorld& world_;
   const Pbsto& planner_;
   const WorldModel& model_;
   const CostModel& cost_;
