@@ -3,10 +3,11 @@
 //   experiment --scenes 100 --seed 0 --levels none,low,medium,high --planners OR,NR
 //              --out results.csv [--shard i/N] [--threads T] [--time-limit S]
 //              [--world-config F] [--execution-world-config F] [--objects N]
-//              [--planner-config F] [--summary-only] [--trace DIR]
+//              [--planner-config F] [--summary-only] [--trace DIR] [--scene F]
 //
 // --objects N: random scenes with N objects besides the target (the paper's
-// 15). --world-config is the planner's physics; --execution-world-config, if
+// 15). --scene F: every run on the scene file F instead (scene_seed then
+// seeds the planning scene's errors and the noise only). --world-config is the planner's physics; --execution-world-config, if
 // given, the execution world's (the "real" one), so that a study can run the
 // plans in physics unlike the planner's.
 // Runs are enumerated scene by scene (for each scene, each level, each
@@ -28,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "grasp_in_clutter/core/scene/scene_file.h"
 #include "grasp_in_clutter/core/study/experiment.h"
 
 namespace
@@ -46,6 +48,7 @@ struct Arguments
   std::string world_config = gic::defaultConfigDir() + "/world.yaml";
   std::string execution_world_config;  // empty: world_config
   int objects = 15;                    // other objects in each random scene
+  std::string scene_file;              // empty: random scenes
   std::string planner_config = gic::defaultConfigDir() + "/planner.yaml";
   bool summary_only = false;
   std::string trace_dir;  // one JSON trace per run (scripts/plot_run.py draws it)
@@ -55,7 +58,7 @@ constexpr const char* kUsage =
     "usage: experiment --scenes N --seed S --levels none,low,medium,high --planners OR,NR\n"
     "                  --out results.csv [--shard i/N] [--threads T] [--time-limit SECONDS]\n"
     "                  [--world-config FILE] [--execution-world-config FILE] [--objects N]\n"
-    "                  [--planner-config FILE] [--summary-only] [--trace DIR]\n";
+    "                  [--planner-config FILE] [--summary-only] [--trace DIR] [--scene FILE]\n";
 
 [[noreturn]] void usageError(const std::string& why)
 {
@@ -105,6 +108,8 @@ void applyFlag(const std::string& flag, const std::string& value, Arguments& a, 
     a.execution_world_config = value;
   else if (flag == "--objects")
     a.objects = static_cast<int>(parseInteger(flag, value, 0));
+  else if (flag == "--scene")
+    a.scene_file = value;
   else if (flag == "--planner-config")
     a.planner_config = value;
   else if (flag == "--time-limit")
@@ -195,6 +200,7 @@ int main(int argc, char** argv)
     if (!args.execution_world_config.empty())
       setup.execution_world = gic::loadWorldOptions(args.execution_world_config);
     setup.other_objects = args.objects;
+    if (!args.scene_file.empty()) setup.scene = gic::loadSceneFile(args.scene_file);
     gic::PlannerOptions planner = gic::loadPlannerOptions(args.planner_config);
     if (args.threads >= 0) planner.pbsto.threads = args.threads;
     if (args.time_limit > 0) planner.replan.time_limit = args.time_limit;

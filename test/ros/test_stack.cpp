@@ -35,10 +35,10 @@ using Rig = gic::test::StackRig;
 Rig* rig = nullptr;
 
 // One OR goal; `recorded` gets the planner's command stream during it.
-GraspInClutterResult runRecorded(std::vector<Rig::Command>& recorded)
+GraspInClutterResult runRecorded(std::vector<Rig::Command>& recorded, double time_limit = 120.0)
 {
   rig->record(true);
-  const GraspInClutterResult r = rig->run(GraspInClutterGoal::ONLINE_REPLANNING);
+  const GraspInClutterResult r = rig->run(GraspInClutterGoal::ONLINE_REPLANNING, time_limit);
   recorded = rig->takeCommands();
   return r;
 }
@@ -222,12 +222,13 @@ constexpr int kLaunchedScene = -1;
 // One OR goal on paper scene `seed` (kLaunchedScene: the scene the stack was
 // launched with, untouched), recording the command stream; checks that it
 // succeeded and that from the first move to the closing the stream never paused.
-void graspWithoutPausing(GraspInClutterResult& r, int seed = 3, StreamStats* stats = nullptr)
+void graspWithoutPausing(GraspInClutterResult& r, int seed = 3, StreamStats* stats = nullptr,
+                         double time_limit = 120.0)
 {
   if (seed != kLaunchedScene) ASSERT_NO_FATAL_FAILURE(rig->reload(seed));
   std::vector<Rig::Command> commands;
   const ros::WallTime sent = ros::WallTime::now();
-  r = runRecorded(commands);
+  r = runRecorded(commands, time_limit);
   const double wall = (ros::WallTime::now() - sent).toSec();
   EXPECT_EQ(r.outcome, GraspInClutterResult::SUCCEEDED) << r.message;
   EXPECT_EQ(rig->client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
@@ -282,7 +283,7 @@ TEST(StackBackOff, PlansAfreshWhileBackingOffWithoutPausingTheCommandStream)
               }
               return false;
             },
-            150.0);
+            330.0);
         std_msgs::Bool free;
         free.data = false;
         rig->jam_pub.publish(free);
@@ -290,7 +291,9 @@ TEST(StackBackOff, PlansAfreshWhileBackingOffWithoutPausingTheCommandStream)
       });
   GraspInClutterResult r;
   StreamStats s;
-  graspWithoutPausing(r, kLaunchedScene, &s);
+  // The goal may back off many times on this scene before it holds the
+  // target (16-69 s here, over 120 s once in CI): what is tested is the stream.
+  graspWithoutPausing(r, kLaunchedScene, &s, 300.0);
   free_gripper.join();
   EXPECT_GE(s.closings, 2) << "the jammed closing and the one that held";
   EXPECT_GE(r.fresh_plans, 1u) << "the goal never planned afresh: the test shows nothing";

@@ -194,15 +194,15 @@ public:
     ASSERT_TRUE(sendGoalUntil(c, "EXECUTING", 0));
     ASSERT_TRUE(waitFor([this] { return moving(); }, 5.0)) << "the base never moved";
   }
-  // One goal with `strategy` to its result (120 s budget).
-  grasp_in_clutter::GraspInClutterResult run(uint8_t strategy)
+  // One goal with `strategy` to its result, with `time_limit` [s] for it.
+  grasp_in_clutter::GraspInClutterResult run(uint8_t strategy, double time_limit = 120.0)
   {
     grasp_in_clutter::GraspInClutterGoal goal;
     goal.target = "target";
     goal.strategy = strategy;
-    goal.time_limit = ros::Duration(120.0);
+    goal.time_limit = ros::Duration(time_limit);
     client.sendGoal(goal);
-    EXPECT_TRUE(client.waitForResult(ros::Duration(150.0)));
+    EXPECT_TRUE(client.waitForResult(ros::Duration(time_limit + 30.0)));
     return *client.getResult();
   }
 

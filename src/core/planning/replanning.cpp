@@ -56,15 +56,25 @@ bool mustBackOff(const Pbsto& planner, const PbstoResult& plan)
   return planner.options().feasibility.reject_unsafe && !plan.safe;
 }
 
+// The plan's next action stands (or there is none). A straight line that
+// has arrived (straight_line.h) stands for the rest of its length; on the
+// robot a planned stand is a zero twist while the target is not yet in the
+// gripper (docs/notebook/overlap.md, "Planned stands").
+bool standsNext(const Trajectory& p)
+{
+  return p.controls.empty() || p.controls.front().isZero();
+}
+
 // Alg. 2 lines 8-10: re-plan when the plan in force (already shifted past
 // the action just run) no longer ends in the goal, when x deviates from its
-// prediction by more than SD_thresh, or when fewer than n_min actions are left.
+// prediction by more than SD_thresh, or when fewer than n_min actions are
+// left (ours: or the next one stands; the loop grasps first if the target is there).
 bool needsReplan(const Pbsto& planner, const Trajectory& p, const WorldState& x)
 {
   const PlannerOptions& o = planner.options();
   return !planner.graspReady(p.states.back()) ||
          stateDeviation(p.states.front(), x) > o.replan.state_deviation_threshold ||
-         static_cast<int>(p.controls.size()) < o.pbsto.min_steps;
+         static_cast<int>(p.controls.size()) < o.pbsto.min_steps || standsNext(p);
 }
 
 // Line 11: the shifted plan and one straight step from its predicted end.
@@ -75,6 +85,24 @@ std::vector<Control> warmStart(const Pbsto& planner, const Trajectory& p)
   warm.push_back(straightStepToward(planner.model(), p.states.back(), planner.cost().target(), o.initial_speed,
                                     planner.options().pbsto.control_duration));
   return warm;
+}
+
+// Ours (replan.switch_margin): line 12's result, or the warm start (its
+// rollout from the new state) when the result neither reaches the goal nor
+// is cheaper than it by the margin. Where the planning model is wrong in a
+// way that matters (a target of the wrong size, which every plan is
+// predicted to push), one iteration otherwise takes whichever candidate the
+// model rates a little cheaper, every action, and the robot wanders.
+PbstoResult keepWarmStartUnlessClearlyBetter(const Pbsto& planner, PbstoResult r)
+{
+  const double margin = planner.options().replan.switch_margin;
+  const Trajectory& warm = r.initial;
+  if (margin <= 0.0 || r.below_threshold || !warm.stable || !warm.safe || standsNext(warm)) return r;
+  if (r.plan.cost < (1.0 - margin) * warm.cost) return r;
+  r.plan = r.initial;
+  r.below_threshold = planner.reachesGoal(r.plan);
+  r.safe = true;
+  return r;
 }
 
 // Ours (replan.fresh_line): line 12's candidates beside the warm start.
@@ -153,9 +181,13 @@ private:
   std::optional<Outcome> executeNextAction(OverlappedAction& overlap)
   {
     Trajectory& p = plan_.plan;
-    if (p.controls.empty())  // cannot happen after a re-plan; keeps the loop safe
-      p.controls.push_back(straightStepToward(planner_.model(), tracker_.current(), target_, o_.replan.initial_speed,
-                                              o_.pbsto.control_duration));
+    if (standsNext(p))  // ours: no planned stand short of the goal; line 11's step instead
+    {
+      const Control step = straightStepToward(planner_.model(), tracker_.current(), target_, o_.replan.initial_speed,
+                                              o_.pbsto.control_duration);
+      if (p.controls.empty()) p.controls.push_back(step);
+      else p.controls.front() = step;
+    }
     tracker_.report(Phase::kExecuting, p.cost, 0.0);
     if (o_.replan.overlap) return executeOverlapped(overlap);
     if (auto end = tracker_.execute(p.controls.front(), o_.pbsto.control_duration)) return end;  // line 4
@@ -181,7 +213,7 @@ private:
     if (p.states.size() > 1) p.states.erase(p.states.begin());
     // If the re-plan is late, what runs on after the boundary: the plan's next
     // control, or (none left) the straight step the loop would take next.
-    tracker_.setFollowUp(p.controls.empty() ? straightStepToward(planner_.model(), *step.predicted, target_,
+    tracker_.setFollowUp(standsNext(p) ? straightStepToward(planner_.model(), *step.predicted, target_,
                                                                  r.initial_speed, o_.pbsto.control_duration)
                                             : p.controls.front());
     step.on_course = !needsReplan(planner_, p, *step.predicted);  // lines 8-10 on the prediction
@@ -191,8 +223,9 @@ private:
       step.replan = tracker_.timeOverlappedPlanning(
           [&]
           {
-            return planner_.optimize(*step.predicted, warmStart(planner_, p), r.few_iterations, nextSeed(),
-                                     replanAlternatives(planner_, *step.predicted));
+            return keepWarmStartUnlessClearlyBetter(
+                planner_, planner_.optimize(*step.predicted, warmStart(planner_, p), r.few_iterations, nextSeed(),
+                                            replanAlternatives(planner_, *step.predicted)));
           },
           lead);
       step.late = !step.replan;
@@ -232,8 +265,9 @@ private:
     tracker_.report(Phase::kReplanning, plan_.plan.cost, stateDeviation(plan_.plan.states.front(), now));
     if (auto end = tracker_.checkBudget()) return end;
     plan_ = tracker_.timePlanning([&] {  // lines 11-12 (ours: a fresh straight line beside the warm start)
-      return planner_.optimize(now, warmStart(planner_, plan_.plan), o_.replan.few_iterations, nextSeed(),
-                               replanAlternatives(planner_, now));
+      return keepWarmStartUnlessClearlyBetter(
+          planner_, planner_.optimize(now, warmStart(planner_, plan_.plan), o_.replan.few_iterations, nextSeed(),
+                                      replanAlternatives(planner_, now)));
     });
     countStuck();
     return std::nullopt;

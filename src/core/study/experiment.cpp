@@ -26,7 +26,7 @@ StudyWorlds buildStudyWorlds(const RunSpec& spec, const StudySetup& setup)
   RandomSceneOptions scene_options;
   scene_options.other_objects = setup.other_objects;
   StudyWorlds w;
-  w.truth = makeRandomScene(spec.scene_seed, scene_options);
+  w.truth = setup.scene ? *setup.scene : makeRandomScene(spec.scene_seed, scene_options);
   w.planning = makePlanningScene(w.truth, spec.level, spec.scene_seed);
   w.execution_model = WorldModel::build(w.truth, setup.execution_world, "execution world");
   w.planning_model = WorldModel::build(w.planning, setup.planning_world, "planning world");

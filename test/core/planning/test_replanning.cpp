@@ -320,6 +320,75 @@ TEST(OnlineReplanning, RollsOutAFreshStraightLineBesideTheWarmStartOnlyWhenAsked
   }
 }
 
+// replan.switch_margin, both positions: the slow line re-plans after every
+// action, now with one iteration of noisy samples. Off, the re-plans take
+// the cheapest sample, so noise reaches the executed controls. With a margin
+// no sample clears (99 %), every re-plan keeps the warm start: the robot runs
+// the straight line's 0.2 cm steps alone.
+TEST(OnlineReplanning, KeepsTheWarmStartUnlessARePlanIsClearlyCheaperOnlyWhenAsked)
+{
+  for (double margin : {0.0, 0.99})
+  {
+    PlannerOptions o = slowLineOnly(8.0);
+    o.replan.few_iterations = 1;
+    o.replan.switch_margin = margin;
+    Rig s(twoObjects(), o);
+    int noisy = 0, actions = 0;
+    RunHooks hooks;
+    hooks.on_step = [&](const Control& u, const WorldState&)
+    {
+      ++actions;
+      noisy += std::abs(u.head<2>().norm() - o.replan.initial_speed) > 1e-9;
+    };
+    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+    ASSERT_GE(r.replans, 3) << r.message;
+    if (margin == 0.0)
+      EXPECT_GT(noisy, 0) << "no sample was ever taken: the test shows nothing";
+    else
+      EXPECT_EQ(noisy, 0) << "of " << actions << " actions";
+  }
+}
+
+// A planned stand short of the goal is never executed. The planner's target
+// is 2 cm in radius, the real one 8 cm: the straight line (no iterations, no
+// samples) arrives in four actions and stands for the rest, predicted to
+// have the target between the fingers, while in the world the fingertips
+// push it ahead. OR re-plans instead of standing (blocking and overlapped).
+TEST(OnlineReplanning, NeverStandsShortOfTheGoal)
+{
+  for (bool overlap : {false, true})
+  {
+    Scene truth = twoObjects();
+    truth.objects.resize(1);  // the target alone
+    Scene planning = truth;
+    planning.objects[0].radius = 0.02;
+    truth.objects[0].radius = 0.08;
+    PlannerOptions o = plannerOptions();
+    o.replan.many_iterations = o.replan.few_iterations = o.feasibility.backoff_iterations = 0;
+    o.replan.initial_actions = 10;
+    o.replan.initial_speed = 0.1;
+    o.replan.time_limit = 16.0;
+    o.replan.overlap = overlap;
+    o.approach.angles.clear();
+    const auto planning_model = WorldModel::build(planning, test::worldOptions());
+    const auto true_model = WorldModel::build(truth, test::worldOptions());
+    Pbsto planner(planning_model, o, 0);
+    CountingWorld world(true_model, planning, 0.0, 1);
+    int stands = 0, actions = 0;
+    RunHooks hooks;
+    hooks.on_step = [&](const Control& u, const WorldState&)
+    {
+      ++actions;
+      stands += u.isZero();
+    };
+    const RunResult r = runOnlineReplanning(planner, world, 1, hooks);
+    EXPECT_GE(r.replans, 1) << r.message;
+    EXPECT_GE(actions, 6) << r.message;
+    EXPECT_EQ(world.closings, 0) << "the target reached the fingers: the test shows nothing";
+    EXPECT_EQ(stands, 0) << "of " << actions << " actions, overlap " << overlap;
+  }
+}
+
 // feasibility.backoff_clear_distance, both positions: after a closing that
 // does not hold, the gripper backs off with a 3 cm box beside the target
 // between its fingers (3.5 to 6.5 cm along them). Off: the usual 5 cm. On:

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <tuple>
@@ -15,6 +16,7 @@
 #include "grasp_in_clutter/core/physics/world_options.h"
 #include "grasp_in_clutter/core/planning/planner_options.h"
 #include "grasp_in_clutter/core/planning/replanning.h"
+#include "grasp_in_clutter/core/scene/scene.h"
 #include "grasp_in_clutter/core/scene/uncertainty.h"
 
 namespace gic
@@ -46,6 +48,9 @@ struct StudySetup
   StudySetup(const WorldOptions& world) : planning_world(world), execution_world(world) {}  // NOLINT
 
   int other_objects = 15;       // experiment --objects
+  // experiment --scene: every run on this scene instead of a random one; its
+  // scene_seed then seeds only the planning scene's errors and the noise.
+  std::optional<Scene> scene;
   WorldOptions planning_world;  // --world-config: the planner's model
   WorldOptions execution_world; // --execution-world-config: the "real" world the plan runs in
 };
