@@ -78,8 +78,7 @@ inline std::string optionsText(const PlannerOptions& o)
       << "\nreplan.initial_actions: " << r.initial_actions << "\nreplan.initial_speed: " << r.initial_speed
       << "\nreplan.time_limit: " << r.time_limit << "\nreplan.close_duration: " << r.close_duration
       << "\nreplan.close_rate: " << r.close_rate << "\nreplan.grasp_attempts: " << r.grasp_attempts
-      << "\nreplan.charge_per_rollout_action: " << r.charge_per_rollout_action
-      << "\nreplan.switch_margin: " << r.switch_margin << "\nreplan.overlap: " << r.overlap
+      << "\nreplan.charge_per_rollout_action: " << r.charge_per_rollout_action << "\nreplan.overlap: " << r.overlap
       << "\nreplan.overlap_lead: " << r.overlap_lead << "\nreplan.overlap_lead_factor: " << r.overlap_lead_factor
       << "\nreplan.overlap_lead_max: " << r.overlap_lead_max
       << "\nreplan.overlap_velocity_window: " << r.overlap_velocity_window << "\n";

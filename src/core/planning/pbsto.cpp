@@ -325,11 +325,7 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
     const Batch batch = planBatch(iteration, max_iterations);
     rollOut(batch, start, seed, result);  // line 1 at iteration 0; lines 4-7
     countWork(batch, result);
-    if (iteration == 0)
-    {
-      result.initial = result.plan;
-      keepCheapestOfLine1(batch, result);
-    }
+    if (iteration == 0) keepCheapestOfLine1(batch, result);
     if (iteration >= max_iterations || reachesGoal(result.plan)) break;  // line 2
     result.iterations = iteration + 1;
     int best = -1;

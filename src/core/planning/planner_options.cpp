@@ -181,8 +181,6 @@ void readReplan(const YamlFields& doc, ReplanOptions& r, double control_duration
       "close_rate", r.close_rate, [](double x) { return x < 0.0; }, "must be negative (closing)");
   s.atLeast("grasp_attempts", r.grasp_attempts, 1);
   s.nonNegative("charge_per_rollout_action", r.charge_per_rollout_action);
-  s.number(
-      "switch_margin", r.switch_margin, [](double x) { return x >= 0.0 && x < 1.0; }, "must be in [0, 1)");
   s.flag("overlap", r.overlap);
   s.positive("overlap_lead", r.overlap_lead);
   s.nonNegative("overlap_velocity_window", r.overlap_velocity_window);

@@ -87,24 +87,6 @@ std::vector<Control> warmStart(const Pbsto& planner, const Trajectory& p)
   return warm;
 }
 
-// Ours (replan.switch_margin): line 12's result, or the warm start (its
-// rollout from the new state) when the result neither reaches the goal nor
-// is cheaper than it by the margin. Where the planning model is wrong in a
-// way that matters (a target of the wrong size, which every plan is
-// predicted to push), one iteration otherwise takes whichever candidate the
-// model rates a little cheaper, every action, and the robot wanders.
-PbstoResult keepWarmStartUnlessClearlyBetter(const Pbsto& planner, PbstoResult r)
-{
-  const double margin = planner.options().replan.switch_margin;
-  const Trajectory& warm = r.initial;
-  if (margin <= 0.0 || r.below_threshold || !warm.stable || !warm.safe || standsNext(warm)) return r;
-  if (r.plan.cost < (1.0 - margin) * warm.cost) return r;
-  r.plan = r.initial;
-  r.below_threshold = planner.reachesGoal(r.plan);
-  r.safe = true;
-  return r;
-}
-
 // Ours (replan.fresh_line): line 12's candidates beside the warm start.
 std::vector<std::vector<Control>> replanAlternatives(const Pbsto& planner, const WorldState& x)
 {
@@ -212,10 +194,10 @@ private:
     p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
     if (p.states.size() > 1) p.states.erase(p.states.begin());
     // If the re-plan is late, what runs on after the boundary: the plan's next
-    // control, or (none left) the straight step the loop would take next.
+    // control, or (none left, or a stand) the straight step the loop would take next.
     tracker_.setFollowUp(standsNext(p) ? straightStepToward(planner_.model(), *step.predicted, target_,
-                                                                 r.initial_speed, o_.pbsto.control_duration)
-                                            : p.controls.front());
+                                                            r.initial_speed, o_.pbsto.control_duration)
+                                       : p.controls.front());
     step.on_course = !needsReplan(planner_, p, *step.predicted);  // lines 8-10 on the prediction
     if (!step.on_course && !planner_.graspReady(*step.predicted))
     {
@@ -223,9 +205,8 @@ private:
       step.replan = tracker_.timeOverlappedPlanning(
           [&]
           {
-            return keepWarmStartUnlessClearlyBetter(
-                planner_, planner_.optimize(*step.predicted, warmStart(planner_, p), r.few_iterations, nextSeed(),
-                                            replanAlternatives(planner_, *step.predicted)));
+            return planner_.optimize(*step.predicted, warmStart(planner_, p), r.few_iterations, nextSeed(),
+                                     replanAlternatives(planner_, *step.predicted));
           },
           lead);
       step.late = !step.replan;
@@ -265,9 +246,8 @@ private:
     tracker_.report(Phase::kReplanning, plan_.plan.cost, stateDeviation(plan_.plan.states.front(), now));
     if (auto end = tracker_.checkBudget()) return end;
     plan_ = tracker_.timePlanning([&] {  // lines 11-12 (ours: a fresh straight line beside the warm start)
-      return keepWarmStartUnlessClearlyBetter(
-          planner_, planner_.optimize(now, warmStart(planner_, plan_.plan), o_.replan.few_iterations, nextSeed(),
-                                      replanAlternatives(planner_, now)));
+      return planner_.optimize(now, warmStart(planner_, plan_.plan), o_.replan.few_iterations, nextSeed(),
+                               replanAlternatives(planner_, now));
     });
     countStuck();
     return std::nullopt;

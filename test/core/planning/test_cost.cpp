@@ -228,7 +228,6 @@ TEST(PlannerOptionsFile, BadValuesAndUnknownKeysAreNamed)
   expectRefused("pbsto: {update: sometimes}", {bad, "pbsto.update", "best or weighted"});
   expectRefused("pbsto: {noise_scale: [1, 1]}", {bad, "pbsto.noise_scale", "4 numbers"});
   expectRefused("replan: {close_rate: 0.1}", {bad, "replan.close_rate", "negative"});
-  expectRefused("replan: {switch_margin: 1}", {bad, "replan.switch_margin", "[0, 1)"});
   expectRefused("replan: {overlap_lead: 1.0}", {bad, "replan.overlap_lead", "control_duration"});
   expectRefused("replan: {overlap_lead: 0.3, overlap_lead_max: 0.2}", {bad, "replan.overlap_lead_max", "at least"});
   expectRefused("replan: {overlap_lead_max: 0.97}", {bad, "replan.overlap_lead_max", "control_duration"});

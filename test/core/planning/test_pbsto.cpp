@@ -55,20 +55,6 @@ TEST(Pbsto, LowersTheCostAndNeverRaisesIt)
   }
 }
 
-// PbstoResult::initial is line 1's rollout of the initial sequence itself,
-// whatever replaced it as the plan (replan.switch_margin compares with it).
-TEST(Pbsto, KeepsTheInitialSequencesOwnRollout)
-{
-  OffsetScene scene;
-  Pbsto planner(scene.model, plannerOptions(2), 0);
-  const PbstoResult alone = planner.optimize(scene.x0, scene.controls, 0, 1);
-  const PbstoResult improved = planner.optimize(scene.x0, scene.controls, 20, 1);
-  ASSERT_LT(improved.plan.cost, alone.plan.cost) << "nothing replaced it: the test shows nothing";
-  EXPECT_EQ(improved.initial.controls, scene.controls);
-  EXPECT_EQ(improved.initial.cost, alone.plan.cost);
-  EXPECT_EQ(improved.initial.states.size(), alone.plan.states.size());
-}
-
 TEST(Pbsto, PredictedStatesMatchAReplayOfTheControls)
 {
   OffsetScene scene;

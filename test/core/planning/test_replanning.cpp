@@ -320,35 +320,6 @@ TEST(OnlineReplanning, RollsOutAFreshStraightLineBesideTheWarmStartOnlyWhenAsked
   }
 }
 
-// replan.switch_margin, both positions: the slow line re-plans after every
-// action, now with one iteration of noisy samples. Off, the re-plans take
-// the cheapest sample, so noise reaches the executed controls. With a margin
-// no sample clears (99 %), every re-plan keeps the warm start: the robot runs
-// the straight line's 0.2 cm steps alone.
-TEST(OnlineReplanning, KeepsTheWarmStartUnlessARePlanIsClearlyCheaperOnlyWhenAsked)
-{
-  for (double margin : {0.0, 0.99})
-  {
-    PlannerOptions o = slowLineOnly(8.0);
-    o.replan.few_iterations = 1;
-    o.replan.switch_margin = margin;
-    Rig s(twoObjects(), o);
-    int noisy = 0, actions = 0;
-    RunHooks hooks;
-    hooks.on_step = [&](const Control& u, const WorldState&)
-    {
-      ++actions;
-      noisy += std::abs(u.head<2>().norm() - o.replan.initial_speed) > 1e-9;
-    };
-    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
-    ASSERT_GE(r.replans, 3) << r.message;
-    if (margin == 0.0)
-      EXPECT_GT(noisy, 0) << "no sample was ever taken: the test shows nothing";
-    else
-      EXPECT_EQ(noisy, 0) << "of " << actions << " actions";
-  }
-}
-
 // A planned stand short of the goal is never executed. The planner's target
 // is 2 cm in radius, the real one 8 cm: the straight line (no iterations, no
 // samples) arrives in four actions and stands for the rest, predicted to

@@ -40,7 +40,6 @@ struct Trajectory
 struct PbstoResult
 {
   Trajectory plan;
-  Trajectory initial;            // line 1's rollout of the initial sequence, whatever replaced it
   int iterations = 0;            // iterations run (the while loop of lines 2-13)
   bool below_threshold = false;  // the plan reaches the goal (reachesGoal)
   bool safe = true;              // the plan is stable and safe (no candidate was, if false)

@@ -91,11 +91,6 @@ struct ReplanOptions
   // simulated rollout action, so that a study's outcomes do not depend on
   // how busy the machine is.
   double charge_per_rollout_action = 0.0015;
-  // Ours (lever), OR: a line-12 re-plan that does not reach the goal takes
-  // the place of the warm start only if it is cheaper by this fraction;
-  // otherwise the warm start, rolled out from the new state, stays the plan.
-  // 0: the paper, the cheapest candidate.
-  double switch_margin = 0.0;
   // Ours, OR: re-plan while the action runs. At overlap_lead seconds before
   // an action ends, observe, predict the state at its end (Pbsto::predict)
   // and re-plan from that while the action goes on; a re-plan that does not
