@@ -155,7 +155,9 @@ std::vector<RunRecord> readCsv(const std::string& path)
         throw InputError(path, "line 1", "not a results file of this version (header differs)");
       continue;
     }
-    if (line.empty()) continue;
+    // Empty, or the header again: shards appending to one file may each
+    // have written it.
+    if (line.empty() || line == csvHeader()) continue;
     const auto f = split(line);
     // A row cut off by a stop mid-write is ignored; the run is done again.
     if (f.size() != columns) continue;

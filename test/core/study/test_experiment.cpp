@@ -6,6 +6,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "grasp_in_clutter/core/scene/scene_file.h"
 #include "grasp_in_clutter/core/study/experiment.h"
 #include "test_helpers.h"
 
@@ -34,6 +35,7 @@ TEST(ExperimentCsv, RowsReadBackAsWritten)
   const std::string path = ::testing::TempDir() + "/rows.csv";
   std::ofstream(path) << csvHeader() << "\n"
                       << csvRow(r) << "\n"
+                      << csvHeader() << "\n"  // a second shard's header, appended to the same file
                       << "17,medium,OR,1,succ";  // a cut-off last row
   const auto rows = readCsv(path);
   ASSERT_EQ(rows.size(), 1u);
@@ -121,6 +123,24 @@ TEST(ExperimentSetup, TheExecutionWorldsPhysicsReachesOnlyTheExecutionWorld)
   const int table = mj_name2id(w.execution_model->model(), mjOBJ_GEOM, "table");
   EXPECT_DOUBLE_EQ(w.execution_model->model()->geom_friction[3 * table], 0.2);
   EXPECT_DOUBLE_EQ(w.planning_model->model()->geom_friction[3 * table], test::worldOptions().physics.table_friction);
+}
+
+// experiment --scene: every run on the scene file; the seed draws only the
+// level's planning errors around it (and the noise).
+TEST(ExperimentSetup, ASceneFileIsEveryRunsTruth)
+{
+  StudySetup setup(test::worldOptions());
+  setup.scene = loadSceneFile(std::string(GIC_SOURCE_DIR) + "/test/data/clutter_before_target.yaml");
+  const StudyWorlds a = buildStudyWorlds({4, UncertaintyLevel::kHigh, Strategy::kOnlineReplanning}, setup);
+  const StudyWorlds b = buildStudyWorlds({5, UncertaintyLevel::kHigh, Strategy::kOnlineReplanning}, setup);
+  ASSERT_EQ(a.truth.objects.size(), setup.scene->objects.size());
+  for (size_t i = 0; i < a.truth.objects.size(); ++i)
+  {
+    EXPECT_EQ(a.truth.objects[i].name, setup.scene->objects[i].name);
+    EXPECT_EQ(a.truth.objects[i].pose.x, setup.scene->objects[i].pose.x);
+    EXPECT_EQ(b.truth.objects[i].pose.y, setup.scene->objects[i].pose.y);
+  }
+  EXPECT_NE(a.planning.objects[0].mass, b.planning.objects[0].mass) << "the seed draws the planning errors";
 }
 
 // The tool reads the file (a bad one is an error naming it) and passes it on.
