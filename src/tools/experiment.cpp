@@ -7,9 +7,10 @@
 //
 // --objects N: random scenes with N objects besides the target (the paper's
 // 15). --scene F: every run on the scene file F instead (scene_seed then
-// seeds the planning scene's errors and the noise only). --world-config is the planner's physics; --execution-world-config, if
-// given, the execution world's (the "real" one), so that a study can run the
-// plans in physics unlike the planner's.
+// seeds the planning scene's errors and the noise only). --world-config is
+// the planner's physics; --execution-world-config, if given, the execution
+// world's (the "real" one), so that a study can run the plans in physics
+// unlike the planner's.
 // Runs are enumerated scene by scene (for each scene, each level, each
 // planner); --shard i/N (0 <= i < N) takes every N-th run starting at i.
 // A row is appended and flushed as soon as its run ends; a run whose key

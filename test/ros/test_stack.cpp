@@ -261,6 +261,10 @@ TEST(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream)
 // the grasp that held nothing it re-opens, backs off and plans afresh. Each
 // fresh plan is made while its back-off runs (replan.overlap), so that the
 // stream never pauses for it, even beside a competing load.
+// The goal may back off many times on this scene before it holds the
+// target (16-69 s here, over 120 s once in CI): what is tested is the stream.
+constexpr double kBackOffTimeLimit = 300.0;
+
 TEST(StackBackOff, PlansAfreshWhileBackingOffWithoutPausingTheCommandStream)
 {
   std_msgs::Bool jam;
@@ -283,7 +287,7 @@ TEST(StackBackOff, PlansAfreshWhileBackingOffWithoutPausingTheCommandStream)
               }
               return false;
             },
-            330.0);
+            kBackOffTimeLimit + 30.0);
         std_msgs::Bool free;
         free.data = false;
         rig->jam_pub.publish(free);
@@ -291,9 +295,7 @@ TEST(StackBackOff, PlansAfreshWhileBackingOffWithoutPausingTheCommandStream)
       });
   GraspInClutterResult r;
   StreamStats s;
-  // The goal may back off many times on this scene before it holds the
-  // target (16-69 s here, over 120 s once in CI): what is tested is the stream.
-  graspWithoutPausing(r, kLaunchedScene, &s, 300.0);
+  graspWithoutPausing(r, kLaunchedScene, &s, kBackOffTimeLimit);
   free_gripper.join();
   EXPECT_GE(s.closings, 2) << "the jammed closing and the one that held";
   EXPECT_GE(r.fresh_plans, 1u) << "the goal never planned afresh: the test shows nothing";

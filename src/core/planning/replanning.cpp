@@ -165,10 +165,9 @@ private:
     Trajectory& p = plan_.plan;
     if (standsNext(p))  // ours: no planned stand short of the goal; line 11's step instead
     {
-      const Control step = straightStepToward(planner_.model(), tracker_.current(), target_, o_.replan.initial_speed,
+      if (p.controls.empty()) p.controls.emplace_back();
+      p.controls.front() = straightStepToward(planner_.model(), tracker_.current(), target_, o_.replan.initial_speed,
                                               o_.pbsto.control_duration);
-      if (p.controls.empty()) p.controls.push_back(step);
-      else p.controls.front() = step;
     }
     tracker_.report(Phase::kExecuting, p.cost, 0.0);
     if (o_.replan.overlap) return executeOverlapped(overlap);

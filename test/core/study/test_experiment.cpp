@@ -133,12 +133,15 @@ TEST(ExperimentSetup, ASceneFileIsEveryRunsTruth)
   setup.scene = loadSceneFile(std::string(GIC_SOURCE_DIR) + "/test/data/clutter_before_target.yaml");
   const StudyWorlds a = buildStudyWorlds({4, UncertaintyLevel::kHigh, Strategy::kOnlineReplanning}, setup);
   const StudyWorlds b = buildStudyWorlds({5, UncertaintyLevel::kHigh, Strategy::kOnlineReplanning}, setup);
-  ASSERT_EQ(a.truth.objects.size(), setup.scene->objects.size());
-  for (size_t i = 0; i < a.truth.objects.size(); ++i)
+  for (const StudyWorlds* w : {&a, &b})
   {
-    EXPECT_EQ(a.truth.objects[i].name, setup.scene->objects[i].name);
-    EXPECT_EQ(a.truth.objects[i].pose.x, setup.scene->objects[i].pose.x);
-    EXPECT_EQ(b.truth.objects[i].pose.y, setup.scene->objects[i].pose.y);
+    ASSERT_EQ(w->truth.objects.size(), setup.scene->objects.size());
+    for (size_t i = 0; i < w->truth.objects.size(); ++i)
+    {
+      EXPECT_EQ(w->truth.objects[i].name, setup.scene->objects[i].name);
+      EXPECT_EQ(w->truth.objects[i].pose.x, setup.scene->objects[i].pose.x);
+      EXPECT_EQ(w->truth.objects[i].pose.y, setup.scene->objects[i].pose.y);
+    }
   }
   EXPECT_NE(a.planning.objects[0].mass, b.planning.objects[0].mass) << "the seed draws the planning errors";
 }
