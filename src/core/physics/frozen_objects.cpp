@@ -19,6 +19,21 @@ constexpr double kTurned = 0.01;
 // Only an object this close to upright [rad] is stood at its resting height
 // when it wakes; one leaning on another keeps its pose.
 constexpr double kStandingTilt = 0.02;
+// An awake object is at rest while slower than these [m/s, rad/s] (resting
+// objects creep at 1e-4 m/s); after this many steps at rest in a row it may
+// freeze again, so that one turning point of a rocking object does not.
+constexpr double kRestSpeed = 1e-3;
+constexpr double kRestTurnRate = 1e-2;
+constexpr int kRestSteps = 5;
+// It freezes again only with no moving body within this many margins, so
+// that an object at the margin's edge does not wake and freeze by turns.
+constexpr double kFreezeAgainMargins = 2.0;
+
+double tiltOf(const mjtNum* qpos)
+{
+  const Eigen::Quaterniond q(qpos[3], qpos[4], qpos[5], qpos[6]);
+  return std::acos(std::clamp((q.normalized() * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
+}
 
 }  // namespace
 
@@ -32,15 +47,19 @@ FrozenObjects::FrozenObjects(const WorldModel& world, double margin) : world_(wo
                                 "timestep = " +
                                 std::to_string(step_reach) + " m)");
   model_ = mj_copyModel(nullptr, shared);
-  std::vector<char> object_body(shared->nbody, 0);
-  for (int i = 0; i < world.objectCount(); ++i) object_body[world.objectAddress(i).body] = 1;
+  std::vector<int> body_object(shared->nbody, -1);
+  for (int i = 0; i < world.objectCount(); ++i) body_object[world.objectAddress(i).body] = i;
+  geom_object_.assign(shared->ngeom, -1);
   for (int g = 0; g < shared->ngeom; ++g)
   {
     const int body = shared->geom_bodyid[g];
-    if (body != 0 && !object_body[body]) robot_geoms_.push_back(g);
+    geom_object_[g] = body_object[body];
+    if (body != 0 && body_object[body] < 0) robot_geoms_.push_back(g);
   }
   const int n = world.objectCount();
   frozen_.assign(n, 0);
+  rest_steps_.assign(n, 0);
+  touches_.assign(n, 0);
   start_pose_.assign(7 * n, 0.0);
   measureRestingHeights();
 }
@@ -127,15 +146,15 @@ void FrozenObjects::wake(int object, mjData* d)
   for (int k = 0; k < 6; ++k) d->xfrc_applied[6 * a.body + k] = 0.0;
   // Upright, it has been at rest all along: it stands at its settled height.
   mjtNum* p = d->qpos + a.qpos;
-  const Eigen::Quaterniond q(p[3], p[4], p[5], p[6]);
-  const double tilt = std::acos(std::clamp((q.normalized() * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
-  if (tilt < kStandingTilt) p[2] = resting_height_[object];
+  if (tiltOf(p) < kStandingTilt) p[2] = resting_height_[object];
   frozen_[object] = 0;
+  rest_steps_[object] = 0;
   --frozen_count_;
 }
 
 void FrozenObjects::startRollout(const mjData* d)
 {
+  std::fill(rest_steps_.begin(), rest_steps_.end(), 0);
   for (int i = 0; i < world_.objectCount(); ++i)
   {
     const mjtNum* p = d->qpos + world_.objectAddress(i).qpos;
@@ -151,6 +170,7 @@ void FrozenObjects::freezeOutOfReach(mjData* d)
   // Only what the gripper reaches wakes; those keep their pose as given.
   std::vector<double> z(world_.objectCount());
   for (int i = 0; i < world_.objectCount(); ++i) z[i] = d->qpos[world_.objectAddress(i).qpos + 2];
+  findMovers(d);
   wakeNear(d);
   for (int i = 0; i < world_.objectCount(); ++i)
     if (!frozen_[i]) d->qpos[world_.objectAddress(i).qpos + 2] = z[i];
@@ -166,11 +186,19 @@ void FrozenObjects::setFrozen(const std::vector<char>& frozen, mjData* d)
   }
 }
 
-void FrozenObjects::wakeNear(mjData* d)
+void FrozenObjects::afterStep(mjData* d)
 {
-  if (frozen_count_ == 0) return;
+  findMovers(d);
+  wakeNear(d);
+  freezeResting(d);
+}
+
+// The robot's geoms, and those of every awake object that has moved since the
+// rollout started.
+void FrozenObjects::findMovers(const mjData* d)
+{
   movers_.clear();
-  for (int g : robot_geoms_) movers_.push_back({d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], planarExtent(d, g)});
+  for (int g : robot_geoms_) movers_.push_back({d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], planarExtent(d, g), -1});
   for (int i = 0; i < world_.objectCount(); ++i)
   {
     if (frozen_[i]) continue;
@@ -184,26 +212,54 @@ void FrozenObjects::wakeNear(mjData* d)
     if (moved < kMoved && turned < kTurned) continue;
     const int first = model_->body_geomadr[a.body], count = model_->body_geomnum[a.body];
     for (int g = first; g < first + count; ++g)
-      movers_.push_back({d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], planarExtent(d, g)});
+      movers_.push_back({d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], planarExtent(d, g), i});
   }
-  // A woken object is not a mover until it has moved: one pass is enough.
+}
+
+bool FrozenObjects::nearMover(int object, const mjData* d, double margin) const
+{
+  const int body = world_.objectAddress(object).body;
+  const int first = model_->body_geomadr[body], count = model_->body_geomnum[body];
+  for (int g = first; g < first + count; ++g)
+  {
+    const double extent = planarExtent(d, g) + margin;
+    for (const Mover& m : movers_)
+      if (m.object != object &&
+          std::hypot(m.x - d->geom_xpos[3 * g], m.y - d->geom_xpos[3 * g + 1]) < m.extent + extent)
+        return true;
+  }
+  return false;
+}
+
+// A woken object is not a mover until it has moved: one pass is enough.
+void FrozenObjects::wakeNear(mjData* d)
+{
+  if (frozen_count_ == 0) return;
+  for (int i = 0; i < world_.objectCount(); ++i)
+    if (frozen_[i] && nearMover(i, d, margin_)) wake(i, d);
+}
+
+// The contacts are those of the step's start, as the solver used them.
+void FrozenObjects::freezeResting(mjData* d)
+{
+  std::fill(touches_.begin(), touches_.end(), 0);
+  for (int c = 0; c < d->ncon; ++c)
+  {
+    const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
+    const int o1 = geom_object_[g1], o2 = geom_object_[g2];
+    if (o1 >= 0 && model_->geom_bodyid[g2] != 0) touches_[o1] = 1;
+    if (o2 >= 0 && model_->geom_bodyid[g1] != 0) touches_[o2] = 1;
+  }
   for (int i = 0; i < world_.objectCount(); ++i)
   {
-    if (!frozen_[i]) continue;
-    const int body = world_.objectAddress(i).body;
-    const int first = model_->body_geomadr[body], count = model_->body_geomnum[body];
-    bool near = false;
-    for (int g = first; g < first + count && !near; ++g)
-    {
-      const double extent = planarExtent(d, g) + margin_;
-      for (const Mover& m : movers_)
-        if (std::hypot(m.x - d->geom_xpos[3 * g], m.y - d->geom_xpos[3 * g + 1]) < m.extent + extent)
-        {
-          near = true;
-          break;
-        }
-    }
-    if (near) wake(i, d);
+    if (frozen_[i]) continue;
+    const WorldModel::ObjectAddress& a = world_.objectAddress(i);
+    const mjtNum* v = d->qvel + a.dof;
+    const bool at_rest = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) < kRestSpeed &&
+                         std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5]) < kRestTurnRate;
+    rest_steps_[i] = at_rest ? rest_steps_[i] + 1 : 0;
+    if (rest_steps_[i] < kRestSteps || touches_[i] || tiltOf(d->qpos + a.qpos) >= kStandingTilt) continue;
+    if (!nearMover(i, d, kFreezeAgainMargins * margin_)) freeze(i, d);
   }
 }
 

@@ -273,7 +273,7 @@ StepResult World::stepPhysics(const Control& u, int steps)
     ++contacts_.steps;
     contacts_.contacts += data_->ncon;
     if (noise_beta_ > 0.0) addVelocityNoise();
-    if (frozen_) frozen_->wakeNear(data_);
+    if (frozen_) frozen_->afterStep(data_);
     if (auto problem = findProblem())
     {
       result.ok = false;

@@ -69,9 +69,39 @@ TEST(FrozenObjects, APushPredictsWhatTheFullModelDoes)
   EXPECT_GT((full.state().objects[0].position - start.objects[0].position).norm(), 0.05);  // it was pushed
 }
 
-// On random 15-object scenes: every object still frozen at the end is one
-// that the full model moved by less than a millimetre, and the gripper ends
-// where the full model puts it.
+// The target pushed, left at rest when the gripper backs away, freezes again
+// where it rests, and wakes again when the gripper comes back for it: the
+// whole way the prediction is the full model's.
+TEST(FrozenObjects, AnObjectLeftAtRestFreezesAgainAndWakesForTheNextPush)
+{
+  const auto model = buildPushAndFarBox();
+  World full(model), frozen(model);
+  frozen.enableFreezing(kMargin);
+  frozen.freezeOutOfReach();
+  const auto both = [&](const Control& u, double seconds)
+  {
+    ASSERT_TRUE(full.step(u, seconds).ok);
+    ASSERT_TRUE(frozen.step(u, seconds).ok);
+    const WorldState a = full.state(), b = frozen.state();
+    EXPECT_LT((a.robot - b.robot).norm(), 1e-5);
+    // 0.06 mm after the first push (as in APushPredictsWhatTheFullModelDoes),
+    // which the second push carries to 0.15 mm, frozen again or not.
+    EXPECT_LT(largestObjectGap(a, b), 2e-4);
+  };
+  const Control push(0.0, 0.05, 0.0, 0.0), back(0.0, -0.05, 0.0, 0.0);
+  both(push, 6.0);
+  EXPECT_EQ(frozen.frozenCount(), 1);  // the target is awake, being pushed
+  both(back, 3.0);
+  both(Control::Zero(), 1.0);
+  EXPECT_EQ(frozen.frozenCount(), 2);  // 15 cm behind the gripper, at rest: frozen again
+  both(push, 6.0);
+  EXPECT_EQ(frozen.frozenCount(), 1);  // woken by the second push
+  EXPECT_GT(full.state().objects[0].position.y(), 0.1);  // pushed twice
+}
+
+// On random 15-object scenes: every object frozen at the end (never woken,
+// or come to rest and frozen again) is within a millimetre of where the full
+// model has it, and the gripper ends where the full model puts it.
 TEST(FrozenObjects, OnlyObjectsThatStayPutAreLeftFrozen)
 {
   RandomSceneOptions options;
@@ -94,9 +124,8 @@ TEST(FrozenObjects, OnlyObjectsThatStayPutAreLeftFrozen)
     for (int i = 0; i < model->objectCount(); ++i)
     {
       if (!end.frozen[i]) continue;
-      EXPECT_EQ(b.objects[i].position, start.objects[i].position) << "scene " << seed << ", object " << i;
-      EXPECT_LT((a.objects[i].position - start.objects[i].position).norm(), 1e-3)
-          << "scene " << seed << ": the full model moved object " << i << ", which stayed frozen";
+      EXPECT_LT((a.objects[i].position - b.objects[i].position).norm(), 1e-3)
+          << "scene " << seed << ": object " << i << " is frozen away from where the full model has it";
     }
     EXPECT_LT((a.robot - b.robot).norm(), 1e-3) << "scene " << seed;
   }

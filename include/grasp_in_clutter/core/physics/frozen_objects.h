@@ -5,7 +5,10 @@
 // solver, whose work grows with the contacts (docs/benchmarks.md). After
 // every physics step a frozen object that a moving body (the gripper, or an
 // awake object that has moved) comes within the margin of wakes up: its
-// contacts come back before any body can reach it. So a frozen object
+// contacts come back before any body can reach it. And an awake object that
+// has come to rest again, upright on the table, touching nothing else, with
+// no moving body within twice the margin, freezes again where it rests: it
+// is then what the rollout's start would have frozen. So a frozen object
 // behaves as a resting one does in the full model, and the rollout's
 // prediction of what moves is the full model's (test_frozen_objects.cpp).
 //
@@ -42,8 +45,9 @@ public:
   // At a rollout's start: freezes every object farther than the margin from
   // the gripper.
   void freezeOutOfReach(mjData* d);
-  // After a physics step: wakes what a moving body came near.
-  void wakeNear(mjData* d);
+  // After a physics step: wakes what a moving body came near, and freezes
+  // again what has come to rest away from every moving body.
+  void afterStep(mjData* d);
   // As recorded by frozen() (a snapshot): empty or all zero is all awake.
   // Waking moves an object to its resting height: set the poses after it,
   // then startRollout (which objects have moved is measured from there).
@@ -55,6 +59,11 @@ public:
 private:
   void freeze(int object, mjData* d);
   void wake(int object, mjData* d);
+  void findMovers(const mjData* d);
+  // Some geom of the object is within `margin` of a mover other than itself.
+  bool nearMover(int object, const mjData* d, double margin) const;
+  void wakeNear(mjData* d);
+  void freezeResting(mjData* d);
   // The farthest any point of the geom is from its centre in the table's plane.
   double planarExtent(const mjData* d, int geom) const;
   void measureRestingHeights();
@@ -67,11 +76,15 @@ private:
   std::vector<double> resting_height_;  // per object: its centre's z standing upright at rest
   int frozen_count_ = 0;
   std::vector<double> start_pose_;  // per object: its qpos (position, quaternion) where the rollout started
+  std::vector<int> geom_object_;  // per geom: the object it belongs to, or -1
+  std::vector<int> rest_steps_;   // per object: physics steps at rest in a row
+  std::vector<char> touches_;     // scratch: per object, in contact with other than the table
   struct Mover
   {
     double x, y, extent;
+    int object;  // -1: the robot
   };
-  std::vector<Mover> movers_;  // scratch of wakeNear
+  std::vector<Mover> movers_;  // scratch of afterStep
 };
 
 }  // namespace gic
