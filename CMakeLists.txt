@@ -87,6 +87,7 @@ add_library(grasp_in_clutter_core
   src/core/base/base_transform.cpp
   src/core/base/mocap_frames.cpp
   src/core/base/pose_tracker.cpp
+  src/core/base/robot_config.cpp
   src/core/base/robotiq_registers.cpp
   src/core/base/velocity_limiter.cpp
 )
@@ -178,6 +179,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/physics/test_world.cpp
     test/core/physics/test_physics.cpp
     test/core/physics/test_servos.cpp
+    test/core/physics/test_base_limited_commands.cpp
     test/core/planning/test_adaptive_lead.cpp
     test/core/planning/test_cost.cpp
     test/core/planning/test_approach_paths.cpp

@@ -48,6 +48,9 @@ struct Arguments
   double time_limit = -1;
   std::string world_config = gic::defaultConfigDir() + "/world.yaml";
   std::string execution_world_config;  // empty: world_config
+  // The base's limits between the plan and the execution world; "none": the
+  // commands as they are (the studies up to 475c82b).
+  std::string robot_config = gic::defaultConfigDir() + "/robot.yaml";
   int objects = 15;                    // other objects in each random scene
   std::string scene_file;              // empty: random scenes
   std::string planner_config = gic::defaultConfigDir() + "/planner.yaml";
@@ -59,7 +62,8 @@ constexpr const char* kUsage =
     "usage: experiment --scenes N --seed S --levels none,low,medium,high --planners OR,NR\n"
     "                  --out results.csv [--shard i/N] [--threads T] [--time-limit SECONDS]\n"
     "                  [--world-config FILE] [--execution-world-config FILE] [--objects N]\n"
-    "                  [--planner-config FILE] [--summary-only] [--trace DIR] [--scene FILE]\n";
+    "                  [--planner-config FILE] [--summary-only] [--trace DIR] [--scene FILE]\n"
+    "                  [--robot-config FILE|none]\n";
 
 [[noreturn]] void usageError(const std::string& why)
 {
@@ -107,6 +111,8 @@ void applyFlag(const std::string& flag, const std::string& value, Arguments& a, 
     a.world_config = value;
   else if (flag == "--execution-world-config")
     a.execution_world_config = value;
+  else if (flag == "--robot-config")
+    a.robot_config = value;
   else if (flag == "--objects")
     a.objects = static_cast<int>(parseInteger(flag, value, 0));
   else if (flag == "--scene")
@@ -201,6 +207,7 @@ int main(int argc, char** argv)
     if (!args.execution_world_config.empty())
       setup.execution_world = gic::loadWorldOptions(args.execution_world_config);
     setup.other_objects = args.objects;
+    setup.base = args.robot_config == "none" ? std::nullopt : std::optional(gic::loadBaseConfig(args.robot_config));
     if (!args.scene_file.empty()) setup.scene = gic::loadSceneFile(args.scene_file);
     gic::PlannerOptions planner = gic::loadPlannerOptions(args.planner_config);
     if (args.threads >= 0) planner.pbsto.threads = args.threads;

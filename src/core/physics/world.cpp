@@ -97,6 +97,7 @@ void World::setState(const WorldState& state)
   for (int a = std::max(first_act, 3); a < model()->nu; ++a)
     data_->act[a - first_act] = 0.5 * state.robot[kGripperOpening];
   if (frozen_) frozen_->startRollout(data_);
+  if (base_) base_->output = BaseTwist{};
   mj_forward(model(), data_);
 }
 
@@ -165,6 +166,7 @@ void World::restore(const Snapshot& s)
 void World::enableFreezing(double margin)
 {
   if (noise_beta_ > 0.0) throw std::logic_error("World::enableFreezing: an execution world (noise) does not freeze");
+  if (base_) throw std::logic_error("World::enableFreezing: an execution world (base limits) does not freeze");
   frozen_ = std::make_unique<FrozenObjects>(*model_, margin);
   setState(state());
 }
@@ -180,6 +182,22 @@ void World::setVelocityNoise(double beta, std::uint64_t seed)
   if (frozen_ && beta > 0.0) throw std::logic_error("World::setVelocityNoise: a world that freezes is noise-free");
   noise_beta_ = beta;
   noise_rng_ = Rng(seed);
+}
+
+void World::limitCommandsAsTheBase(const VelocityLimits& limits, const GripperInBase& mount)
+{
+  if (frozen_) throw std::logic_error("World::limitCommandsAsTheBase: a world that freezes takes commands as they are");
+  base_ = BaseLimiter{limits, mount, BaseTwist{}};
+}
+
+Control World::baseLimited(const Control& u)
+{
+  const double base_theta = data_->qpos[model_->robotQpos(kRobotRotation)] - base_->mount.yaw;
+  const BaseTwist wanted = gripperToBaseTwist(u.head<3>(), base_theta, base_->mount);
+  base_->output = limitTwist(wanted, base_->output, model()->opt.timestep, base_->limits);
+  Control limited = u;
+  limited.head<3>() = baseTwistToGripper(base_->output, base_theta, base_->mount);
+  return limited;
 }
 
 void World::setControl(const Control& u)
@@ -268,7 +286,9 @@ StepResult World::stepPhysics(const Control& u, int steps)
   const bool limited = physics.servo_force_limit > 0.0 || physics.servo_torque_limit > 0.0;
   for (int s = 0; s < steps; ++s)
   {
-    if (limited) limitServoEffort(u);
+    const Control applied = base_ ? baseLimited(u) : u;
+    if (base_) setControl(applied);
+    if (limited) limitServoEffort(applied);
     mj_step(model(), data_);
     ++contacts_.steps;
     contacts_.contacts += data_->ncon;

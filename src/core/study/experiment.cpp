@@ -42,7 +42,8 @@ RunRecord runExperiment(const RunSpec& spec, const StudySetup& setup, const Plan
   const auto& true_model = worlds.execution_model;
   const auto& planning_model = worlds.planning_model;
   Pbsto planner(planning_model, planner_options, planning_model->targetIndex());
-  SimExecutionWorld execution(true_model, planning, executionVelocityNoise(spec.level), spec.scene_seed * 7919 + 1);
+  SimExecutionWorld execution(true_model, planning, executionVelocityNoise(spec.level), spec.scene_seed * 7919 + 1,
+                              setup.base);
 
   RunRecord record;
   record.spec = spec;

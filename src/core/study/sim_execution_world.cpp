@@ -7,7 +7,8 @@ namespace gic
 {
 
 SimExecutionWorld::SimExecutionWorld(std::shared_ptr<const WorldModel> truth, const Scene& planning_scene,
-                                     double velocity_noise, std::uint64_t noise_seed)
+                                     double velocity_noise, std::uint64_t noise_seed,
+                                     const std::optional<BaseConfig>& base)
   : world_(std::move(truth))
 {
   const Scene& true_scene = world_.worldModel().scene();
@@ -20,6 +21,7 @@ SimExecutionWorld::SimExecutionWorld(std::shared_ptr<const WorldModel> truth, co
     height_offset_.push_back(0.5 * (p.height - t.height));
   }
   world_.setVelocityNoise(velocity_noise, noise_seed);
+  if (base) world_.limitCommandsAsTheBase(base->limits, base->mount);
 }
 
 WorldState SimExecutionWorld::observe()

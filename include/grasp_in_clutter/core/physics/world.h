@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "grasp_in_clutter/core/base/velocity_limiter.h"
 #include "grasp_in_clutter/core/common/rng.h"
 #include "grasp_in_clutter/core/physics/frozen_objects.h"
 #include "grasp_in_clutter/core/physics/world_model.h"
@@ -83,6 +84,16 @@ public:
   // step. beta = 0 switches the noise off. Not in a world that freezes.
   void setVelocityNoise(double beta, std::uint64_t seed);
 
+  // Ours, the study's execution world: from now on the robot's x, y and
+  // rotation commands go through the base controller's limiter, as on the
+  // robot and in the simulated stack (base_controller): before each physics
+  // step the gripper velocity becomes the base's twist through the mount,
+  // limited in speed and in its change since the last step (limitTwist), and
+  // back. A plan's action then starts with the base's acceleration, not with
+  // a one-step jump. Not in a world that freezes (planning worlds take the
+  // plan's commands as they are).
+  void limitCommandsAsTheBase(const VelocityLimits& limits, const GripperInBase& mount);
+
   // Applies u for `duration` seconds (the paper's Delta_t). Stops early and
   // reports a problem if MuJoCo warns (instability) or a value turns NaN.
   StepResult step(const Control& u, double duration);
@@ -99,6 +110,8 @@ public:
 
 private:
   void setControl(const Control& u);
+  // limitCommandsAsTheBase: u with its x, y and rotation limited from the last step's.
+  Control baseLimited(const Control& u);
   // physics.servo_force_limit / servo_torque_limit: before each physics step,
   // the x, y and rotation ctrl such that the servo pushes with at most the limit.
   void limitServoEffort(const Control& u);
@@ -111,6 +124,13 @@ private:
   ContactCount contacts_;
   double noise_beta_ = 0.0;
   Rng noise_rng_{0};
+  struct BaseLimiter
+  {
+    VelocityLimits limits;
+    GripperInBase mount;
+    BaseTwist output;  // the last step's, at rest after setState
+  };
+  std::optional<BaseLimiter> base_;
 };
 
 }  // namespace gic

@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "grasp_in_clutter/core/base/robot_config.h"
 #include "grasp_in_clutter/core/physics/world_model.h"
 #include "grasp_in_clutter/core/physics/world_options.h"
 #include "grasp_in_clutter/core/planning/planner_options.h"
@@ -53,6 +54,10 @@ struct StudySetup
   std::optional<Scene> scene;
   WorldOptions planning_world;  // --world-config: the planner's model
   WorldOptions execution_world; // --execution-world-config: the "real" world the plan runs in
+  // --robot-config: the base controller's limits between the plan and the
+  // execution world, as on the robot; nullopt applies commands as they are
+  // (every study up to 475c82b).
+  std::optional<BaseConfig> base = BaseConfig{};
 };
 
 // A run's two worlds: the random scene's truth with the execution world's

@@ -4,13 +4,17 @@
 // world); the planning world's pose noise thus only misleads the initial
 // plan, its shape, mass and friction noise every prediction. An object's
 // height is shifted by the difference of its half-heights in the two scenes,
-// so that the planning model's object stands on the table, not in it.
+// so that the planning model's object stands on the table, not in it. With a
+// base, its commands go through the base's limits (World::limitCommandsAsTheBase),
+// as the stack's base controller puts them between the planner and the robot.
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "grasp_in_clutter/core/base/robot_config.h"
 #include "grasp_in_clutter/core/physics/world.h"
 #include "grasp_in_clutter/core/planning/execution_world.h"
 
@@ -21,7 +25,7 @@ class SimExecutionWorld : public ExecutionWorld
 {
 public:
   SimExecutionWorld(std::shared_ptr<const WorldModel> truth, const Scene& planning_scene, double velocity_noise,
-                    std::uint64_t noise_seed);
+                    std::uint64_t noise_seed, const std::optional<BaseConfig>& base = std::nullopt);
 
   WorldState observe() override;
   bool execute(const Control& u, double duration, std::string& problem) override;
