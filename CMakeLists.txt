@@ -76,6 +76,7 @@ add_library(grasp_in_clutter_core
   src/core/planning/straight_line.cpp
   src/core/planning/adaptive_lead.cpp
   src/core/planning/approach_paths.cpp
+  src/core/planning/back_off.cpp
   src/core/planning/fresh_start.cpp
   src/core/planning/thread_pool.cpp
   # study/: the simulation study
@@ -183,6 +184,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/planning/test_adaptive_lead.cpp
     test/core/planning/test_cost.cpp
     test/core/planning/test_approach_paths.cpp
+    test/core/planning/test_back_off.cpp
     test/core/planning/test_fresh_start.cpp
     test/core/planning/test_pbsto.cpp
     test/core/planning/test_replanning.cpp

@@ -5,6 +5,7 @@
 #include <exception>
 #include <optional>
 
+#include "grasp_in_clutter/core/planning/back_off.h"
 #include "grasp_in_clutter/core/planning/execution_tracker.h"
 #include "grasp_in_clutter/core/planning/fresh_start.h"
 #include "grasp_in_clutter/core/planning/state_deviation.h"
@@ -21,32 +22,7 @@ const char* strategyName(Strategy strategy)
 namespace
 {
 
-// Straight back along the gripper's heading at `speed` [m/s].
-Control backAlongHeading(const WorldState& x, double speed)
-{
-  const double heading = x.robot[kRobotRotation];
-  return Control(-speed * std::cos(heading), -speed * std::sin(heading), 0.0, 0.0);
-}
-
-// No candidate of the last PBSTO call was safe (feasibility.reject_unsafe):
-// rather than execute the least bad one, move the gripper straight back along
-// its heading, as a careful operator would, and let the caller plan afresh.
-// Ours (feasibility.backoff_clear_distance): farther, when another object is
-// between the fingers, until the fingertips are past it.
-Control backOffControl(const Pbsto& planner, const WorldState& x)
-{
-  const FeasibilityOptions& f = planner.options().feasibility;
-  constexpr double kClearance = 0.01;  // m between the fingertips and the object left behind
-  double distance = f.backoff_distance;
-  if (f.backoff_clear_distance > 0.0)
-  {
-    const double clear = planner.model().backOffToClearFingers(x, planner.cost().target());
-    if (clear > 0.0) distance = std::max(distance, std::min(clear + kClearance, f.backoff_clear_distance));
-  }
-  return backAlongHeading(x, distance / planner.options().pbsto.control_duration);
-}
-
-std::optional<Outcome> backOff(const Pbsto& planner, ExecutionTracker& tracker)
+std::optional<Outcome> backOff(Pbsto& planner, ExecutionTracker& tracker)
 {
   return tracker.execute(backOffControl(planner, tracker.current()), planner.options().pbsto.control_duration);
 }
