@@ -1,5 +1,7 @@
 # The real robot's fixed geometry and the base's limits (shared by the
-# base controller, the state estimator and the simulated world).
+# base controller, the state estimator and the simulated world; the study's
+# execution world takes gripper_in_base, limits and task_limits from it:
+# experiment --robot-config).
 # gripper_in_base: where the UR5 holds the gripper's palm centre in the
 # Ridgeback's base frame, and the gripper's heading relative to the base.
 # Measure it on your robot; these are the values the simulation uses.
