@@ -169,6 +169,25 @@ TEST(ExperimentTool, ReadsTheExecutionWorldConfigAndTheObjects)
   std::remove((out + ".err").c_str());
 }
 
+// --robot-config: the base's limits reach the study's execution world (the
+// ramp itself: test_base_limited_commands.cpp); a study's setup has them by
+// default, and a bad file is an error naming it and the field.
+TEST(ExperimentTool, ReadsTheRobotConfig)
+{
+  EXPECT_TRUE(StudySetup(test::worldOptions()).base.has_value());
+  const std::string out = ::testing::TempDir() + "/robot_config.csv";
+  const std::string bad_file = ::testing::TempDir() + "/robot_no_limits.yaml";
+  std::ofstream(bad_file) << "gripper_in_base: {x: 0.8, y: 0.0, yaw: 0.0}\n";
+  const std::string bad = std::string(GIC_EXPERIMENT_BIN) + " --scenes 1 --levels none --planners OR --out " + out +
+                          " --robot-config " + bad_file + " > /dev/null 2> " + out + ".err";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 1);
+  std::ifstream err(out + ".err");
+  const std::string message(std::istreambuf_iterator<char>(err), {});
+  EXPECT_NE(message.find("robot_no_limits.yaml: limits"), std::string::npos) << message;
+  std::remove(out.c_str());
+  std::remove((out + ".err").c_str());
+}
+
 TEST(ExperimentSummary, CountsSuccessesPerLevelAndPlanner)
 {
   std::vector<RunRecord> rows(4);
