@@ -30,6 +30,12 @@ def local(robot, p):
     return c * dx + s * dy, -s * dx + c * dy
 
 
+def backing_off(robot, u):
+    """u moves the gripper straight back along its heading, without turning (a back-off)."""
+    forward, sideways = local([0.0, 0.0, robot[2]], u[:2])
+    return forward < -0.005 and abs(sideways) < 1e-6 and abs(u[2]) < 1e-12
+
+
 def between_fingers(trace, state):
     """Other objects whose footprint (a bounding disc) reaches between the fingers."""
     robot = state["robot"]
@@ -61,13 +67,19 @@ def explain(trace):
                           states[-1]["objects"][i][1] - states[-2]["objects"][i][1])
         if jump > 0.3:  # no push moves an object that far in one action (robot <= 0.7 m/s)
             return "%s thrown %.2f m in one action: a contact glitch, not a push" % (names[i], jump)
+        # The plan in force: the last one made by then, less one made after
+        # the drop (an overlapped plan made during action t starts from its
+        # end, the object already off the table).
         plan = None
         for p in plans:
-            if p["at_action"] <= t:
+            if p["at_action"] <= t and not (p["states"] and off_table(p["states"][0]["objects"][i], table)):
                 plan = p
         predicted = plan is not None and any(off_table(s["objects"][i], table) for s in plan["states"])
         before = states[-2]["objects"][i]
         along, across = local(states[-2]["robot"], before)
+        if backing_off(states[-2]["robot"], steps[-1]["control"]):
+            return "%s dropped at action %d (%.0f cm from the edge the step before), pushed by a back-off" % (
+                names[i], len(steps), 100 * edge_distance(before, table))
         return "%s dropped at action %d (%.0f cm from the edge the step before, %.0f cm from the palm); the plan %s" % (
             names[i], len(steps), 100 * edge_distance(before, table), 100 * math.hypot(along, across),
             "predicted it: the planner chose a dropping plan" if predicted
