@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # The core's folders depend one way: each may include only the folders
 # below it (and itself). Prints every include that breaks the order.
-#   common <- scene <- physics <- planning <- study;  base <- common only
+#   common <- scene <- physics <- planning <- study;  common <- base <- physics
+# (base, the robot's base kinematics and limits, uses only common; the
+# execution world runs the base's limiter, so physics and above may use base).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 declare -A allowed=(
   [common]="common"
   [scene]="common scene"
-  [physics]="common scene physics"
-  [planning]="common scene physics planning"
-  [study]="common scene physics planning study"
+  [physics]="common scene base physics"
+  [planning]="common scene base physics planning"
+  [study]="common scene base physics planning study"
   [base]="common base"
 )
 bad=0
