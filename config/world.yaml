@@ -12,12 +12,15 @@ physics:
   table_friction: 0.1   # objects have contact priority: their own friction applies
   # The most the velocity servos (models/robot.xml) push with. Without a limit
   # a blocked servo pushes with its damping times the command (100 N m about
-  # the vertical at 0.5 rad/s), which throws objects wedged against a finger.
-  # 28 N m, about what a UR5 wrist joint is rated for, ends the throws and
-  # leaves ordinary pushes alone; a limit on x and y made more throws
-  # (count_throws; docs/notebook/levers.md, "The servos"). 0 = no limit.
+  # the vertical at 0.5 rad/s, 1000 N along x at 0.1 m/s), which throws
+  # objects wedged against a finger or the palm. 28 N m is about what a UR5
+  # wrist joint is rated for, 200 N about what a UR5 arm pushes with; both
+  # leave ordinary pushes alone (pushing 24 objects takes about 60 N) and
+  # end the throws of dense tables (count_throws --objects 24: 11 of 100
+  # scenes throw with the rotation limit alone, none with both;
+  # docs/notebook/execution_physics.md). 0 = no limit.
   servo_torque_limit: 28    # N m, the rotation
-  servo_force_limit: 0      # N, x and y
+  servo_force_limit: 200    # N, x and y
   # MuJoCo 2.2's contact and constraint buffers are fixed in size: sized per
   # object (mjcf.h, contactBuffers), 3 x the 3.6 contacts per object a step of
   # a 16-object scene has on average (bench_world --stages), so that a full

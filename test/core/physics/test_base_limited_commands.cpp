@@ -15,12 +15,17 @@ namespace gic
 namespace
 {
 
+// Without the x and y servos' effort limit, which alone caps the free
+// gripper's acceleration below the base's (test_servos.cpp), so that these
+// tests see the base's limits.
 std::shared_ptr<const WorldModel> emptyTable()
 {
   Scene scene;
   scene.robot = {0.0, -0.29, M_PI / 2, 0.12};
   scene.objects = {test::cylinder("target", 0.2, 0.2)};
-  return WorldModel::build(scene, test::worldOptions());
+  WorldOptions options = test::worldOptions();
+  options.physics.servo_force_limit = 0.0;
+  return WorldModel::build(scene, options);
 }
 
 BaseConfig shippedBase()

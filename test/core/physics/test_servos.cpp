@@ -3,7 +3,9 @@
 // position control.
 #include <gtest/gtest.h>
 
+#include "grasp_in_clutter/core/physics/random_drive.h"
 #include "grasp_in_clutter/core/physics/world.h"
+#include "grasp_in_clutter/core/scene/random_scene.h"
 #include "test_helpers.h"
 
 namespace gic
@@ -57,11 +59,41 @@ TEST(Servos, AnEffortLimitCapsTheAccelerationNotTheSpeed)
 }
 
 // config/world.yaml's values; a bad one is named in WorldOptionsFile.BadValueIsNamed.
-TEST(Servos, TheConfigLimitsTheRotationOnly)
+TEST(Servos, TheConfigLimitsTheRotationAndTheTranslation)
 {
   const WorldOptions o = test::worldOptions();
   EXPECT_EQ(o.physics.servo_torque_limit, 28.0);
-  EXPECT_EQ(o.physics.servo_force_limit, 0.0);
+  EXPECT_EQ(o.physics.servo_force_limit, 200.0);
+}
+
+// Random scenes with 24 other objects under the random drive (count_throws
+// --objects 24): with the rotation's limit alone, the palm and a finger
+// squeeze a wedged object out faster than physics.max_object_speed in these
+// scenes; with the translation's limit too, in none of them.
+TEST(Servos, TheTranslationLimitEndsTheThrowsOfADenseTable)
+{
+  RandomSceneOptions dense;
+  dense.other_objects = 24;
+  const auto throws = [&](const WorldOptions& options, std::uint64_t seed)
+  {
+    World world(WorldModel::build(makeRandomScene(seed, dense), options));
+    int problems = 0;
+    randomDrive(world, seed,
+                [&](int, const StepResult& r)
+                {
+                  if (r.ok) return;
+                  ++problems;
+                  world.setState(world.state());  // drop the velocities, as count_throws does
+                });
+    return problems;
+  };
+  WorldOptions rotation_only = test::worldOptions();
+  rotation_only.physics.servo_force_limit = 0.0;
+  for (std::uint64_t seed : {1, 20, 26})
+  {
+    EXPECT_GT(throws(rotation_only, seed), 0) << "scene " << seed << " no longer throws: pick another";
+    EXPECT_EQ(throws(test::worldOptions(), seed), 0) << "scene " << seed;
+  }
 }
 
 // A zero opening rate holds the opening: a finger pushed in by more than the

@@ -45,13 +45,20 @@ TEST(Pbsto, LowersTheCostAndNeverRaisesIt)
   EXPECT_EQ(none.iterations, 0);
   EXPECT_GT(some.iterations, 0);
   EXPECT_LT(some.plan.cost, 0.5 * none.plan.cost);
-  // The cost each iteration keeps is never above the one before (lines 10-13).
-  double previous = none.plan.cost;
+  // The cost each iteration keeps is never above the one before (lines
+  // 10-13). Lines 8-9 return a sample that reaches the goal whatever it
+  // costs, so the goal is put out of reach here.
+  PlannerOptions unreachable = plannerOptions(2);
+  unreachable.pbsto.cost_threshold = -1.0;
+  Pbsto never_at_goal(scene.model, unreachable, 0);
+  double previous = never_at_goal.optimize(scene.x0, scene.controls, 0, 1).plan.cost;
+  EXPECT_EQ(previous, none.plan.cost);
   for (int iterations = 1; iterations <= 4; ++iterations)
   {
-    const double cost = planner.optimize(scene.x0, scene.controls, iterations, 7).plan.cost;
-    EXPECT_LE(cost, previous);
-    previous = cost;
+    const PbstoResult r = never_at_goal.optimize(scene.x0, scene.controls, iterations, 7);
+    EXPECT_FALSE(r.cut_short);
+    EXPECT_LE(r.plan.cost, previous) << iterations;
+    previous = r.plan.cost;
   }
 }
 
