@@ -189,6 +189,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/planning/test_pbsto.cpp
     test/core/planning/test_replanning.cpp
     test/core/study/test_experiment.cpp
+    test/core/study/test_run_trace.cpp
     test/core/base/test_arm_hold.cpp
     test/core/base/test_base_control.cpp
     test/core/base/test_mocap_frames.cpp

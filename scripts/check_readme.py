@@ -116,6 +116,7 @@ SHORT_FORMS = [
     ("/usr/bin/python3 scripts/plot_run.py",
      "/usr/bin/python3 scripts/plot_run.py {tmp}/traces/3_none_OR.json {tmp}/run.png --frames 2"),
     ("/usr/bin/python3 scripts/explain_run.py", "/usr/bin/python3 scripts/explain_run.py {tmp}/traces/3_none_OR.json"),
+    ("/usr/bin/python3 scripts/back_off_reasons.py", "/usr/bin/python3 scripts/back_off_reasons.py {tmp}/traces"),
     ("/usr/bin/python3 scripts/plot_results.py",
      "/usr/bin/python3 scripts/plot_results.py {tmp}/two.csv {tmp}/fig4.png"),
     ("build/devel/lib/grasp_in_clutter/experiment --scenes 100",

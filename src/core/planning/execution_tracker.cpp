@@ -20,6 +20,18 @@ const char* outcomeName(Outcome outcome)
   return "?";
 }
 
+const char* backOffReasonName(BackOffReason reason)
+{
+  switch (reason)
+  {
+    case BackOffReason::kClutter: return "clutter";
+    case BackOffReason::kStuck: return "stuck";
+    case BackOffReason::kUnsafe: return "unsafe";
+    case BackOffReason::kNotHeld: return "not_held";
+  }
+  return "?";
+}
+
 const char* phaseName(Phase phase)
 {
   switch (phase)

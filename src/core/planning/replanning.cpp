@@ -22,8 +22,9 @@ const char* strategyName(Strategy strategy)
 namespace
 {
 
-std::optional<Outcome> backOff(Pbsto& planner, ExecutionTracker& tracker)
+std::optional<Outcome> backOff(Pbsto& planner, ExecutionTracker& tracker, BackOffReason reason)
 {
+  tracker.result().back_offs.push_back({tracker.result().executed_actions, reason});
   return tracker.execute(backOffControl(planner, tracker.current()), planner.options().pbsto.control_duration);
 }
 
@@ -101,9 +102,10 @@ public:
       if (tracker_.targetInPregrasp())
       {
         if (auto done = tracker_.grasp()) return *done;
-        afresh_ = true;  // ours: not held, the gripper is open again
+        backOffFor(BackOffReason::kNotHeld);  // ours: not held, the gripper is open again
       }
-      if (afresh_ || mustBackOff(planner_, plan_))  // ours
+      if (!afresh_ && mustBackOff(planner_, plan_)) backOffFor(BackOffReason::kUnsafe);  // ours
+      if (afresh_)
       {
         if (auto end = backOffAndPlanAfresh()) return tracker_.finish(*end, "");
         continue;
@@ -117,6 +119,13 @@ public:
 
 private:
   std::uint64_t nextSeed() { return seed_ + call_++; }
+
+  // Ours: back off before the next action and plan afresh.
+  void backOffFor(BackOffReason reason)
+  {
+    afresh_ = true;
+    reason_ = reason;
+  }
 
   // Lines 1-2: observe, and plan with ManyIter from the straight line (ours:
   // and the approach paths).
@@ -198,7 +207,8 @@ private:
     {                                               // ours
       failed_.remember(now.robot[kRobotRotation]);  // the side that met it
       stuck_ = 0;
-      afresh_ = skip_straight_ = true;
+      backOffFor(BackOffReason::kClutter);
+      skip_straight_ = true;
       return std::nullopt;
     }
     if (tookOverlappedReplan(overlap, now))
@@ -253,7 +263,7 @@ private:
     const int patience = o_.feasibility.stuck_replans;
     if (patience <= 0 || stuck_ < patience) return;
     stuck_ = 0;
-    afresh_ = true;
+    backOffFor(BackOffReason::kStuck);
   }
 
   // Ours: back off (not held, no safe candidate, clutter before the target,
@@ -263,8 +273,12 @@ private:
   std::optional<Outcome> backOffAndPlanAfresh()
   {
     afresh_ = false;
-    if (o_.replan.overlap) return backOffWhilePlanningAfresh();
-    if (auto end = backOff(planner_, tracker_)) return end;
+    if (o_.replan.overlap)
+    {
+      tracker_.result().back_offs.push_back({tracker_.result().executed_actions, reason_});
+      return backOffWhilePlanningAfresh();
+    }
+    if (auto end = backOff(planner_, tracker_, reason_)) return end;
     if (tracker_.targetInPregrasp()) return std::nullopt;
     return planAfresh(tracker_.current());
   }
@@ -332,6 +346,7 @@ private:
   PbstoResult plan_;
   FailedApproaches failed_;     // ours: the sides that met clutter
   bool afresh_ = false;         // ours: back off, then plan afresh
+  BackOffReason reason_ = BackOffReason::kUnsafe;  // and why
   bool skip_straight_ = false;  // ours: that plan leaves the straight line out
   int stuck_ = 0;               // re-plans in a row whose plan does not reach the goal
   int missed_in_a_row_ = 0;     // overlapped predictions in a row that did not hold
@@ -350,13 +365,13 @@ RunResult naiveReplanning(Pbsto& planner, ExecutionTracker& tracker, std::uint64
     {
       if (auto done = tracker.grasp()) return *done;
       // Ours: not held, the gripper is open again; back off and plan afresh.
-      if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
+      if (auto end = backOff(planner, tracker, BackOffReason::kNotHeld)) return tracker.finish(*end, "");
       continue;
     }
     if (backOffFromClutter(planner.model(), o, tracker.current(), target, failed))  // ours: back off past it
     {
       failed.remember(tracker.current().robot[kRobotRotation]);
-      if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
+      if (auto end = backOff(planner, tracker, BackOffReason::kClutter)) return tracker.finish(*end, "");
       continue;
     }
     const WorldState x = tracker.current();  // line 2
@@ -368,7 +383,7 @@ RunResult naiveReplanning(Pbsto& planner, ExecutionTracker& tracker, std::uint64
     });
     if (mustBackOff(planner, plan))  // ours: no safe candidate; the next plan starts afresh
     {
-      if (auto end = backOff(planner, tracker)) return tracker.finish(*end, "");
+      if (auto end = backOff(planner, tracker, BackOffReason::kUnsafe)) return tracker.finish(*end, "");
       continue;
     }
     // Every rollout broke at its first step (the planning physics cannot

@@ -119,6 +119,11 @@ void RunTrace::write(const std::string& path, const std::string& header, const R
   out << "{" << header << ",\n"
       << " \"outcome\": \"" << outcomeName(result.outcome) << "\", \"grasped\": " << (result.grasped ? "true" : "false")
       << ", \"replans\": " << result.replans << ", \"message\": " << quoted(result.message) << ",\n"
+      << " \"back_offs\": [";
+  for (size_t i = 0; i < result.back_offs.size(); ++i)
+    out << (i ? ", " : "") << "{\"at_action\": " << result.back_offs[i].at_action << ", \"reason\": \""
+        << backOffReasonName(result.back_offs[i].reason) << "\"}";
+  out << "],\n"
       << " \"table\": {\"size_x\": " << number(truth_.table.size_x) << ", \"size_y\": " << number(truth_.table.size_y)
       << ", \"safe_zone_margin\": " << number(safe_zone_margin_) << "},\n"
       << " \"gripper\": {\"grasp_point\": " << number(grasp_point_)

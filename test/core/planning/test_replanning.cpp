@@ -300,6 +300,10 @@ TEST(OnlineReplanning, BacksOffWhenStuckOnlyWhenAsked)
       EXPECT_EQ(backoffs, 0);
     else
       EXPECT_GE(backoffs, 1);
+    // The result names each back-off's rule and when it came.
+    EXPECT_EQ(static_cast<int>(r.back_offs.size()), backoffs);
+    for (const BackOff& b : r.back_offs) EXPECT_EQ(b.reason, BackOffReason::kStuck) << "at action " << b.at_action;
+    if (patience > 0 && !r.back_offs.empty()) EXPECT_GE(r.back_offs.front().at_action, patience);
   }
 }
 
@@ -471,6 +475,7 @@ TEST(Replanning, BacksOffFromClutterBeforeTheTargetOnlyWhenAsked)
       {
         for (const Control& u : controls) EXPECT_FALSE(isBackOff(u, o)) << name;
         EXPECT_FALSE(planned_afresh) << name << ": no back-off, so no fresh plan after one";
+        EXPECT_TRUE(r.back_offs.empty()) << name;
         continue;
       }
       // OR's plan after the back-off is a fresh one; NR's plans are all alike.
@@ -479,6 +484,9 @@ TEST(Replanning, BacksOffFromClutterBeforeTheTargetOnlyWhenAsked)
       const size_t first = strategy == Strategy::kOnlineReplanning ? 1 : 0;
       if (first == 1) EXPECT_GT(controls[0][kRobotY], 0.0) << name << ": the plan's first action";
       EXPECT_TRUE(isBackOff(controls[first], o)) << name;
+      ASSERT_FALSE(r.back_offs.empty()) << name;
+      EXPECT_EQ(r.back_offs.front().reason, BackOffReason::kClutter) << name;
+      EXPECT_EQ(r.back_offs.front().at_action, static_cast<int>(first)) << name;
       EXPECT_FALSE(s.model->clutterBeforeObject(after[first], 0)) << name << ": the box is still in line";
     }
 }

@@ -22,6 +22,22 @@ enum class Outcome
 
 const char* outcomeName(Outcome outcome);
 
+// Why an executor backed off (ours: the rules of replanning.cpp).
+enum class BackOffReason
+{
+  kClutter,  // another object in line before the target (feasibility.clear_before_target)
+  kStuck,    // re-plans in a row missing the goal (feasibility.stuck_replans)
+  kUnsafe,   // no safe candidate (feasibility.reject_unsafe)
+  kNotHeld,  // the closed gripper did not hold the target; it re-opened (replan.grasp_attempts)
+};
+const char* backOffReasonName(BackOffReason reason);
+
+struct BackOff
+{
+  int at_action;  // actions executed before it
+  BackOffReason reason;
+};
+
 struct RunResult
 {
   Outcome outcome = Outcome::kError;
@@ -47,6 +63,7 @@ struct RunResult
   // Of each re-plan: true for a fresh plan after a back-off (from the approach
   // paths, feasibility.backoff_iterations), false for Alg. 2 line 12's.
   std::vector<bool> replan_fresh;
+  std::vector<BackOff> back_offs;
   std::vector<std::string> dropped;  // objects off the table
   int unstable_rollouts = 0;         // planning rollouts discarded (physics broke)
   std::string last_unstable_problem;

@@ -1,8 +1,9 @@
 // A record of one run for looking at it afterwards (scripts/plot_run.py): the
 // true and planning scenes, every executed control with the state observed
 // after it and the state the current plan predicted there, every plan's
-// predicted states, and the state after the gripper closed. Written as one
-// JSON file per run by `experiment --trace DIR`.
+// predicted states, every back-off with the rule that made it, and the state
+// after the gripper closed. Written as one JSON file per run by
+// `experiment --trace DIR`.
 #pragma once
 
 #include <string>
