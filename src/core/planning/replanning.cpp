@@ -22,9 +22,15 @@ const char* strategyName(Strategy strategy)
 namespace
 {
 
-std::optional<Outcome> backOff(Pbsto& planner, ExecutionTracker& tracker, BackOffReason reason)
+// The run's record of a back-off about to start (RunResult::back_offs).
+void noteBackOff(ExecutionTracker& tracker, BackOffReason reason)
 {
   tracker.result().back_offs.push_back({tracker.result().executed_actions, reason});
+}
+
+std::optional<Outcome> backOff(Pbsto& planner, ExecutionTracker& tracker, BackOffReason reason)
+{
+  noteBackOff(tracker, reason);
   return tracker.execute(backOffControl(planner, tracker.current()), planner.options().pbsto.control_duration);
 }
 
@@ -275,7 +281,7 @@ private:
     afresh_ = false;
     if (o_.replan.overlap)
     {
-      tracker_.result().back_offs.push_back({tracker_.result().executed_actions, reason_});
+      noteBackOff(tracker_, reason_);
       return backOffWhilePlanningAfresh();
     }
     if (auto end = backOff(planner_, tracker_, reason_)) return end;

@@ -63,7 +63,7 @@ struct RunResult
   // Of each re-plan: true for a fresh plan after a back-off (from the approach
   // paths, feasibility.backoff_iterations), false for Alg. 2 line 12's.
   std::vector<bool> replan_fresh;
-  std::vector<BackOff> back_offs;
+  std::vector<BackOff> back_offs;    // every back-off, in order (the trace's "back_offs")
   std::vector<std::string> dropped;  // objects off the table
   int unstable_rollouts = 0;         // planning rollouts discarded (physics broke)
   std::string last_unstable_problem;
