@@ -200,11 +200,13 @@ std::optional<RunResult> ExecutionTracker::grasp()
   // target within the fingers by an amount no plan decides
   // (docs/planner.md, "Cost, Eq. (2)").
   closing_terminal_ = cost_.terminal(current_);
+  const double opening_before = current_.robot[kGripperOpening];
   result_.grasped =
       world_.closeGripper(cost_.target(), Control(0.0, 0.0, 0.0, options_.close_rate), options_.close_duration);
   ++grasp_attempts_;
   // An object can leave the table while the gripper closes: that is a drop.
   observe();
+  const double opening_after = current_.robot[kGripperOpening];
   result_.dropped = model_.objectsOffTable(current_);
   if (!result_.dropped.empty())
   {
@@ -213,10 +215,17 @@ std::optional<RunResult> ExecutionTracker::grasp()
   }
   if (result_.grasped) return finish(Outcome::kSucceeded, "the target is in the gripper");
   if (grasp_attempts_ >= options_.grasp_attempts)
-    return finish(Outcome::kNotHeld,
-                  "the target was in the pre-grasp region but the closed gripper "
-                  "does not hold it (" +
-                      std::to_string(grasp_attempts_) + (grasp_attempts_ == 1 ? " attempt)" : " attempts)"));
+  {
+    // The openings tell a gripper that closed on nothing or let go from one
+    // that never moved (a command that did not reach it).
+    std::ostringstream m;
+    m.setf(std::ios::fixed);
+    m.precision(3);
+    m << "the target was in the pre-grasp region but the closed gripper does not hold it (" << grasp_attempts_
+      << (grasp_attempts_ == 1 ? " attempt" : " attempts") << "; the last closing took the opening from "
+      << opening_before << " m to " << opening_after << " m)";
+    return finish(Outcome::kNotHeld, m.str());
+  }
   closing_terminal_.reset();  // the run goes on from the re-opened gripper
   // Open again at the closing rate, long enough to reach the full opening.
   // With replan.overlap the robot never stands: it backs off slowly meanwhile

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "grasp_in_clutter/core/planning/execution_tracker.h"
@@ -64,11 +65,13 @@ public:
     before_closing = trueState();
     last_closing = closing;
     ++closings;
+    if (jammed) return false;
     const bool held = SimExecutionWorld::closeGripper(object, closing, duration);
     return held && !never_holds;
   }
   int stops = 0, executed = 0, fail_after = -1, closings = 0;
-  bool never_holds = false;  // a gripper that holds nothing (jammed, slippery)
+  bool never_holds = false;  // a gripper that closes and holds nothing (slippery)
+  bool jammed = false;       // a gripper that never moves (its command lost)
   WorldState before_closing;
   Control last_closing = Control::Zero();
 };
@@ -104,6 +107,32 @@ TEST(Executors, NotHeldAfterTheGraspAttempts)
       EXPECT_NE(r.message.find("does not hold"), std::string::npos) << r.message;
       EXPECT_GE(s.world.stops, 1);
     }
+}
+
+// The NOT_HELD message gives the last closing's openings, so that a gripper
+// that closed on nothing or let go can be told from one that never moved.
+TEST(Executors, NotHeldNamesTheLastClosingsOpenings)
+{
+  for (bool jammed : {false, true})
+  {
+    PlannerOptions o = plannerOptions();
+    o.replan.grasp_attempts = 1;
+    Rig s(twoObjects(), o);
+    s.world.never_holds = !jammed;
+    s.world.jammed = jammed;
+    const RunResult r = runOnlineReplanning(s.planner, s.world, 1);
+    ASSERT_EQ(r.outcome, Outcome::kNotHeld) << r.message;
+    const std::string from = "the last closing took the opening from ";
+    const std::size_t at = r.message.find(from);
+    ASSERT_NE(at, std::string::npos) << r.message;
+    double before = 0.0, after = 0.0;
+    ASSERT_EQ(std::sscanf(r.message.c_str() + at + from.size(), "%lf m to %lf m", &before, &after), 2) << r.message;
+    EXPECT_NEAR(before, s.world.before_closing.robot[kGripperOpening], 1e-3) << r.message;
+    if (jammed)
+      EXPECT_NEAR(after, before, 1e-3) << r.message;
+    else
+      EXPECT_LT(after, before - 0.01) << r.message;
+  }
 }
 
 // execution_cost is Eq. (2) over the executed controls: their running

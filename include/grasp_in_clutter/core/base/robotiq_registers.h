@@ -41,15 +41,6 @@ double openingFromByte(std::uint8_t position, const RobotiqOptions& o);
 // fingers while the planner keeps the opening).
 std::optional<std::uint8_t> commandByte(double requested_opening, std::uint8_t position, const RobotiqOptions& o);
 
-// What to write for a requested opening with the fingers at `position`
-// (gPO). A closing (the request below the fingers by more than
-// close_threshold) writes closed_byte: the gripper closes until it meets the
-// object, with force rFR, holds it, and reports gOBJ 2, as the model's
-// closing pushes until it stalls. An opening writes the request's byte.
-// Within the threshold nothing new is written (the request follows the
-// fingers while the planner keeps the opening).
-std::optional<std::uint8_t> commandByte(double requested_opening, std::uint8_t position, const RobotiqOptions& o);
-
 // gFLT in words (the 2F-85/2F-140 manual, section 4.4); "" for 0.
 std::string robotiqFaultText(std::uint8_t fault);
 
