@@ -38,4 +38,5 @@ robotiq:
   speed: 80              # rSP: about 100 mm/s, the model's opening speed
   force: 10              # rFR: near the lowest, as the model assumes (it pushes objects, it does not crush them)
   min_write_period: 0.1  # s: commands written on change, at most 10 Hz (the driver locks up at 15 Hz)
+  resend_after: 1.0      # s: a command or activation the driver's status (gPR, gACT) does not echo by then is written again
   close_threshold: 0.003 # m: a request this far below the fingers is a closing: close fully, stop on the object

@@ -15,8 +15,9 @@
      Faults, injected: arm drift (rostopic pub /emulator/arm_drift
      std_msgs/Float64 0.05), the UR program stopped (/emulator/program_running
      false), a gripper fault (/emulator/robotiq_fault std_msgs/UInt8 14), and
-     at start-up an object lying down (lying_down:=target) or Motive
-     streaming Z-up through mocap_optitrack's swap (motive_up_axis:=z). -->
+     at start-up an object lying down (lying_down:=target), Motive
+     streaming Z-up through mocap_optitrack's swap (motive_up_axis:=z), or
+     the Robotiq driver losing its first commands (robotiq_lose_first_outputs:=2). -->
 <launch>
   <arg name="seed" default="0" doc="the random paper scene the world holds"/>
   <arg name="objects" default="15" doc="other objects in the random scene besides the target"/>
@@ -27,6 +28,7 @@
   <arg name="motive_up_axis" default="y" doc="fault z: Motive streams Z-up and mocap_optitrack swaps y and z anyway"/>
   <arg name="robot_config" default="$(find grasp_in_clutter)/config/robot.yaml"/>
   <arg name="emulator_config" default="$(find grasp_in_clutter)/config/emulated_drivers.yaml"/>
+  <arg name="robotiq_lose_first_outputs" default="0" doc="fault: the Robotiq driver drops this many commands first (not yet subscribed)"/>
 
   <node pkg="nodelet" type="nodelet" name="emulator_manager" args="manager" output="screen"/>
 
@@ -49,5 +51,6 @@
   <node pkg="nodelet" type="nodelet" name="robotiq_driver" args="load grasp_in_clutter/robotiq_emulator emulator_manager" output="screen">
     <rosparam command="load" file="$(arg robot_config)"/>
     <param name="status_rate" value="2.0"/>
+    <param name="lose_first_outputs" value="$(arg robotiq_lose_first_outputs)"/>
   </node>
 </launch>

@@ -54,6 +54,7 @@ RobotiqOptions robotiqParams(const ros::NodeHandle& nh)
   o.speed = param(nh, "robotiq/speed", o.speed);
   o.force = param(nh, "robotiq/force", o.force);
   o.min_write_period = positiveParam(nh, "robotiq/min_write_period", o.min_write_period);
+  o.resend_after = positiveParam(nh, "robotiq/resend_after", o.resend_after);
   o.close_threshold = positiveParam(nh, "robotiq/close_threshold", o.close_threshold);
   try
   {

@@ -8,8 +8,12 @@
 // min_write_period; the driver's gPO
 // comes back as gripper/opening, gOBJ as gripper/object_detected (latched).
 // At start-up it activates a gripper that is not active (with a warning: the
-// fingers open and close fully). A fault (gFLT) presses the e-stop with the
-// fault in words, so the base stops and the goal ends with it.
+// fingers open and close fully). Nothing is written before the driver has
+// subscribed, and a write the driver's status does not echo within
+// resend_after (gACT for the activation, gPR for a command) is written
+// again: a lost activation would leave the gripper deaf to every closing.
+// A fault (gFLT) presses the e-stop with the fault in words, so the base
+// stops and the goal ends with it.
 #include <nodelet/nodelet.h>
 #include <robotiq_2f_gripper_control/Robotiq2FGripper_robot_input.h>
 #include <robotiq_2f_gripper_control/Robotiq2FGripper_robot_output.h>
@@ -56,7 +60,7 @@ private:
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     options_ = robotiqParams(pnh);
-    gate_.emplace(options_.min_write_period);
+    gate_.emplace(options_.min_write_period, options_.resend_after);
     estop_ = std::make_unique<EStopButton>(nh, "robotiq adapter");
     output_pub_ = nh.advertise<RobotiqOutput>("Robotiq2FGripperRobotOutput", 1);
     opening_pub_ = nh.advertise<std_msgs::Float64>("gripper/opening", 1);
@@ -88,6 +92,10 @@ private:
       m.data = object;
       object_pub_.publish(m);
     }
+    const double now = ros::Time::now().toSec();
+    gate_->echoed(status.gPR, now);
+    activation_unseen_ = activation_ == Activation::kActivating && status.gACT == 0 &&
+                         now - activation_written_at_ >= options_.resend_after;
     const bool active = status.gSTA == 3;
     if (activation_ == Activation::kUnknown) activation_ = active ? Activation::kActive : Activation::kResetSent;
     if (activation_ == Activation::kActivating && active)
@@ -113,6 +121,7 @@ private:
     RobotiqOutput out;
     out.rSP = static_cast<uint8_t>(options_.speed);
     out.rFR = static_cast<uint8_t>(options_.force);
+    if (output_pub_.getNumSubscribers() == 0) return;  // the driver would not hear it
     switch (activation_)
     {
       case Activation::kUnknown: return;  // the driver has not spoken yet
@@ -124,12 +133,17 @@ private:
           reset_written_ = true;
           return;
         }
-        out.rACT = 1;  // rGTO 0: no move of its own after the activation's
-        output_pub_.publish(out);
-        activation_ = Activation::kActivating;
-        gate_->forget();
+        writeActivation(out);
         return;
-      case Activation::kActivating: return;
+      case Activation::kActivating:
+        if (activation_unseen_)
+        {
+          NODELET_WARN("robotiq_adapter: the gripper's status shows no activation (gACT 0) %.1f s after it was "
+                       "written: writing it again",
+                       options_.resend_after);
+          writeActivation(out);
+        }
+        return;
       case Activation::kActive: break;
     }
     if (!target_ || !gate_->shouldWrite(*target_, ros::Time::now().toSec())) return;
@@ -139,12 +153,24 @@ private:
     output_pub_.publish(out);
   }
 
+  void writeActivation(RobotiqOutput& out)
+  {
+    out.rACT = 1;  // rGTO 0: no move of its own after the activation's
+    output_pub_.publish(out);
+    activation_ = Activation::kActivating;
+    activation_written_at_ = ros::Time::now().toSec();
+    activation_unseen_ = false;
+    gate_->forget();
+  }
+
   std::mutex mutex_;
   RobotiqOptions options_;
   std::optional<RobotiqCommandGate> gate_;
   std::optional<uint8_t> target_, position_;  // the byte to write; gPO
   Activation activation_ = Activation::kUnknown;
   bool reset_written_ = false, object_detected_ = false;
+  double activation_written_at_ = 0.0;  // s, ros time
+  bool activation_unseen_ = false;      // the status still shows gACT 0 resend_after after it
   std::unique_ptr<EStopButton> estop_;
   ros::Publisher output_pub_, opening_pub_, object_pub_;
   ros::Subscriber input_sub_, command_sub_;  // after what they write, so destroyed before it

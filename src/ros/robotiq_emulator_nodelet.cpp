@@ -9,8 +9,10 @@
 // reports gOBJ 2 (1 when opening) and, force-limited, presses no harder.
 // Fault injection: a byte on
 // emulator/robotiq_fault sets gFLT (0 clears it); while faulty it ignores
-// commands. The simulated gripper is driven on emulator/gripper/command and
-// read on emulator/gripper/opening (metres).
+// commands. lose_first_outputs > 0 drops that many commands first, as a
+// driver whose subscription is not connected yet when they are written.
+// The simulated gripper is driven on emulator/gripper/command and read on
+// emulator/gripper/opening (metres).
 #include <nodelet/nodelet.h>
 #include <robotiq_2f_gripper_control/Robotiq2FGripper_robot_input.h>
 #include <robotiq_2f_gripper_control/Robotiq2FGripper_robot_output.h>
@@ -48,6 +50,7 @@ private:
     options_ = robotiqParams(pnh);
     activation_time_ = positiveParam(pnh, "activation_time", 1.0);
     stall_time_ = positiveParam(pnh, "stall_time", 0.3);
+    to_lose_ = pnh.param("lose_first_outputs", 0);
     status_pub_ = nh.advertise<RobotiqInput>("Robotiq2FGripperRobotInput", 1);
     gripper_pub_ = nh.advertise<std_msgs::Float64>("emulator/gripper/command", 1);
     output_sub_ = nh.subscribe("Robotiq2FGripperRobotOutput", 1, &RobotiqEmulatorNodelet::onOutput, this);
@@ -65,6 +68,11 @@ private:
   void onOutput(const RobotiqOutput& out)
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (to_lose_ > 0)
+    {
+      --to_lose_;
+      return;
+    }
     const ros::Time now = ros::Time::now();
     if (!out.rACT)
       active_since_ = ros::Time();  // a reset
@@ -133,6 +141,7 @@ private:
   RobotiqOutput command_;
   bool moving_ = false;                    // towards rPR, not yet arrived or stalled
   ros::Time active_since_, window_start_;  // the stall check's window
+  int to_lose_ = 0;                        // lose_first_outputs still to drop
   uint8_t fault_ = 0, object_ = 0;          // gOBJ 1 or 2 once the fingers met an object
   ros::Publisher status_pub_, gripper_pub_;
   ros::Subscriber output_sub_, opening_sub_, fault_sub_;

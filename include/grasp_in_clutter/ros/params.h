@@ -59,7 +59,7 @@ inline RigidPose rigidParam(const ros::NodeHandle& nh, const std::string& name)
 PivotOffsets pivotParams(const ros::NodeHandle& nh);
 
 // robotiq: {max_opening, open_byte, closed_byte, speed, force,
-// min_write_period, close_threshold} of config/robot.yaml, validated.
+// min_write_period, resend_after, close_threshold} of config/robot.yaml, validated.
 RobotiqOptions robotiqParams(const ros::NodeHandle& nh);
 
 // A rigid body's pose topic: `format` with {body} replaced

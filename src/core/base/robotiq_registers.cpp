@@ -20,6 +20,8 @@ void validate(const RobotiqOptions& o)
   if (o.open_byte == o.closed_byte) throw std::invalid_argument("open_byte and closed_byte must differ");
   if (!(o.max_opening > 0)) throw std::invalid_argument("max_opening must be positive");
   if (!(o.min_write_period > 0)) throw std::invalid_argument("min_write_period must be positive");
+  if (!(o.resend_after > o.min_write_period))
+    throw std::invalid_argument("resend_after must be longer than min_write_period");
   if (!(o.close_threshold > 0)) throw std::invalid_argument("close_threshold must be positive");
 }
 
@@ -71,6 +73,11 @@ bool RobotiqCommandGate::shouldWrite(std::uint8_t position, double now)
   last_ = position;
   last_at_ = now;
   return true;
+}
+
+void RobotiqCommandGate::echoed(std::uint8_t requested, double now)
+{
+  if (last_ && requested != *last_ && now - last_at_ >= resend_after_) last_.reset();
 }
 
 }  // namespace gic

@@ -82,7 +82,7 @@ TEST(RobotiqRegisters, FaultsAreInWords)
 // at the first call after the period.
 TEST(RobotiqRegisters, CommandsAreWrittenOnChangeAtMostTenTimesASecond)
 {
-  RobotiqCommandGate gate(0.1);
+  RobotiqCommandGate gate(0.1, 1.0);
   EXPECT_TRUE(gate.shouldWrite(10, 0.0));
   EXPECT_FALSE(gate.shouldWrite(10, 0.5)) << "unchanged";
   EXPECT_TRUE(gate.shouldWrite(11, 0.55));
@@ -97,6 +97,28 @@ TEST(RobotiqRegisters, CommandsAreWrittenOnChangeAtMostTenTimesASecond)
   EXPECT_FALSE(gate.shouldWrite(119, 3.7));
   gate.forget();
   EXPECT_TRUE(gate.shouldWrite(119, 3.8)) << "after forget(), the same byte is written again";
+}
+
+// A write the driver's status does not echo (gPR) within resend_after was
+// lost on the way: it goes out again; one that is echoed, or not yet due, does not.
+TEST(RobotiqRegisters, AWriteTheStatusDoesNotEchoIsWrittenAgain)
+{
+  RobotiqCommandGate gate(0.1, 1.0);
+  ASSERT_TRUE(gate.shouldWrite(255, 0.0));
+  gate.echoed(0, 0.5);
+  EXPECT_FALSE(gate.shouldWrite(255, 0.6)) << "not due yet: the status is slow";
+  gate.echoed(0, 1.2);
+  EXPECT_TRUE(gate.shouldWrite(255, 1.25)) << "lost: written again";
+  gate.echoed(255, 2.5);
+  EXPECT_FALSE(gate.shouldWrite(255, 2.6)) << "echoed: not written again";
+  EXPECT_TRUE(gate.shouldWrite(0, 2.7)) << "a new byte still goes out";
+}
+
+TEST(RobotiqRegisters, ResendAfterMustOutlastTheWritePeriod)
+{
+  RobotiqOptions o;
+  o.resend_after = o.min_write_period;
+  EXPECT_THROW(validate(o), std::invalid_argument);
 }
 
 }  // namespace

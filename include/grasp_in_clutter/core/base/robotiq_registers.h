@@ -22,6 +22,7 @@ struct RobotiqOptions
   int speed = 80;                // rSP: 30 + 80/255 x 220 = 100 mm/s, the model's opening speed
   int force = 10;                // rFR: near the 2F-140's lowest (10 N at 0), as the model assumes
   double min_write_period = 0.1; // s: at most 10 Hz
+  double resend_after = 1.0;     // s: a write the status does not echo (gACT, gPR) by then is written again
   double close_threshold = 0.003;  // m a request must lie below the fingers to be a closing
 };
 
@@ -47,15 +48,23 @@ std::string robotiqFaultText(std::uint8_t fault);
 // Whether a command byte goes out now: it differs from the last one written,
 // and the last write is at least min_write_period ago. A changed byte held
 // back is written at the first call after the period (call it periodically).
+// A write the driver never took (its status's gPR still not the byte
+// resend_after later: a message lost, say before the driver's subscription
+// was connected) goes out again.
 class RobotiqCommandGate
 {
 public:
-  explicit RobotiqCommandGate(double min_write_period) : period_(min_write_period) {}
+  RobotiqCommandGate(double min_write_period, double resend_after)
+    : period_(min_write_period), resend_after_(resend_after)
+  {
+  }
   bool shouldWrite(std::uint8_t position, double now);
+  // The driver's status at `now`: gPR, the position request it holds.
+  void echoed(std::uint8_t requested, double now);
   void forget() { last_.reset(); }  // after a re-activation: write the next one whatever it is
 
 private:
-  double period_;
+  double period_, resend_after_;
   std::optional<std::uint8_t> last_;
   double last_at_ = -1e9;
 };
