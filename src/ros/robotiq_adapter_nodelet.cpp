@@ -92,10 +92,8 @@ private:
       m.data = object;
       object_pub_.publish(m);
     }
-    const double now = ros::Time::now().toSec();
-    gate_->echoed(status.gPR, now);
-    activation_unseen_ = activation_ == Activation::kActivating && status.gACT == 0 &&
-                         now - activation_written_at_ >= options_.resend_after;
+    gate_->echoed(status.gPR, ros::Time::now().toSec());
+    driver_activated_ = status.gACT == 1;
     const bool active = status.gSTA == 3;
     if (activation_ == Activation::kUnknown) activation_ = active ? Activation::kActive : Activation::kResetSent;
     if (activation_ == Activation::kActivating && active)
@@ -118,10 +116,10 @@ private:
   void write(const ros::TimerEvent&)
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (output_pub_.getNumSubscribers() == 0) return;  // the driver would not hear it
     RobotiqOutput out;
     out.rSP = static_cast<uint8_t>(options_.speed);
     out.rFR = static_cast<uint8_t>(options_.force);
-    if (output_pub_.getNumSubscribers() == 0) return;  // the driver would not hear it
     switch (activation_)
     {
       case Activation::kUnknown: return;  // the driver has not spoken yet
@@ -136,7 +134,7 @@ private:
         writeActivation(out);
         return;
       case Activation::kActivating:
-        if (activation_unseen_)
+        if (!driver_activated_ && ros::Time::now().toSec() - activation_written_at_ >= options_.resend_after)
         {
           NODELET_WARN("robotiq_adapter: the gripper's status shows no activation (gACT 0) %.1f s after it was "
                        "written: writing it again",
@@ -159,7 +157,6 @@ private:
     output_pub_.publish(out);
     activation_ = Activation::kActivating;
     activation_written_at_ = ros::Time::now().toSec();
-    activation_unseen_ = false;
     gate_->forget();
   }
 
@@ -170,7 +167,7 @@ private:
   Activation activation_ = Activation::kUnknown;
   bool reset_written_ = false, object_detected_ = false;
   double activation_written_at_ = 0.0;  // s, ros time
-  bool activation_unseen_ = false;      // the status still shows gACT 0 resend_after after it
+  bool driver_activated_ = false;       // the last status's gACT: the driver holds rACT 1
   std::unique_ptr<EStopButton> estop_;
   ros::Publisher output_pub_, opening_pub_, object_pub_;
   ros::Subscriber input_sub_, command_sub_;  // after what they write, so destroyed before it
