@@ -86,6 +86,7 @@ add_library(grasp_in_clutter_core
   # base/: the robot's hardware side: base control, mocap, arm, gripper
   src/core/base/arm_hold.cpp
   src/core/base/base_transform.cpp
+  src/core/base/command_stream.cpp
   src/core/base/mocap_frames.cpp
   src/core/base/pose_tracker.cpp
   src/core/base/robot_config.cpp
@@ -164,8 +165,6 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/send_goal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# The launch files' launch-prefix: $(find grasp_in_clutter)/scripts/realtime.sh
-install(PROGRAMS scripts/realtime.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -192,6 +191,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/study/test_run_trace.cpp
     test/core/base/test_arm_hold.cpp
     test/core/base/test_base_control.cpp
+    test/core/base/test_command_stream.cpp
+    test/core/common/test_latest_value.cpp
     test/core/base/test_mocap_frames.cpp
     test/core/base/test_pose_tracker.cpp
     test/core/base/test_robotiq_registers.cpp

@@ -25,7 +25,7 @@
   <arg name="planner_config" default="$(find grasp_in_clutter)/config/planner.yaml" doc="the planner's settings (every key optional)"/>
   <arg name="world_config" default="$(find grasp_in_clutter)/config/world.yaml" doc="the planning world's physics and task regions"/>
   <arg name="planner_machine" default="localhost"/>
-  <arg name="realtime_priority" default="10" doc="the manager and the local planner run SCHED_FIFO at this priority, the planner's own threads at normal priority, so that the command stream does not pause on a busy machine (scripts/realtime.sh; 0: off; without the privilege: a warning, normal priority)"/>
+  <arg name="realtime_priority" default="10" doc="the planner's command thread, and only it, runs SCHED_FIFO at this priority, so that the command stream does not pause on a busy machine (0: off; without the privilege: a warning, normal priority)"/>
   <arg name="planner_address" default="localhost"/>
   <arg name="planner_env_loader" default="/opt/ros/env.sh"/>
 
@@ -33,8 +33,7 @@
            env-loader="$(arg planner_env_loader)" default="never"
            unless="$(eval planner_machine == 'localhost')"/>
 
-  <node pkg="nodelet" type="nodelet" name="robot_manager" args="manager" output="screen"
-        launch-prefix="$(find grasp_in_clutter)/scripts/realtime.sh $(arg realtime_priority)"/>
+  <node pkg="nodelet" type="nodelet" name="robot_manager" args="manager" output="screen"/>
 
   <node pkg="nodelet" type="nodelet" name="state_estimator" args="load grasp_in_clutter/state_estimator robot_manager" output="screen">
     <rosparam command="load" file="$(arg robot_config)"/>
@@ -71,15 +70,16 @@
     <param name="threads" value="$(arg threads)"/>
     <param name="overlap" value="$(arg overlap)"/>
     <param name="overlap_lead" value="$(arg overlap_lead)" if="$(eval overlap_lead != '')"/>
+    <param name="realtime_priority" value="$(arg realtime_priority)"/>
   </node>
   <node pkg="nodelet" type="nodelet" name="planner" args="standalone grasp_in_clutter/planner" output="screen"
-        if="$(eval planner_machine == 'localhost')"
-        launch-prefix="$(find grasp_in_clutter)/scripts/realtime.sh $(arg realtime_priority)">
+        if="$(eval planner_machine == 'localhost')">
     <param name="scene_file" value="$(arg scene)"/>
     <param name="planner_config" value="$(arg planner_config)"/>
     <param name="world_config" value="$(arg world_config)"/>
     <param name="threads" value="$(arg threads)"/>
     <param name="overlap" value="$(arg overlap)"/>
     <param name="overlap_lead" value="$(arg overlap_lead)" if="$(eval overlap_lead != '')"/>
+    <param name="realtime_priority" value="$(arg realtime_priority)"/>
   </node>
 </launch>

@@ -17,7 +17,7 @@
   <arg name="coast_limit" default="" doc="s a late plan may run past its action's end, the robot slowing down, before the command stream zeroes (a hung planner); empty: the planner's 2 s"/>
   <arg name="manager" default="grasp_in_clutter_manager"/>
   <arg name="manager_prefix" default="" doc="a launch-prefix for the manager, e.g. gdb -ex run --args"/>
-  <arg name="realtime_priority" default="10" doc="the manager's threads run SCHED_FIFO at this priority, the planner's own threads at normal priority, so that the command stream does not pause on a busy machine (scripts/realtime.sh; 0: off; without the privilege: a warning, normal priority)"/>
+  <arg name="realtime_priority" default="10" doc="the planner's command thread, and only it, runs SCHED_FIFO at this priority, so that the command stream does not pause on a busy machine (0: off; without the privilege: a warning, normal priority)"/>
   <arg name="use_sim_time" default="false" doc="the simulator publishes /clock"/>
   <arg name="speedup" default="1.0" doc="with use_sim_time: how many times faster than real time"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -28,7 +28,7 @@
     <param name="objects" value="$(arg objects)"/>
     <param name="uncertainty" value="$(arg uncertainty)"/>
 
-    <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" launch-prefix="$(find grasp_in_clutter)/scripts/realtime.sh $(arg realtime_priority) $(arg manager_prefix)">
+    <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" launch-prefix="$(arg manager_prefix)">
     </node>
 
     <node pkg="nodelet" type="nodelet" name="sim_world" args="load grasp_in_clutter/sim_world $(arg manager)" output="screen">
@@ -69,6 +69,7 @@
       <param name="overlap" value="$(arg overlap)"/>
       <param name="overlap_lead" value="$(arg overlap_lead)" if="$(eval overlap_lead != '')"/>
       <param name="coast_limit" value="$(arg coast_limit)" if="$(eval coast_limit != '')"/>
+      <param name="realtime_priority" value="$(arg realtime_priority)"/>
     </node>
   </group>
 

@@ -1,7 +1,7 @@
 #!/bin/bash
 # The command stream across back-offs, quiet and busy (issue 29): one OR goal
 # per run through the simulated stack on the scene that backs off
-# (test/ros/backoff.test), with the manager real-time (sim.launch's
+# (test/ros/backoff.test), with the planner's command thread real-time (sim.launch's
 # realtime_priority, 10) and without (0), alternated; then the same beside a
 # 2-thread experiment process started in its own session (so in its own
 # scheduler autogroup, as a process started from another terminal is).

@@ -11,6 +11,8 @@
 #   catkin_lint        catkin_lint finds no error
 #   catkin_workspace   the package builds with catkin_make in a workspace
 #   fuzz               5 s of libFuzzer on each harness (scene parser, world state) finds no crash
+#   stop_mid_goal      robot.launch stopped mid-goal four ways: every node exits, none spins,
+#                      one thread real-time (scripts/stop_mid_goal_check.py)
 set -uo pipefail
 export PATH=/usr/bin:$PATH
 build=${1:-build}
@@ -54,5 +56,6 @@ check rviz_screenshot env BUILD="$(cd "$build" && pwd)" bash scripts/rviz_screen
 check catkin_lint catkin_lint -W0 .
 check catkin_workspace bash scripts/build_in_catkin_ws.sh
 check fuzz bash scripts/fuzz.sh 5
+check stop_mid_goal bash -c "source '$build/devel/setup.bash' && /usr/bin/python3 scripts/stop_mid_goal_check.py"
 
 /usr/bin/python3 scripts/summarize_test_results.py "$results"

@@ -81,7 +81,8 @@ private:
     const double coast_limit = positiveParam(pnh, "coast_limit", 2.0);
     world_ = std::make_unique<RosExecutionWorld>(
         nh, model_, positiveParam(pnh, "command_rate", 50.0), positiveParam(pnh, "state_timeout", 0.5),
-        positiveParam(pnh, "robot_grace", 3.0), param<std::string>(pnh, "robot_body", "ridgeback"), coast_limit);
+        positiveParam(pnh, "robot_grace", 3.0), param<std::string>(pnh, "robot_body", "ridgeback"), coast_limit,
+        param(pnh, "realtime_priority", 0));
     const double overrun_max = options_.feasibility.backoff_plan_overrun_max;
     if (options_.replan.overlap && (overrun_max == 0.0 || overrun_max >= coast_limit))
       NODELET_WARN("planner: feasibility.backoff_plan_overrun_max (%.2f s, 0 = none) is not below ~coast_limit "

@@ -3,8 +3,11 @@
 #include <grasp_in_clutter/GripperVelocity.h>
 
 #include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <stdexcept>
 
+#include "grasp_in_clutter/core/common/thread_priority.h"
 #include "grasp_in_clutter/ros/conversions.h"
 
 namespace gic::ros_bridge
@@ -12,7 +15,7 @@ namespace gic::ros_bridge
 
 RosExecutionWorld::RosExecutionWorld(ros::NodeHandle& nh, std::shared_ptr<const WorldModel> planning_model,
                                      double command_rate, double state_timeout, double robot_grace,
-                                     std::string robot_body, double coast_limit)
+                                     std::string robot_body, double coast_limit, int realtime_priority)
   : model_(std::move(planning_model)),
     coast_limit_(coast_limit),
     command_rate_(command_rate),
@@ -20,58 +23,100 @@ RosExecutionWorld::RosExecutionWorld(ros::NodeHandle& nh, std::shared_ptr<const 
     robot_grace_(robot_grace),
     robot_body_(std::move(robot_body))
 {
+  sem_init(&wake_, 0, 0);
   command_pub_ = nh.advertise<grasp_in_clutter::GripperVelocity>("gripper_velocity", 1);
   state_sub_ = nh.subscribe("world_state", 1, &RosExecutionWorld::onState, this);
-  streamer_ = std::thread([this] { stream(); });
+  // Under simulated time ros::Time::now() takes roscpp's clock lock, which
+  // the /clock callback holds: the command thread stays normal there.
+  if (ros::Time::isSimTime() && realtime_priority > 0)
+  {
+    ROS_INFO("planner: simulated time: the command thread runs at normal priority");
+    realtime_priority = 0;
+  }
+  streamer_ = std::thread([this, realtime_priority] { stream(realtime_priority); });
+  // The command thread has set its priority before it acts on an order.
+  while (!started_) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  if (!realtime_refused_.empty())
+    ROS_WARN("planner: the command thread runs at normal priority, and may pause on a busy machine: %s",
+             realtime_refused_.c_str());
+  else if (realtime_priority > 0)
+    ROS_INFO("planner: the command thread runs SCHED_FIFO %d", realtime_priority);
 }
 
 RosExecutionWorld::~RosExecutionWorld()
 {
   shutdown_ = true;
+  sem_post(&wake_);
   streamer_.join();
+  sem_destroy(&wake_);
 }
 
-// Wall-clock rate: the thread must end at shutdown even when /clock stops.
-void RosExecutionWorld::stream()
+namespace
 {
-  ros::WallRate rate(command_rate_);
+
+timespec plus(timespec t, long ns)
+{
+  t.tv_nsec += ns;
+  while (t.tv_nsec >= 1000000000L)
+  {
+    t.tv_nsec -= 1000000000L;
+    ++t.tv_sec;
+  }
+  return t;
+}
+
+bool before(const timespec& a, const timespec& b)
+{
+  return a.tv_sec < b.tv_sec || (a.tv_sec == b.tv_sec && a.tv_nsec < b.tv_nsec);
+}
+
+}  // namespace
+
+// On the monotonic clock: the thread must tick, and end at shutdown, even
+// when /clock stops. It takes no lock of ours: the orders come through
+// orders_, the robot's tracking through an atomic. (roscpp's publish takes
+// only its own queue locks, which no thread holds across a callback.)
+void RosExecutionWorld::stream(int realtime_priority)
+{
+  realtime_refused_ = runRealTime(realtime_priority);
+  started_ = true;  // the constructor's wait ends
+  CommandStream machine(coast_limit_);
+  const long period_ns = static_cast<long>(1e9 / command_rate_);
+  timespec next{};
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  next = plus(next, period_ns);
   while (!shutdown_)
   {
+    const bool woken = sem_clockwait(&wake_, CLOCK_MONOTONIC, &next) == 0;
+    StreamOrder order;
+    const bool fresh = orders_.read(order);
+    if (fresh) machine.take(order);
+    if (woken && !fresh) continue;  // an order already taken, or the shutdown
+    if (!woken)
     {
-      std::lock_guard<std::mutex> lock(command_mutex_);
-      if (holding_)
-      {
-        if (ros::Time::now() < held_until_)
-          publish(held_command_);
-        else
-          holding_ = false;  // what follows is the caller's: coast(), the next action, or stop()
-      }
-      else if (coasting_)
-      {
-        // A stop, a lost robot, or a re-plan so late that the planner may
-        // have hung: zero now (the executor ends or pauses the run when it
-        // returns; a hung one never commands again).
-        if (stop_requested_ || !ros::ok() || !robotTracked() ||
-            ros::Time::now() > action_end_ + ros::Duration(coast_limit_))
-        {
-          coasting_ = false;
-          publish(Control::Zero());
-        }
-        else if (ros::Time::now() < action_end_)
-        {
-          publish(coast_command_);
-        }
-        else
-        {
-          // A late plan: the robot slows down, from the follow-up's speed at
-          // the action's end to none at the coast limit, rather than stop.
-          const double late = (ros::Time::now() - action_end_).toSec();
-          publish(follow_up_ * std::max(0.0, 1.0 - late / coast_limit_));
-        }
-      }
+      timespec now{};
+      clock_gettime(CLOCK_MONOTONIC, &now);
+      next = plus(next, period_ns);
+      if (before(next, now)) next = plus(now, period_ns);  // far behind: no burst to catch up
     }
-    rate.sleep();
+    const ros::Time now = ros::Time::now();
+    const std::int64_t arrival = tracked_arrival_ns_.load();
+    const bool tracked = arrival >= 0 && static_cast<double>(now.toNSec() - arrival) * 1e-9 < state_timeout_;
+    if (auto u = machine.tick(now.toSec(), stop_requested_ || !ros::ok(), tracked)) publish(*u);
+    if (fresh) sent_serial_ = order.serial;
   }
+}
+
+void RosExecutionWorld::order(StreamOrder::Kind kind, const Control& u, ros::Time until)
+{
+  std::lock_guard<std::mutex> lock(order_mutex_);
+  last_order_.kind = kind;
+  last_order_.command = u;
+  last_order_.until = until.toSec();
+  last_order_.follow_up = follow_up_;
+  ++last_order_.serial;
+  orders_.write(last_order_);
+  sem_post(&wake_);  // sent at once, not at the next period
 }
 
 bool RosExecutionWorld::startAction(const Control& u, double duration, double run_for, std::string& problem)
@@ -86,20 +131,17 @@ bool RosExecutionWorld::startAction(const Control& u, double duration, double ru
     // stream ticked between the end and setFollowUp (a late re-plan's
     // prediction takes a few ms; late.test leads by 1 ms), and the coast
     // limit already zeroes a caller that never says.
-    std::lock_guard<std::mutex> lock(command_mutex_);
+    std::lock_guard<std::mutex> lock(order_mutex_);
     follow_up_ = u;
   }
   if (!hold(u, run_for, problem)) return false;
-  coast(u);
+  order(StreamOrder::Kind::kCoast, u, action_end_);
   return true;
 }
 
 bool RosExecutionWorld::continueAction(double until, std::string& problem)
 {
-  {
-    std::lock_guard<std::mutex> lock(command_mutex_);
-    holding_ = coasting_ = false;
-  }
+  order(StreamOrder::Kind::kNone);
   const ros::Time part_end = action_start_ + ros::Duration(until);
   pending_done_ = until;
   const double rest = (part_end - ros::Time::now()).toSec();
@@ -110,33 +152,16 @@ bool RosExecutionWorld::continueAction(double until, std::string& problem)
     return false;
   }
   if (rest > 0.0 && !hold(pending_control_, rest, problem)) return false;
-  if (part_end < action_end_) coast(pending_control_);  // more parts to come
+  if (part_end < action_end_) order(StreamOrder::Kind::kCoast, pending_control_, action_end_);  // more parts to come
   return true;
 }
 
 void RosExecutionWorld::setFollowUp(const Control& next)
 {
-  std::lock_guard<std::mutex> lock(command_mutex_);
+  std::lock_guard<std::mutex> lock(order_mutex_);
   follow_up_ = next;
-}
-
-void RosExecutionWorld::coast(const Control& u)
-{
-  std::lock_guard<std::mutex> lock(command_mutex_);
-  holding_ = false;
-  coast_command_ = u;
-  coasting_ = true;
-  publish(u);  // no wait for the command thread's next period
-}
-
-void RosExecutionWorld::streamHeld(const Control& u, ros::Time until)
-{
-  std::lock_guard<std::mutex> lock(command_mutex_);
-  coasting_ = false;
-  held_command_ = u;
-  held_until_ = until;
-  holding_ = true;
-  publish(u);  // no wait for the command thread's next period
+  last_order_.follow_up = next;  // the same serial: the order in force, its follow-up changed
+  orders_.write(last_order_);
 }
 
 void RosExecutionWorld::onState(const grasp_in_clutter::WorldState::ConstPtr& msg)
@@ -145,6 +170,7 @@ void RosExecutionWorld::onState(const grasp_in_clutter::WorldState::ConstPtr& ms
     std::lock_guard<std::mutex> lock(mutex_);
     latest_ = msg;
     latest_arrival_ = ros::Time::now();
+    tracked_arrival_ns_ = msg->robot_stale ? -1 : static_cast<std::int64_t>(latest_arrival_.toNSec());
   }
   arrived_.notify_all();
 }
@@ -216,7 +242,7 @@ bool RosExecutionWorld::hold(const Control& u, double duration, std::string& pro
   ros::Rate rate(command_rate_);
   const ros::Duration period(1.0 / command_rate_);
   ros::Time end = ros::Time::now() + ros::Duration(duration);
-  streamHeld(u, end);
+  order(StreamOrder::Kind::kHold, u, end);
   while (ros::Time::now() < end)
   {
     if (stop_requested_ || !ros::ok())
@@ -250,7 +276,7 @@ bool RosExecutionWorld::hold(const Control& u, double duration, std::string& pro
         rate.sleep();
       }
       end += ros::Time::now() - paused;
-      streamHeld(u, end);
+      order(StreamOrder::Kind::kHold, u, end);
       ROS_INFO("planner: rigid body '%s' tracked again: resuming", robot_body_.c_str());
     }
     // The last period ends with the action, not after it: the next command
@@ -287,9 +313,26 @@ bool RosExecutionWorld::closeGripper(int object, const Control& closing, double 
 
 void RosExecutionWorld::stop()
 {
-  std::lock_guard<std::mutex> lock(command_mutex_);
-  holding_ = coasting_ = false;
-  publish(Control::Zero());
+  order(StreamOrder::Kind::kZero);
+  // The zero is sent when this returns. The command thread takes an order
+  // within microseconds; one that has not in 0.1 s is stuck, and the zero is
+  // sent from here.
+  std::uint64_t serial;
+  {
+    std::lock_guard<std::mutex> lock(order_mutex_);
+    serial = last_order_.serial;
+  }
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+  while (sent_serial_.load() < serial)
+  {
+    if (shutdown_ || std::chrono::steady_clock::now() > give_up)
+    {
+      ROS_WARN_THROTTLE(1.0, "planner: the command thread did not send a stop in 0.1 s: zero sent from the goal");
+      publish(Control::Zero());
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
 }
 
 }  // namespace gic::ros_bridge

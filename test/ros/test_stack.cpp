@@ -7,12 +7,16 @@
 #include <grasp_in_clutter/GraspInClutterAction.h>
 #include <grasp_in_clutter/GripperVelocity.h>
 #include <grasp_in_clutter/WorldState.h>
+#include <dirent.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <mutex>
 #include <set>
@@ -265,7 +269,7 @@ TEST(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream)
 // target (16-69 s here, over 120 s once in CI): what is tested is the stream.
 constexpr double kBackOffTimeLimit = 300.0;
 
-TEST(StackBackOff, PlansAfreshWhileBackingOffWithoutPausingTheCommandStream)
+void backOffWithoutPausing()
 {
   std_msgs::Bool jam;
   jam.data = true;
@@ -299,6 +303,49 @@ TEST(StackBackOff, PlansAfreshWhileBackingOffWithoutPausingTheCommandStream)
   free_gripper.join();
   EXPECT_GE(s.closings, 2) << "the jammed closing and the one that held";
   EXPECT_GE(r.fresh_plans, 1u) << "the goal never planned afresh: the test shows nothing";
+}
+
+TEST(StackBackOff, PlansAfreshWhileBackingOffWithoutPausingTheCommandStream) { backOffWithoutPausing(); }
+
+// The CPU seconds used so far by every process called `name` (/proc/*/stat).
+double cpuSecondsOf(const std::string& name)
+{
+  double total = 0.0;
+  DIR* proc = opendir("/proc");
+  while (dirent* entry = proc ? readdir(proc) : nullptr)
+  {
+    if (!std::isdigit(static_cast<unsigned char>(entry->d_name[0]))) continue;
+    std::ifstream stat(std::string("/proc/") + entry->d_name + "/stat");
+    std::string line;
+    if (!std::getline(stat, line)) continue;
+    const size_t open = line.find('('), close = line.rfind(')');
+    if (open == std::string::npos || close == std::string::npos || line.substr(open + 1, close - open - 1) != name)
+      continue;
+    std::istringstream rest(line.substr(close + 2));
+    std::string field;
+    long long utime = 0, stime = 0;
+    for (int i = 3; i <= 15 && rest >> field; ++i)
+    {
+      if (i == 14) utime = std::stoll(field);
+      if (i == 15) stime = std::stoll(field);
+    }
+    total += static_cast<double>(utime + stime) / sysconf(_SC_CLK_TCK);
+  }
+  if (proc) closedir(proc);
+  return total;
+}
+
+// Run by busy.test only: the same, beside busy.test's competing load (a
+// 2-thread study), which must be alive and busy throughout, or the test
+// shows nothing.
+TEST(StackBusy, PlansAfreshWhileBackingOffBesideALiveLoad)
+{
+  const double load_before = cpuSecondsOf("experiment");
+  const ros::WallTime start = ros::WallTime::now();
+  backOffWithoutPausing();
+  const double cores = (cpuSecondsOf("experiment") - load_before) / (ros::WallTime::now() - start).toSec();
+  std::cout << "competing load: " << cores << " cores on average during the goal" << std::endl;
+  EXPECT_GE(cores, 0.5) << "the competing load was not running (competing_load.sh)";
 }
 
 // Run by late.test only, whose planner observes 1 ms before each action's

@@ -5,6 +5,7 @@
 
 #include <grasp_in_clutter/WorldState.h>
 #include <ros/ros.h>
+#include <semaphore.h>
 
 #include <atomic>
 #include <condition_variable>
@@ -13,6 +14,8 @@
 #include <thread>
 #include <vector>
 
+#include "grasp_in_clutter/core/base/command_stream.h"
+#include "grasp_in_clutter/core/common/latest_value.h"
 #include "grasp_in_clutter/core/physics/world_model.h"
 #include "grasp_in_clutter/core/planning/execution_world.h"
 
@@ -26,9 +29,11 @@ public:
   // tracking to come back before the run ends; robot_body names it.
   // coast_limit: how long past an action's end the follow-up streams on
   // while a late plan runs, slowing down to none at the limit, before the
-  // stream commands zero (a hung planner).
+  // stream commands zero (a hung planner). realtime_priority: the command
+  // thread's SCHED_FIFO priority (0: normal; without the privilege, a warning).
   RosExecutionWorld(ros::NodeHandle& nh, std::shared_ptr<const WorldModel> planning_model, double command_rate,
-                    double state_timeout, double robot_grace, std::string robot_body, double coast_limit);
+                    double state_timeout, double robot_grace, std::string robot_body, double coast_limit,
+                    int realtime_priority);
 
   // The planning model that observations are mapped into (between goals).
   void setModel(std::shared_ptr<const WorldModel> model)
@@ -73,15 +78,15 @@ public:
 private:
   void onState(const grasp_in_clutter::WorldState::ConstPtr& msg);
   void publish(const Control& u);
-  // Streams u for `duration` (the command thread publishes it, stream());
-  // false if stopped.
+  // Streams u for `duration` (the command thread publishes it); false if stopped.
   bool hold(const Control& u, double duration, std::string& problem);
-  void streamHeld(const Control& u, ros::Time until);  // the command thread streams u until `until`
+  // Hands the command thread a new order (kind, command, end) and wakes it.
+  void order(StreamOrder::Kind kind, const Control& u = Control::Zero(), ros::Time until = ros::Time());
+  bool robotTracked();
 
   std::shared_ptr<const WorldModel> model_;
   double coast_limit_;
   ros::Publisher command_pub_;
-  bool robotTracked();
   double command_rate_, state_timeout_, robot_grace_;
   std::string robot_body_;
   std::atomic<bool> state_lost_{false};
@@ -90,22 +95,24 @@ private:
   grasp_in_clutter::WorldState::ConstPtr latest_;
   ros::Time latest_arrival_;
   std::atomic<bool> stop_requested_{false};
+  // The latest state's arrival [ns of ros::Time] if it has the robot tracked,
+  // else -1: what the command thread reads, without mutex_.
+  std::atomic<std::int64_t> tracked_arrival_ns_{-1};
 
-  // The command thread: the one thread that streams the commands at the
-  // command rate, so that it alone needs to be on time (real-time under
-  // scripts/realtime.sh, while the goal's thread plans at normal priority).
-  // It publishes held_command_ until held_until_ (hold), and coast_command_
-  // while coasting_ (between the parts of an action: startAction,
-  // continueAction), then the follow-up.
-  void stream();
-  void coast(const Control& u);  // start the stream with u
-  std::mutex command_mutex_;     // a zero from stop() is never followed by a stale command
-  bool holding_ = false;
-  Control held_command_ = Control::Zero();
-  ros::Time held_until_;
-  bool coasting_ = false;
-  Control coast_command_ = Control::Zero();
-  Control follow_up_ = Control::Zero();  // from action_end_ on (startAction: its own control)
+  // The command thread: the one thread that publishes the commands, at the
+  // command rate, real-time (realtime_priority) while the goal's thread plans
+  // at normal priority. It runs a CommandStream on the orders it reads from
+  // orders_ and waits on nothing but its clock and wake_: the plan's threads
+  // never hold anything it needs (no priority inversion).
+  void stream(int realtime_priority);
+  std::mutex order_mutex_;  // the plan's threads among themselves, never the command thread
+  StreamOrder last_order_;
+  Control follow_up_ = Control::Zero();  // from the action's end on (startAction: its own control)
+  LatestValue<StreamOrder> orders_;
+  sem_t wake_;                                // posted with each order: it is sent at once
+  std::atomic<std::uint64_t> sent_serial_{0};  // the last order the command thread has acted on
+  std::atomic<bool> started_{false};          // the command thread has set its priority
+  std::string realtime_refused_;              // why the command thread is not real-time, or ""
   ros::Time action_start_, action_end_;
   std::atomic<bool> shutdown_{false};
   std::thread streamer_;

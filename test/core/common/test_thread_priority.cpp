@@ -1,11 +1,12 @@
-// The planner's threads run at normal priority even when the process runs
-// real-time (core/common/thread_priority.h; the launch files' realtime_priority).
+// Real time per thread (core/common/thread_priority.h): a command thread asks
+// for it itself, and the planner's threads stay normal even under chrt.
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <sched.h>
 
 #include <atomic>
 #include <functional>
+#include <string>
 #include <thread>
 
 #include "grasp_in_clutter/core/common/thread_priority.h"
@@ -39,6 +40,28 @@ bool inRealtimeThread(const std::function<void()>& body)
       });
   t.join();
   return allowed;
+}
+
+// A command thread asks for real time itself; the thread that made it stays normal.
+TEST(ThreadPriority, AThreadAsksForRealTimeForItselfAlone)
+{
+  std::string refused, inside;
+  std::thread t(
+      [&]
+      {
+        refused = runRealTime(10);
+        inside = schedulingOfThisThread();
+      });
+  t.join();
+  EXPECT_EQ(schedulingOfThisThread(), "SCHED_OTHER 0");
+  if (!refused.empty())
+  {
+    EXPECT_NE(refused.find("ulimit -r"), std::string::npos) << refused;  // says what to fix
+    GTEST_SKIP() << refused;
+  }
+  EXPECT_EQ(inside, "SCHED_FIFO 10");
+  EXPECT_EQ(runRealTime(0), "");  // 0: left as it is
+  EXPECT_EQ(schedulingOfThisThread(), "SCHED_OTHER 0");
 }
 
 TEST(ThreadPriority, ARealtimeThreadDropsToTheNormalScheduler)
