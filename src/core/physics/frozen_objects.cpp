@@ -129,8 +129,8 @@ void FrozenObjects::freeze(int object, mjData* d)
   const double mass = model_->body_subtreemass[a.body];
   for (int k = 0; k < 3; ++k) d->xfrc_applied[6 * a.body + k] = -mass * model_->opt.gravity[k];
   for (int k = 0; k < 6; ++k) d->qvel[a.dof + k] = 0.0;
+  frozen_count_ += !frozen_[object];
   frozen_[object] = 1;
-  ++frozen_count_;
 }
 
 void FrozenObjects::wake(int object, mjData* d)
@@ -147,9 +147,9 @@ void FrozenObjects::wake(int object, mjData* d)
   // Upright, it has been at rest all along: it stands at its settled height.
   mjtNum* p = d->qpos + a.qpos;
   if (tiltOf(p) < kStandingTilt) p[2] = resting_height_[object];
+  frozen_count_ -= frozen_[object];
   frozen_[object] = 0;
   rest_steps_[object] = 0;
-  --frozen_count_;
 }
 
 void FrozenObjects::startRollout(const mjData* d)
@@ -176,13 +176,19 @@ void FrozenObjects::freezeOutOfReach(mjData* d)
     if (!frozen_[i]) d->qpos[world_.objectAddress(i).qpos + 2] = z[i];
 }
 
+// Every object is frozen or woken again, not only those whose flag changes:
+// the flags kept here need not be what `d` holds. MuJoCo resets the data of
+// a step that blows up (mj_checkAcc: mj_resetData, the held weights with it),
+// and a world whose last rollout did so would otherwise start the next one
+// with frozen objects unheld: its rollouts would depend on what it ran before.
 void FrozenObjects::setFrozen(const std::vector<char>& frozen, mjData* d)
 {
   for (int i = 0; i < world_.objectCount(); ++i)
   {
-    const bool want = i < static_cast<int>(frozen.size()) && frozen[i];
-    if (want && !frozen_[i]) freeze(i, d);
-    if (!want && frozen_[i]) wake(i, d);
+    if (i < static_cast<int>(frozen.size()) && frozen[i])
+      freeze(i, d);
+    else
+      wake(i, d);
   }
 }
 

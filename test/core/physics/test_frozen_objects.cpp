@@ -149,6 +149,32 @@ TEST(FrozenObjects, ARestoredSnapshotFreezesTheSameAndRunsTheSame)
   EXPECT_EQ(largestObjectGap(world.state(), first), 0.0);
 }
 
+// MuJoCo resets the data of a step that blows up (mj_checkAcc calls
+// mj_resetData), the frozen objects' held weights with it. A snapshot
+// restored into such a world still runs as in a fresh one: a rollout never
+// depends on what its world ran before, so that the plan does not depend on
+// which worker rolled out what.
+TEST(FrozenObjects, ASnapshotRestoredAfterMujocoResetTheDataRunsAsInAFreshWorld)
+{
+  const auto model = buildPushAndFarBox();
+  World used(model), fresh(model);
+  used.enableFreezing(kMargin);
+  fresh.enableFreezing(kMargin);
+  used.freezeOutOfReach();
+  const Snapshot start = used.snapshot();
+  ASSERT_EQ(used.frozenCount(), 2);
+  mj_resetData(used.model(), used.data());  // what a blown-up step leaves
+  const Control push(0.0, 0.05, 0.0, 0.0);
+  for (World* w : {&used, &fresh})
+  {
+    w->restore(start);
+    ASSERT_TRUE(w->step(push, 3.0).ok);
+  }
+  EXPECT_EQ(used.snapshot().qpos, fresh.snapshot().qpos);
+  EXPECT_EQ(used.snapshot().frozen, fresh.snapshot().frozen);
+  EXPECT_EQ(used.frozenCount(), fresh.frozenCount());
+}
+
 TEST(FrozenObjects, SetStateWakesEverything)
 {
   const auto model = buildPushAndFarBox();

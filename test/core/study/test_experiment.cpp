@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <thread>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
@@ -108,6 +111,53 @@ TEST(ExperimentTool, RunsResumesAndSummarises)
 
 // --execution-world-config: the execution world gets its own physics and the
 // planner keeps the planning world's; --objects sizes both scenes.
+// A run depends only on its scene, level, seed and settings: bit for bit the
+// same on 1, 2 and 3 threads and beside a load, on a dense table too. On this
+// dense scene some planning rollouts blow up and MuJoCo resets their data,
+// so a worker's world must not carry anything from one rollout to the next
+// (frozen_objects.h); before that was so, 2 threads gave 6 different results
+// in 8 runs of it, and this test failed 5 times in 5.
+TEST(ExperimentRuns, ADenseRunIsTheSameOnAnyThreadCountAndBesideALoad)
+{
+  StudySetup setup(test::worldOptions());
+  setup.other_objects = 24;
+  RunSpec spec;
+  spec.scene_seed = 54003;
+  spec.level = UncertaintyLevel::kHigh;
+  spec.strategy = Strategy::kOnlineReplanning;
+  const auto run = [&](int threads)
+  {
+    PlannerOptions o = test::shippedOptions(threads);
+    return runExperiment(spec, setup, o, {}, "").result;
+  };
+  const RunResult one = run(1);
+  const auto expectSame = [&](const RunResult& r, const char* what)
+  {
+    EXPECT_EQ(r.outcome, one.outcome) << what;
+    EXPECT_EQ(r.replans, one.replans) << what;
+    EXPECT_EQ(r.executed_actions, one.executed_actions) << what;
+    EXPECT_EQ(r.rollout_actions, one.rollout_actions) << what;
+    EXPECT_EQ(r.unstable_rollouts, one.unstable_rollouts) << what;
+    EXPECT_EQ(r.execution_cost, one.execution_cost) << what;
+  };
+  expectSame(run(2), "2 threads");
+  expectSame(run(2), "2 threads again");
+  expectSame(run(3), "3 threads");
+  std::atomic<bool> loaded{true};
+  std::vector<std::thread> load;
+  for (int i = 0; i < 2; ++i)
+    load.emplace_back(
+        [&]
+        {
+          volatile double x = 0.0;
+          while (loaded) x = x + 1.0;
+        });
+  const RunResult busy = run(2);
+  loaded = false;
+  for (std::thread& t : load) t.join();
+  expectSame(busy, "2 threads beside a 2-thread load");
+}
+
 TEST(ExperimentSetup, TheExecutionWorldsPhysicsReachesOnlyTheExecutionWorld)
 {
   StudySetup setup(test::worldOptions());

@@ -49,6 +49,7 @@ public:
   // again what has come to rest away from every moving body.
   void afterStep(mjData* d);
   // As recorded by frozen() (a snapshot): empty or all zero is all awake.
+  // Applied to every object, whatever `d` held before (a data MuJoCo reset).
   // Waking moves an object to its resting height: set the poses after it,
   // then startRollout (which objects have moved is measured from there).
   void setFrozen(const std::vector<char>& frozen, mjData* d);
