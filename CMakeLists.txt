@@ -22,6 +22,7 @@ find_package(catkin REQUIRED COMPONENTS
   std_msgs
   tf2_eigen
   tf2_ros
+  topic_tools
   visualization_msgs
 )
 find_package(Eigen3 REQUIRED)
@@ -38,7 +39,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES grasp_in_clutter_core grasp_in_clutter_nodelets
   CATKIN_DEPENDS actionlib actionlib_msgs diagnostic_updater geometry_msgs message_runtime nav_msgs
-    nodelet pluginlib roscpp rosgraph_msgs sensor_msgs std_msgs tf2_eigen tf2_ros visualization_msgs
+    nodelet pluginlib roscpp rosgraph_msgs sensor_msgs std_msgs tf2_eigen tf2_ros topic_tools visualization_msgs
   DEPENDS EIGEN3
 )
 
@@ -90,6 +91,7 @@ add_library(grasp_in_clutter_core
   src/core/base/mocap_frames.cpp
   src/core/base/pose_tracker.cpp
   src/core/base/robot_config.cpp
+  src/core/base/robotiq_activation.cpp
   src/core/base/robotiq_registers.cpp
   src/core/base/velocity_limiter.cpp
 )
@@ -119,6 +121,7 @@ target_link_libraries(bench_planner grasp_in_clutter_core)
 add_library(grasp_in_clutter_nodelets
   src/ros/arm_monitor_nodelet.cpp
   src/ros/base_controller_nodelet.cpp
+  src/ros/ur_modes.cpp
   src/ros/conversions.cpp
   src/ros/memory_policy.cpp
   src/ros/params.cpp
@@ -139,6 +142,9 @@ add_dependencies(grasp_in_clutter_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS} $
 # messages, whose package (robotiq_2f_gripper_control) Debian does not have:
 # built when it is found. `make test` builds a stand-in with only its two
 # messages (test/robotiq_msgs_ws, never installed), so they are tested.
+# package.xml names it (a build_depend), so that a catkin workspace holding
+# both builds it first; without it the library holds stand-ins that refuse to
+# start, naming it (robotiq_missing_nodelet.cpp).
 find_package(robotiq_2f_gripper_control QUIET)
 if(robotiq_2f_gripper_control_FOUND)
   add_library(grasp_in_clutter_robotiq
@@ -146,14 +152,18 @@ if(robotiq_2f_gripper_control_FOUND)
     src/ros/robotiq_emulator_nodelet.cpp
   )
   target_include_directories(grasp_in_clutter_robotiq PRIVATE ${robotiq_2f_gripper_control_INCLUDE_DIRS})
-  target_link_libraries(grasp_in_clutter_robotiq grasp_in_clutter_nodelets ${catkin_LIBRARIES})
-  target_compile_options(grasp_in_clutter_robotiq PRIVATE -Wall -Wextra)
-  target_link_options(grasp_in_clutter_robotiq PRIVATE -Wl,--no-undefined)
   add_dependencies(grasp_in_clutter_robotiq ${catkin_EXPORTED_TARGETS})
-  install(TARGETS grasp_in_clutter_robotiq LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  message(STATUS "robotiq_2f_gripper_control found: the Robotiq adapter is built")
 else()
-  message(STATUS "robotiq_2f_gripper_control not found: the Robotiq adapter is not built")
+  add_library(grasp_in_clutter_robotiq src/ros/robotiq_missing_nodelet.cpp)
+  message(WARNING "robotiq_2f_gripper_control not found: the Robotiq adapter is NOT built, and robot.launch "
+    "with gripper:=robotiq stops at once naming it. Build this package in one catkin workspace beside "
+    "robotiq_2f_gripper_control (README, \"On the real robot\"), or run with gripper:=topics.")
 endif()
+target_link_libraries(grasp_in_clutter_robotiq grasp_in_clutter_nodelets ${catkin_LIBRARIES})
+target_compile_options(grasp_in_clutter_robotiq PRIVATE -Wall -Wextra)
+target_link_options(grasp_in_clutter_robotiq PRIVATE -Wl,--no-undefined)
+install(TARGETS grasp_in_clutter_robotiq LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
 install(TARGETS grasp_in_clutter_core grasp_in_clutter_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -195,6 +205,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/common/test_latest_value.cpp
     test/core/base/test_mocap_frames.cpp
     test/core/base/test_pose_tracker.cpp
+    test/core/base/test_robotiq_activation.cpp
     test/core/base/test_robotiq_registers.cpp
     test/core/test_main.cpp
   )
@@ -234,6 +245,8 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(test_robot grasp_in_clutter_robotiq)
     add_rostest(test/ros/robot_vrpn.test DEPENDENCIES test_robot)
     add_rostest(test/ros/robot_lost_activation.test DEPENDENCIES test_robot)
+    add_rostest(test/ros/robot_startup_fault.test DEPENDENCIES test_robot)
+    add_rostest(test/ros/robot_startup_never_activates.test DEPENDENCIES test_robot)
     add_rostest(test/ros/robot_faults.test DEPENDENCIES test_robot)
     add_rostest(test/ros/robot_lying_down.test DEPENDENCIES test_robot)
     add_rostest(test/ros/robot_static_table.test DEPENDENCIES test_robot)

@@ -16,7 +16,8 @@
     <description>The MuJoCo execution world standing in for the robot and the motion capture.</description>
   </class>
 </library>
-<!-- Built only where robotiq_2f_gripper_control's messages are (CMakeLists.txt). -->
+<!-- The real ones where robotiq_2f_gripper_control's messages are; else stand-ins
+     that refuse to start, naming it (CMakeLists.txt). -->
 <library path="lib/libgrasp_in_clutter_robotiq">
   <class name="grasp_in_clutter/robotiq_adapter" type="gic::ros_bridge::RobotiqAdapterNodelet" base_class_type="nodelet::Nodelet">
     <description>The stack's gripper topics (opening in metres) over the Robotiq 2F driver's registers.</description>

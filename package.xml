@@ -24,12 +24,17 @@
   <depend>sensor_msgs</depend>
   <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
+  <depend>topic_tools</depend>
   <depend>visualization_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>std_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>mujoco</depend>
+  <!-- The Robotiq 2F driver's messages: the adapter is built only where they
+       are (CMakeLists.txt). Named, so that a workspace holding both builds
+       the driver first; Debian does not package it. -->
+  <build_depend>robotiq_2f_gripper_control</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>gtest</test_depend>

@@ -8,5 +8,14 @@ table_body: table
 pivot: top                 # markers on each object's top face, as config/mocap.yaml assumes
 pivots: {}
 mocap_rate: 120            # Hz, Motive's default
-joint_states_rate: 125     # Hz (the UR driver's is 500: enough for the arm monitor's 0.5 s timeout)
+joint_states_rate: 125     # Hz: a CB3 UR5's (an e-Series publishes at 500 Hz)
+# The Robotiq driver's RTU node (robotiq_emulator_nodelet.cpp): one loop reads
+# and publishes the status, then writes the latest command. Measured on a real
+# 2F over Modbus RTU (ros-industrial robotiq issue 201): the status at 2.19 Hz,
+# the write taking about 0.4 s of each loop.
+robotiq:
+  loop_period: 0.456       # s: the status comes once a loop
+  write_time: 0.4          # s: a command reaches the gripper this long after the status before it
+  activation_time: 1.0     # s from the rising edge of rACT to gSTA 3 (the gripper's own; a guess)
+  stall_time: 0.3          # s under 1 cm/s short of rPR: the fingers have met an object
 emulate_arm: true

@@ -28,7 +28,7 @@ arm_hold:
   joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
   positions: [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]
   tolerance: 0.02   # rad: about 2 cm at the gripper on a 1 m reach
-  timeout: 0.5      # s without joint states: a fault (the UR driver publishes at 500 Hz)
+  timeout: 0.5      # s without joint states: a fault (a CB3 UR5's driver publishes them at 125 Hz, an e-Series at 500 Hz)
 # The Robotiq 2F-140 through its driver (robotiq_adapter): the opening in
 # metres to the position byte rPR and back (0 open, 255 closed).
 robotiq:
@@ -37,6 +37,7 @@ robotiq:
   closed_byte: 255
   speed: 80              # rSP: about 100 mm/s, the model's opening speed
   force: 10              # rFR: near the lowest, as the model assumes (it pushes objects, it does not crush them)
-  min_write_period: 0.1  # s: commands written on change, at most 10 Hz (the driver locks up at 15 Hz)
-  resend_after: 1.0      # s: a command or activation the driver's status (gPR, gACT) does not echo by then is written again
+  min_write_period: 0.1  # s: commands written on change, at most 10 Hz (the driver sends the latest once a loop, about 2.2 Hz)
+  resend_after: 1.0      # s: a command the driver's status (gPR) does not echo by then is written again
+  activation_timeout: 10.0  # s from the driver's first status to an active gripper, reset included; then the e-stop
   close_threshold: 0.003 # m: a request this far below the fingers is a closing: close fully, stop on the object

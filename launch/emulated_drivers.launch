@@ -3,7 +3,8 @@
      (mocap:=optitrack) or vrpn_client_ros's (mocap:=vrpn) pose topics in
      their `world` frame, with the table standing somewhere in it and pivots
      off the object centres (config/emulated_drivers.yaml); the Robotiq 2F
-     driver's Robotiq2FGripperRobotOutput/Input at its slow status rate; the
+     driver's Robotiq2FGripperRobotOutput/Input as its RTU node loops (the
+     latest command only, once a loop of about 0.46 s); the
      UR driver's /joint_states and robot_program_running; the Ridgeback's
      /cmd_vel (a body twist at base_link) and e-stop; and
      /sim_world/ground_truth as in sim.launch.
@@ -17,7 +18,9 @@
      false), a gripper fault (/emulator/robotiq_fault std_msgs/UInt8 14), and
      at start-up an object lying down (lying_down:=target), Motive
      streaming Z-up through mocap_optitrack's swap (motive_up_axis:=z), or
-     the Robotiq driver losing its first commands (robotiq_lose_first_outputs:=2). -->
+     the Robotiq driver losing its first commands (robotiq_lose_first_outputs:=2),
+     or the gripper starting active, in a fault or never activating
+     (robotiq_startup:=active|fault|never_activates). -->
 <launch>
   <arg name="seed" default="0" doc="the random paper scene the world holds"/>
   <arg name="objects" default="15" doc="other objects in the random scene besides the target"/>
@@ -29,6 +32,8 @@
   <arg name="robot_config" default="$(find grasp_in_clutter)/config/robot.yaml"/>
   <arg name="emulator_config" default="$(find grasp_in_clutter)/config/emulated_drivers.yaml"/>
   <arg name="robotiq_lose_first_outputs" default="0" doc="fault: the Robotiq driver drops this many commands first (not yet subscribed)"/>
+  <arg name="robotiq_startup" default="reset" doc="the gripper at start-up: reset (just powered on), active, fault (gFLT robotiq_startup_fault), never_activates"/>
+  <arg name="robotiq_startup_fault" default="13" doc="with robotiq_startup:=fault: gFLT (13 = 0x0D, an obstructed activation; 15 = 0x0F, an automatic release)"/>
 
   <node pkg="nodelet" type="nodelet" name="emulator_manager" args="manager" output="screen"/>
 
@@ -50,7 +55,9 @@
 
   <node pkg="nodelet" type="nodelet" name="robotiq_driver" args="load grasp_in_clutter/robotiq_emulator emulator_manager" output="screen">
     <rosparam command="load" file="$(arg robot_config)"/>
-    <param name="status_rate" value="2.0"/>
+    <rosparam command="load" file="$(arg emulator_config)"/>
     <param name="lose_first_outputs" value="$(arg robotiq_lose_first_outputs)"/>
+    <param name="robotiq/startup" value="$(arg robotiq_startup)"/>
+    <param name="robotiq/startup_fault" value="$(arg robotiq_startup_fault)"/>
   </node>
 </launch>

@@ -3,7 +3,8 @@
      real robot"): mocap_optitrack (mocap:=optitrack, /mocap_node/<body>/pose)
      or vrpn_client_ros (mocap:=vrpn, /vrpn_client_node/<body>/pose), the
      Ridgeback's base driver (takes /cmd_vel at base_link), ur_robot_driver
-     holding the arm still (/joint_states, robot_program_running), and the
+     holding the arm still (/joint_states; robot_program_running, safety_mode
+     and robot_mode under /ur_hardware_interface), and the
      Robotiq 2F driver (robotiq_2f_gripper_control: Robotiq2FGripperRobotOutput
      and Robotiq2FGripperRobotInput). launch/emulated_drivers.launch stands in
      for all of them.
@@ -46,15 +47,20 @@
   </node>
 
   <!-- The gripper's opening in metres over the Robotiq driver's registers. -->
+  <!-- required: built without robotiq_2f_gripper_control it refuses to start,
+       naming it, and the launch stops at once. -->
   <node pkg="nodelet" type="nodelet" name="robotiq_adapter" args="load grasp_in_clutter/robotiq_adapter robot_manager" output="screen"
-        if="$(eval gripper == 'robotiq')">
+        if="$(eval gripper == 'robotiq')" required="true">
     <rosparam command="load" file="$(arg robot_config)"/>
   </node>
 
-  <!-- Presses the e-stop when the UR5 leaves its hold pose or its program stops. -->
+  <!-- Presses the e-stop when the UR5 leaves its hold pose, its program stops,
+       or its safety or robot mode says it is stopped. -->
   <node pkg="nodelet" type="nodelet" name="arm_monitor" args="load grasp_in_clutter/arm_monitor robot_manager" output="screen">
     <rosparam command="load" file="$(arg robot_config)"/>
     <remap from="robot_program_running" to="/ur_hardware_interface/robot_program_running"/>
+    <remap from="safety_mode" to="/ur_hardware_interface/safety_mode"/>
+    <remap from="robot_mode" to="/ur_hardware_interface/robot_mode"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="base_controller" args="load grasp_in_clutter/base_controller robot_manager" output="screen">

@@ -57,9 +57,11 @@ def main():
     if r is None:
         print("no result")
         return 1
-    print("outcome: %s (%s)\n  grasped: %s (the gripper's own gOBJ: %s), re-plans %d, execution cost %.3g, "
-          "elapsed %.1f s, initial plan %.2f s"
-          % (OUTCOMES.get(r.outcome, r.outcome), r.message, r.grasped, r.object_detected, r.replans, r.execution_cost,
+    # gOBJ only where a gripper reports it (the Robotiq adapter), not in simulation.
+    reported = any(t == "/gripper/object_detected" for t, _ in rospy.get_published_topics())
+    print("outcome: %s (%s)\n  grasped: %s%s, re-plans %d, execution cost %.3g, elapsed %.1f s, initial plan %.2f s"
+          % (OUTCOMES.get(r.outcome, r.outcome), r.message, r.grasped,
+             " (the gripper's own gOBJ: %s)" % r.object_detected if reported else "", r.replans, r.execution_cost,
              r.elapsed.to_sec(), r.initial_planning_time.to_sec()))
     if watcher:
         print(watcher.summary())

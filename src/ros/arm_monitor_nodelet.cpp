@@ -1,14 +1,15 @@
 // arm_monitor: the UR5 must hold the gripper where config/robot.yaml says
 // (arm_hold: the joints' hold pose and a tolerance) with its robot program
 // running, or the fixed gripper-in-base transform the whole stack uses is
-// wrong. It watches the UR driver's /joint_states and robot_program_running
-// (core/base/arm_hold.h) and on a fault presses e_stop and says why on
+// wrong. It watches the UR driver's /joint_states, robot_program_running,
+// safety_mode and robot_mode (core/base/arm_hold.h; ros/ur_modes.h) and on a fault presses e_stop and says why on
 // e_stop_reason (latched): the base controller holds zero and the planner
 // ends the goal E_STOPPED with that reason. It presses again whenever the
 // e-stop is released while the fault lasts, and never releases it itself:
 // the operator does, once the arm holds again (rostopic pub -1 /e_stop
-// std_msgs/Bool false). Missing messages count only after startup_grace, so
-// that the drivers may start after it.
+// std_msgs/Bool false). Messages never heard count only after startup_grace,
+// so that the drivers may start after it; joint states heard and then silent
+// for arm_hold/timeout count at once (the driver died).
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -27,6 +28,7 @@
 #include "grasp_in_clutter/ros/e_stop_button.h"
 #include "grasp_in_clutter/ros/params.h"
 #include "grasp_in_clutter/ros/start_up.h"
+#include "grasp_in_clutter/ros/ur_modes.h"
 
 namespace gic::ros_bridge
 {
@@ -60,6 +62,10 @@ private:
     estop_ = std::make_unique<EStopButton>(nh, "arm monitor");
     joints_sub_ = nh.subscribe("joint_states", 10, &ArmMonitorNodelet::onJoints, this);
     program_sub_ = nh.subscribe("robot_program_running", 1, &ArmMonitorNodelet::onProgram, this);
+    safety_sub_ = nh.subscribe<topic_tools::ShapeShifter>(
+        "safety_mode", 1, [this](const topic_tools::ShapeShifter::ConstPtr& m) { onMode(*m, kSafetyModeType); });
+    robot_mode_sub_ = nh.subscribe<topic_tools::ShapeShifter>(
+        "robot_mode", 1, [this](const topic_tools::ShapeShifter::ConstPtr& m) { onMode(*m, kRobotModeType); });
     diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh);
     diagnostics_->setHardwareID("ur5");
     diagnostics_->add("arm hold", this, &ArmMonitorNodelet::diagnose);
@@ -76,6 +82,22 @@ private:
   {
     std::lock_guard<std::mutex> lock(mutex_);
     arm_->onProgramRunning(msg.data, ros::Time::now().toSec());
+  }
+
+  void onMode(const topic_tools::ShapeShifter& msg, const UrModeType& type)
+  {
+    std::string problem;
+    const std::optional<int> mode = readUrMode(msg, type, problem);
+    if (!mode)
+    {
+      NODELET_ERROR_THROTTLE(5.0, "arm_monitor: ignoring %s", problem.c_str());
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (&type == &kSafetyModeType)
+      arm_->onSafetyMode(*mode);
+    else
+      arm_->onRobotMode(*mode);
   }
 
   // The fault now, or nothing; a missing message is no fault in the grace period.
@@ -109,7 +131,7 @@ private:
   double grace_until_ = 0.0;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   std::unique_ptr<EStopButton> estop_;
-  ros::Subscriber joints_sub_, program_sub_;  // last, so destroyed first
+  ros::Subscriber joints_sub_, program_sub_, safety_sub_, robot_mode_sub_;  // last, so destroyed first
   ros::Timer timer_;
 };
 

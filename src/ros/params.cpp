@@ -55,6 +55,7 @@ RobotiqOptions robotiqParams(const ros::NodeHandle& nh)
   o.force = param(nh, "robotiq/force", o.force);
   o.min_write_period = positiveParam(nh, "robotiq/min_write_period", o.min_write_period);
   o.resend_after = positiveParam(nh, "robotiq/resend_after", o.resend_after);
+  o.activation_timeout = positiveParam(nh, "robotiq/activation_timeout", o.activation_timeout);
   o.close_threshold = positiveParam(nh, "robotiq/close_threshold", o.close_threshold);
   try
   {

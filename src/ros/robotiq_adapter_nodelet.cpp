@@ -7,13 +7,15 @@
 // the configured speed, written only when the byte changes and at most every
 // min_write_period; the driver's gPO
 // comes back as gripper/opening, gOBJ as gripper/object_detected (latched).
-// At start-up it activates a gripper that is not active (with a warning: the
-// fingers open and close fully). Nothing is written before the driver has
-// subscribed, and a write the driver's status does not echo within
-// resend_after (gACT for the activation, gPR for a command) is written
-// again: a lost activation would leave the gripper deaf to every closing.
-// A fault (gFLT) presses the e-stop with the fault in words, so the base
-// stops and the goal ends with it.
+// At start-up it resets and activates a gripper that is not active (with a
+// warning: the fingers open and close fully), each write held as the latest
+// until the status shows it (core/base/robotiq_activation.h); one that does
+// not activate within robotiq/activation_timeout, or faults while it
+// activates, presses the e-stop naming why. Nothing is written before the
+// driver has subscribed, and a command the driver's status does not echo
+// (gPR) within resend_after is written again. A fault (gFLT) of an active
+// gripper presses the e-stop with the fault in words, so the base stops and
+// the goal ends with it.
 #include <nodelet/nodelet.h>
 #include <robotiq_2f_gripper_control/Robotiq2FGripper_robot_input.h>
 #include <robotiq_2f_gripper_control/Robotiq2FGripper_robot_output.h>
@@ -28,6 +30,7 @@
 #include <mutex>
 #include <optional>
 
+#include "grasp_in_clutter/core/base/robotiq_activation.h"
 #include "grasp_in_clutter/core/base/robotiq_registers.h"
 #include "grasp_in_clutter/ros/e_stop_button.h"
 #include "grasp_in_clutter/ros/params.h"
@@ -42,14 +45,6 @@ using RobotiqOutput = robotiq_2f_gripper_control::Robotiq2FGripper_robot_output;
 class RobotiqAdapterNodelet : public nodelet::Nodelet
 {
 private:
-  enum class Activation
-  {
-    kUnknown,     // no status yet
-    kResetSent,   // rACT 0 written
-    kActivating,  // rACT 1 written, waiting for gSTA 3
-    kActive,
-  };
-
   void onInit() override
   {
     startOrExplain(getName(), [this] { start(); });
@@ -61,6 +56,7 @@ private:
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     options_ = robotiqParams(pnh);
     gate_.emplace(options_.min_write_period, options_.resend_after);
+    activation_.emplace(options_.activation_timeout);
     estop_ = std::make_unique<EStopButton>(nh, "robotiq adapter");
     output_pub_ = nh.advertise<RobotiqOutput>("Robotiq2FGripperRobotOutput", 1);
     opening_pub_ = nh.advertise<std_msgs::Float64>("gripper/opening", 1);
@@ -92,18 +88,22 @@ private:
       m.data = object;
       object_pub_.publish(m);
     }
-    gate_->echoed(status.gPR, ros::Time::now().toSec());
-    driver_activated_ = status.gACT == 1;
-    const bool active = status.gSTA == 3;
-    if (activation_ == Activation::kUnknown) activation_ = active ? Activation::kActive : Activation::kResetSent;
-    if (activation_ == Activation::kActivating && active)
+    const double now = ros::Time::now().toSec();
+    gate_->echoed(status.gPR, now);
+    const bool was_active = activation_->active();
+    activation_->onStatus({status.gACT, status.gSTA, status.gFLT}, now);
+    if (!was_active && activation_->active())
     {
-      activation_ = Activation::kActive;
       NODELET_INFO("robotiq_adapter: the gripper is active");
+      gate_->forget();  // the next command is written whatever the last one was
     }
-    // Faults 0x05 and 0x07 say a command came before the activation ended.
-    const bool activating = activation_ != Activation::kActive && (status.gFLT == 0x05 || status.gFLT == 0x07);
-    if (status.gFLT != 0 && !activating)
+    if (!activation_->failure().empty() && !failure_pressed_)
+    {
+      failure_pressed_ = true;
+      const std::string reason = estop_->press(activation_->failure());
+      if (!reason.empty()) NODELET_ERROR("%s: e-stop pressed", reason.c_str());
+    }
+    if (activation_->active() && status.gFLT != 0)
     {
       char code[8];
       std::snprintf(code, sizeof code, "0x%02X", status.gFLT);
@@ -113,6 +113,8 @@ private:
     }
   }
 
+  // Every period: the activation's write while it runs (the driver sends the
+  // latest it has, once a loop), then the commands.
   void write(const ros::TimerEvent&)
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -120,29 +122,21 @@ private:
     RobotiqOutput out;
     out.rSP = static_cast<uint8_t>(options_.speed);
     out.rFR = static_cast<uint8_t>(options_.force);
-    switch (activation_)
+    switch (activation_->write())
     {
-      case Activation::kUnknown: return;  // the driver has not spoken yet
-      case Activation::kResetSent:
-        if (!reset_written_)
-        {
+      case RobotiqActivation::Write::kReset:
+        if (!warned_)
           NODELET_WARN("robotiq_adapter: activating the gripper: its fingers open and close fully, keep them clear");
-          output_pub_.publish(out);  // rACT 0: the activation starts from a reset
-          reset_written_ = true;
-          return;
-        }
-        writeActivation(out);
+        warned_ = true;
+        output_pub_.publish(out);  // rACT 0
         return;
-      case Activation::kActivating:
-        if (!driver_activated_ && ros::Time::now().toSec() - activation_written_at_ >= options_.resend_after)
-        {
-          NODELET_WARN("robotiq_adapter: the gripper's status shows no activation (gACT 0) %.1f s after it was "
-                       "written: writing it again",
-                       options_.resend_after);
-          writeActivation(out);
-        }
+      case RobotiqActivation::Write::kActivate:
+        out.rACT = 1;  // rGTO 0: no move of its own after the activation's
+        output_pub_.publish(out);
         return;
-      case Activation::kActive: break;
+      case RobotiqActivation::Write::kNothing:
+        if (!activation_->active()) return;  // no status yet, or failed
+        break;
     }
     if (!target_ || !gate_->shouldWrite(*target_, ros::Time::now().toSec())) return;
     out.rACT = 1;
@@ -151,23 +145,12 @@ private:
     output_pub_.publish(out);
   }
 
-  void writeActivation(RobotiqOutput& out)
-  {
-    out.rACT = 1;  // rGTO 0: no move of its own after the activation's
-    output_pub_.publish(out);
-    activation_ = Activation::kActivating;
-    activation_written_at_ = ros::Time::now().toSec();
-    gate_->forget();
-  }
-
   std::mutex mutex_;
   RobotiqOptions options_;
   std::optional<RobotiqCommandGate> gate_;
   std::optional<uint8_t> target_, position_;  // the byte to write; gPO
-  Activation activation_ = Activation::kUnknown;
-  bool reset_written_ = false, object_detected_ = false;
-  double activation_written_at_ = 0.0;  // s, ros time
-  bool driver_activated_ = false;       // the last status's gACT: the driver holds rACT 1
+  std::optional<RobotiqActivation> activation_;
+  bool warned_ = false, failure_pressed_ = false, object_detected_ = false;
   std::unique_ptr<EStopButton> estop_;
   ros::Publisher output_pub_, opening_pub_, object_pub_;
   ros::Subscriber input_sub_, command_sub_;  // after what they write, so destroyed before it

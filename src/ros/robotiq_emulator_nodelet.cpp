@@ -1,16 +1,34 @@
 // robotiq_emulator: the Robotiq 2F driver's two topics in front of the
 // simulated gripper (launch/emulated_drivers.launch), so that the stack's
-// robotiq_adapter is tested against the driver's interface. Like the driver
-// it takes Robotiq2FGripperRobotOutput and reports Robotiq2FGripperRobotInput
-// at the driver's slow status rate (status_rate, about 2 Hz over Modbus RTU).
-// Like the gripper it moves only once activated (rACT 1 after a reset, for
-// activation_time) and goes to rPR when rGTO is set. When its fingers stop
-// (under 1 cm/s over stall_time) short of rPR, they have met an object: it
-// reports gOBJ 2 (1 when opening) and, force-limited, presses no harder.
-// Fault injection: a byte on
-// emulator/robotiq_fault sets gFLT (0 clears it); while faulty it ignores
-// commands. lose_first_outputs > 0 drops that many commands first, as a
-// driver whose subscription is not connected yet when they are written.
+// robotiq_adapter is tested against the driver as it behaves. Where each
+// behaviour comes from:
+//
+// - The driver (robotiq_2f_gripper_control, nodes/Robotiq2FGripperRtuNode.py
+//   and src/.../baseRobotiq2FGripper.py): a callback on
+//   Robotiq2FGripperRobotOutput only replaces the message to send
+//   (refreshCommand, each field clamped to its range); one loop reads the
+//   status, publishes it on Robotiq2FGripperRobotInput and then writes the
+//   latest command (sendCommand), again every loop, unthrottled. So the
+//   status comes once a loop and a command written between two loops that
+//   another replaced is never sent. Before any command it writes nothing.
+// - The loop's period: about 0.456 s (2.19 Hz) over Modbus RTU, of which the
+//   command's write_registers takes about 0.4 s (ros-industrial robotiq issue
+//   201, measured with rostopic hz): robotiq/loop_period and
+//   robotiq/write_time in config/emulated_drivers.yaml.
+// - The gripper (the 2F-85/2F-140 manual's registers): rACT 0 resets it
+//   (gACT 0, gSTA 0, a major fault cleared); a rising edge of rACT starts the
+//   activation (gSTA 1, then 3 after activation_time); only an active gripper
+//   without a fault moves, to rPR when rGTO is set. When its fingers stop
+//   (under 1 cm/s over stall_time) short of rPR they have met an object: gOBJ
+//   2 (1 when opening), and, force-limited, it presses no harder.
+//
+// Start-up states (robotiq/startup): reset (a gripper just powered on),
+// active, fault (gACT 1 with gFLT robotiq/startup_fault, e.g. 0x0D after an
+// obstructed activation or 0x0F after an automatic release: only a reset and
+// a new activation clear it), never_activates (the activation never ends).
+// Fault injection: a byte on emulator/robotiq_fault sets gFLT (0 clears it).
+// lose_first_outputs > 0 drops that many commands first, as a driver whose
+// subscription is not connected yet when they are published.
 // The simulated gripper is driven on emulator/gripper/command and read on
 // emulator/gripper/opening (metres).
 #include <nodelet/nodelet.h>
@@ -21,9 +39,11 @@
 #include <std_msgs/UInt8.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <mutex>
+#include <optional>
+#include <stdexcept>
 
 #include "grasp_in_clutter/core/base/robotiq_registers.h"
 #include "grasp_in_clutter/ros/params.h"
@@ -48,9 +68,14 @@ private:
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     options_ = robotiqParams(pnh);
-    activation_time_ = positiveParam(pnh, "activation_time", 1.0);
-    stall_time_ = positiveParam(pnh, "stall_time", 0.3);
+    activation_time_ = positiveParam(pnh, "robotiq/activation_time", 1.0);
+    stall_time_ = positiveParam(pnh, "robotiq/stall_time", 0.3);
+    write_time_ = positiveParam(pnh, "robotiq/write_time", 0.4);
+    const double loop_period = positiveParam(pnh, "robotiq/loop_period", 0.456);
+    if (write_time_ >= loop_period)
+      throw std::invalid_argument(pnh.resolveName("robotiq/write_time") + " must be shorter than robotiq/loop_period");
     to_lose_ = pnh.param("lose_first_outputs", 0);
+    startUp(param<std::string>(pnh, "robotiq/startup", "reset"), param(pnh, "robotiq/startup_fault", 0x0D), pnh);
     status_pub_ = nh.advertise<RobotiqInput>("Robotiq2FGripperRobotInput", 1);
     gripper_pub_ = nh.advertise<std_msgs::Float64>("emulator/gripper/command", 1);
     output_sub_ = nh.subscribe("Robotiq2FGripperRobotOutput", 1, &RobotiqEmulatorNodelet::onOutput, this);
@@ -61,10 +86,25 @@ private:
                                                  std::lock_guard<std::mutex> lock(mutex_);
                                                  fault_ = m->data;
                                                });
-    status_timer_ = nh.createTimer(ros::Duration(1.0 / positiveParam(pnh, "status_rate", 2.0)),
-                                   &RobotiqEmulatorNodelet::report, this);
+    loop_timer_ = nh.createTimer(ros::Duration(loop_period), &RobotiqEmulatorNodelet::loop, this);
   }
 
+  void startUp(const std::string& state, int fault, const ros::NodeHandle& pnh)
+  {
+    if (state == "active" || state == "fault")
+    {
+      registers_.rACT = 1;
+      active_since_ = ros::Time(1e-9);  // long ago: active
+      if (state == "fault") fault_ = static_cast<uint8_t>(fault);
+    }
+    else if (state == "never_activates")
+      never_activates_ = true;
+    else if (state != "reset")
+      throw std::invalid_argument(pnh.resolveName("robotiq/startup") + ": '" + state +
+                                  "' is not reset, active, fault or never_activates");
+  }
+
+  // refreshCommand: the latest message replaces the one to send, clamped.
   void onOutput(const RobotiqOutput& out)
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -73,13 +113,44 @@ private:
       --to_lose_;
       return;
     }
+    RobotiqOutput clamped = out;
+    clamped.rACT = std::min<uint8_t>(clamped.rACT, 1);
+    clamped.rGTO = std::min<uint8_t>(clamped.rGTO, 1);
+    clamped.rATR = std::min<uint8_t>(clamped.rATR, 1);
+    latest_ = clamped;
+  }
+
+  // mainLoop: the status read and published, then the latest command written
+  // (it reaches the gripper once write_registers returns).
+  void loop(const ros::TimerEvent&)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    status_pub_.publish(status(ros::Time::now()));
+    if (!latest_) return;
+    const RobotiqOutput sent = *latest_;
+    write_timer_ = getNodeHandle().createTimer(
+        ros::Duration(write_time_),
+        [this, sent](const ros::TimerEvent&)
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          apply(sent);
+        },
+        true);
+  }
+
+  // The gripper takes a write of its output registers.
+  void apply(const RobotiqOutput& out)
+  {
     const ros::Time now = ros::Time::now();
     if (!out.rACT)
-      active_since_ = ros::Time();  // a reset
-    else if (!command_.rACT)
-      active_since_ = now;  // 0 -> 1: the activation starts
-    const bool moved = out.rPR != command_.rPR || out.rGTO != command_.rGTO;
-    command_ = out;
+    {
+      active_since_ = ros::Time();  // a reset clears a major fault
+      if (robotiqFaultNeedsReset(fault_)) fault_ = 0;
+    }
+    else if (!registers_.rACT)
+      active_since_ = now;  // the rising edge: the activation starts
+    const bool moved = out.rPR != registers_.rPR || out.rGTO != registers_.rGTO;
+    registers_ = out;
     if (moved && active(now) && out.rGTO && fault_ == 0)
     {
       drive(openingFromByte(out.rPR, options_));
@@ -109,43 +180,43 @@ private:
     if (speed > 0.01) return;
     moving_ = false;
     const uint8_t position = positionByte(opening_, options_);
-    if (std::abs(int(position) - int(command_.rPR)) <= 2) return;  // arrived
-    const bool closing = command_.rPR > position;
+    if (std::abs(int(position) - int(registers_.rPR)) <= 2) return;  // arrived
+    const bool closing = registers_.rPR > position;
     object_ = closing ? 2 : 1;
     drive(opening_ + (closing ? -0.002 : 0.002));  // at the force limit: press no harder
   }
 
   bool active(const ros::Time& now) const
   {
-    return command_.rACT && !active_since_.isZero() && (now - active_since_).toSec() >= activation_time_;
+    return registers_.rACT && !never_activates_ && !active_since_.isZero() &&
+           (now - active_since_).toSec() >= activation_time_;
   }
 
-  void report(const ros::TimerEvent&)
+  RobotiqInput status(const ros::Time& now) const
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const ros::Time now = ros::Time::now();
     RobotiqInput s;
-    s.gACT = command_.rACT;
-    s.gGTO = command_.rGTO;
-    s.gSTA = active(now) ? 3 : (command_.rACT ? 1 : 0);
+    s.gACT = registers_.rACT;
+    s.gGTO = registers_.rGTO;
+    s.gSTA = active(now) ? 3 : (registers_.rACT && !active_since_.isZero() ? 1 : 0);
     s.gFLT = fault_;
-    s.gPR = command_.rPR;
+    s.gPR = registers_.rPR;
     s.gPO = positionByte(opening_, options_);
     if (s.gSTA == 3 && s.gGTO) s.gOBJ = std::abs(int(s.gPO) - int(s.gPR)) <= 2 ? 3 : object_;
-    status_pub_.publish(s);
+    return s;
   }
 
   std::mutex mutex_;
   RobotiqOptions options_;
-  double activation_time_ = 1.0, stall_time_ = 0.3, opening_ = 0.0, window_opening_ = 0.0;
-  RobotiqOutput command_;
-  bool moving_ = false;                    // towards rPR, not yet arrived or stalled
-  ros::Time active_since_, window_start_;  // the stall check's window
-  int to_lose_ = 0;                        // lose_first_outputs still to drop
-  uint8_t fault_ = 0, object_ = 0;          // gOBJ 1 or 2 once the fingers met an object
+  double activation_time_ = 1.0, stall_time_ = 0.3, write_time_ = 0.4, opening_ = 0.0, window_opening_ = 0.0;
+  std::optional<RobotiqOutput> latest_;  // refreshCommand's message; none before the first
+  RobotiqOutput registers_;              // what the gripper was last written
+  bool moving_ = false, never_activates_ = false;  // moving: towards rPR, not yet arrived or stalled
+  ros::Time active_since_, window_start_;          // the rising edge of rACT; the stall check's window
+  int to_lose_ = 0;                                // lose_first_outputs still to drop
+  uint8_t fault_ = 0, object_ = 0;                 // gOBJ 1 or 2 once the fingers met an object
   ros::Publisher status_pub_, gripper_pub_;
   ros::Subscriber output_sub_, opening_sub_, fault_sub_;
-  ros::Timer status_timer_;
+  ros::Timer loop_timer_, write_timer_;
 };
 
 }  // namespace gic::ros_bridge

@@ -20,6 +20,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Bool.h>
+#include <std_msgs/Int8.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -39,6 +40,7 @@
 #include "grasp_in_clutter/ros/memory_policy.h"
 #include "grasp_in_clutter/ros/params.h"
 #include "grasp_in_clutter/ros/start_up.h"
+#include "grasp_in_clutter/ros/ur_modes.h"
 
 namespace gic::ros_bridge
 {
@@ -145,9 +147,15 @@ private:
     mocap_.lying_down = param<std::string>(pnh, "lying_down", "");
   }
 
-  // The UR driver's side: the hold pose on /joint_states and
-  // robot_program_running (latched). Faults: emulator/arm_drift (rad/s the
-  // first hold joint drifts at; 0 puts it back) and emulator/program_running.
+  // The UR driver's side (ur_robot_driver's hardware_interface.cpp): the
+  // hold pose on /joint_states, and, latched under ur_hardware_interface/,
+  // robot_program_running, safety_mode and robot_mode. Beside it, as on the
+  // robot, the Ridgeback's wheel joints on /joint_states at 50 Hz from
+  // another publisher. Faults: emulator/arm_drift (rad/s the first hold
+  // joint drifts at; 0 puts it back), emulator/program_running,
+  // emulator/safety_mode and emulator/robot_mode (the mode's number), and
+  // emulator/arm_joint_states (false: the arm's joint states stop, as when
+  // its driver dies; the wheels' go on).
   void startArm(ros::NodeHandle& nh, const ros::NodeHandle& pnh)
   {
     joints_.name = param(pnh, "arm_hold/joints", std::vector<std::string>{});
@@ -167,6 +175,25 @@ private:
     program_sub_ = nh.subscribe<std_msgs::Bool>("emulator/program_running", 1,
                                                 [this](const std_msgs::Bool::ConstPtr& m)
                                                 { publishProgramRunning(m->data); });
+    safety_pub_ = advertiseUrMode(nh, "ur_hardware_interface/safety_mode", kSafetyModeType);
+    robot_mode_pub_ = advertiseUrMode(nh, "ur_hardware_interface/robot_mode", kRobotModeType);
+    publishUrMode(safety_pub_, kSafetyModeType, 1);     // NORMAL
+    publishUrMode(robot_mode_pub_, kRobotModeType, 7);  // RUNNING
+    safety_sub_ = nh.subscribe<std_msgs::Int8>("emulator/safety_mode", 1, [this](const std_msgs::Int8::ConstPtr& m)
+                                               { publishUrMode(safety_pub_, kSafetyModeType, m->data); });
+    robot_mode_sub_ = nh.subscribe<std_msgs::Int8>("emulator/robot_mode", 1, [this](const std_msgs::Int8::ConstPtr& m)
+                                                   { publishUrMode(robot_mode_pub_, kRobotModeType, m->data); });
+    arm_states_sub_ = nh.subscribe<std_msgs::Bool>("emulator/arm_joint_states", 1,
+                                                   [this](const std_msgs::Bool::ConstPtr& m) { arm_states_ = m->data; });
+    wheels_.name = {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
+    wheels_.position.assign(4, 0.0);
+    wheels_.velocity.assign(4, 0.0);
+    wheels_timer_ = nh.createWallTimer(ros::WallDuration(0.02),
+                                       [this](const ros::WallTimerEvent&)
+                                       {
+                                         wheels_.header.stamp = ros::Time::now();
+                                         joints_pub_.publish(wheels_);
+                                       });
     const double period = 1.0 / positiveParam(pnh, "joint_states_rate", 125.0);
     joints_timer_ = nh.createWallTimer(ros::WallDuration(period),
                                        [this, period](const ros::WallTimerEvent&) { publishJoints(period); });
@@ -181,6 +208,7 @@ private:
 
   void publishJoints(double period)
   {
+    if (!arm_states_) return;
     std::lock_guard<std::mutex> lock(mutex_);
     drift_ += drift_rate_ * period;
     joints_.header.stamp = ros::Time::now();
@@ -365,11 +393,14 @@ private:
   sensor_msgs::JointState joints_;  // the emulated UR driver's
   std::vector<double> hold_;
   double drift_ = 0.0, drift_rate_ = 0.0;
-  ros::Publisher joints_pub_, program_pub_;
-  ros::WallTimer joints_timer_;
+  ros::Publisher joints_pub_, program_pub_, safety_pub_, robot_mode_pub_;
+  sensor_msgs::JointState wheels_;  // the Ridgeback's, beside the arm's
+  std::atomic<bool> arm_states_{true};
+  ros::WallTimer joints_timer_, wheels_timer_;
   std::set<std::string> occluded_;
   // After what their callbacks write, so destroyed before it.
-  ros::Subscriber cmd_sub_, gripper_sub_, occlude_sub_, jam_sub_, estop_sub_, drift_sub_, program_sub_;
+  ros::Subscriber cmd_sub_, gripper_sub_, occlude_sub_, jam_sub_, estop_sub_, drift_sub_, program_sub_, safety_sub_,
+      robot_mode_sub_, arm_states_sub_;
   ros::ServiceServer load_srv_;
   ros::WallTimer mocap_timer_;
   std::atomic<bool> running_{false};

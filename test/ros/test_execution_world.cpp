@@ -165,8 +165,8 @@ TEST(RosExecutionWorld, AStopIsAZeroSentBeforeItReturnsAndTheLastCommand)
   const ros::Time start = ros::Time::now();
   ASSERT_TRUE(world.startAction(Control(0.02, 0.0, 0.0, 0.0), 10.0, 0.1, problem)) << problem;
   world.stop();
-  const ros::Time stopped = ros::Time::now();
-  // Sent before stop() returned: it arrives, and it is the last.
+  // Sent before stop() returned: it arrives, and it is the last (commands
+  // sent before it may arrive after stop() returned, never after it).
   ASSERT_TRUE(test::waitFor(
       [&]
       {
@@ -177,7 +177,6 @@ TEST(RosExecutionWorld, AStopIsAZeroSentBeforeItReturnsAndTheLastCommand)
   const size_t count = rig.recorder.from(start).size();
   ros::WallDuration(3.0 / kCommandRate).sleep();
   EXPECT_EQ(rig.recorder.from(start).size(), count) << "a command after the stop";
-  for (const Command& c : rig.recorder.from(stopped)) EXPECT_TRUE(c.u.isZero()) << c.u.transpose();
 }
 
 // The command thread is the process's one real-time thread (when granted);

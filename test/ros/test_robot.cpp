@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
+#include <std_msgs/Int8.h>
 #include <std_msgs/Float64.h>
+#include <std_msgs/String.h>
 #include <std_msgs/UInt8.h>
 
 #include <algorithm>
@@ -66,13 +68,22 @@ void release()
 void faultEndsTheGoal(const std::function<void()>& inject, const std::string& cause)
 {
   ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
-  ASSERT_NO_FATAL_FAILURE(rig->startGoal(rig->client));
+  // The press is the e-stop reason that names this cause: each presser's
+  // latched last message (an earlier fault's press, which may arrive late)
+  // names another.
   ros::WallTime pressed;
-  ros::Subscriber press_sub = rig->nh.subscribe<std_msgs::Bool>(
-      "e_stop", 1, [&pressed](const std_msgs::Bool::ConstPtr& m) { if (m->data) pressed = ros::WallTime::now(); });
+  ros::Subscriber press_sub = rig->nh.subscribe<std_msgs::String>(
+      "e_stop_reason", 10,
+      [&](const std_msgs::String::ConstPtr& m)
+      {
+        if (m->data.find(cause) != std::string::npos) pressed = ros::WallTime::now();
+      });
+  ASSERT_NO_FATAL_FAILURE(rig->startGoal(rig->client));
+  const ros::WallTime injected = ros::WallTime::now();
   inject();
   ASSERT_TRUE(rig->waitFor([&] { return !pressed.isZero(); }, 5.0)) << "nothing pressed the e-stop for " << cause;
-  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(pressed); }, 0.5)) << "cmd_vel not zero 0.5 s after the press";
+  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(pressed); }, 0.5))
+      << "cmd_vel not zero 0.5 s after the press, " << (pressed - injected).toSec() << " s after the injection";
   ASSERT_TRUE(rig->client.waitForResult(ros::Duration(10.0)));
   EXPECT_EQ(rig->client.getState(), State::ABORTED);
   const auto result = rig->client.getResult();
@@ -130,6 +141,34 @@ TEST(RobotLaunch, AStoppedRobotProgramEndsTheGoal)
   ASSERT_NO_FATAL_FAILURE(release());
 }
 
+// ur_robot_driver keeps robot_program_running true through a protective
+// stop; its safety_mode says it.
+TEST(RobotLaunch, AProtectiveStopEndsTheGoalNamingIt)
+{
+  ros::Publisher safety = rig->nh.advertise<std_msgs::Int8>("emulator/safety_mode", 1, true);
+  std_msgs::Int8 mode;
+  mode.data = 3;
+  ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { safety.publish(mode); }, "PROTECTIVE_STOP"));
+  mode.data = 1;
+  safety.publish(mode);
+  ros::WallDuration(0.5).sleep();
+  ASSERT_NO_FATAL_FAILURE(release());
+}
+
+// The arm's driver dies while the Ridgeback's wheel joints still come on
+// /joint_states: the arm monitor's timeout still runs out.
+TEST(RobotLaunch, ADeadArmDriverEndsTheGoalThoughTheWheelsStillReport)
+{
+  ros::Publisher arm = rig->nh.advertise<std_msgs::Bool>("emulator/arm_joint_states", 1, true);
+  std_msgs::Bool on;
+  on.data = false;
+  ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { arm.publish(on); }, "no joint states from the arm"));
+  on.data = true;
+  arm.publish(on);
+  ros::WallDuration(1.0).sleep();
+  ASSERT_NO_FATAL_FAILURE(release());
+}
+
 TEST(RobotLaunch, AGripperFaultEndsTheGoal)
 {
   ros::Publisher fault = rig->nh.advertise<std_msgs::UInt8>("emulator/robotiq_fault", 1, true);
@@ -145,6 +184,19 @@ TEST(RobotLaunch, AGripperFaultEndsTheGoal)
 
 // Started with the target reported lying on its side: the goal is refused
 // naming it, and the base never moves.
+// Run by robot_never_activates.test only: a gripper whose activation never
+// ends presses the e-stop at robotiq/activation_timeout, and a goal then is
+// refused naming it, not left to fail NOT_HELD closing by closing.
+TEST(RobotLaunch, AnInactiveGripperRefusesTheGoalNamingIt)
+{
+  ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
+  ASSERT_TRUE(rig->waitFor([] { return estopPressed(); }, 30.0)) << "the adapter never gave up the activation";
+  const GraspInClutterResult r = rig->run(0);
+  EXPECT_EQ(r.outcome, GraspInClutterResult::E_STOPPED) << r.message;
+  EXPECT_NE(r.message.find("did not activate within"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("gSTA 1"), std::string::npos) << r.message;
+}
+
 TEST(RobotLaunch, AnObjectLyingDownIsRefusedByName)
 {
   ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));

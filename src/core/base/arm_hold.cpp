@@ -21,12 +21,19 @@ ArmHold::ArmHold(ArmHoldOptions options) : options_(std::move(options)), seen_(o
 
 void ArmHold::onJointStates(const std::vector<std::string>& names, const std::vector<double>& positions, double now)
 {
-  // A message may carry other joints (the gripper's) or only some: each hold
-  // joint keeps its last position.
+  // A message may carry other joints or only some: each hold joint keeps its
+  // last position. Only a message with a hold joint says the arm's driver is
+  // alive: on the robot the Ridgeback's wheels come on /joint_states too, at
+  // 50 Hz from another publisher.
+  bool arm = false;
   for (size_t i = 0; i < names.size() && i < positions.size(); ++i)
     for (size_t j = 0; j < options_.joints.size(); ++j)
-      if (names[i] == options_.joints[j]) seen_[j] = positions[i];
-  joints_at_ = now;
+      if (names[i] == options_.joints[j])
+      {
+        seen_[j] = positions[i];
+        arm = true;
+      }
+  if (arm) joints_at_ = now;
 }
 
 void ArmHold::onProgramRunning(bool running, double now)
@@ -35,9 +42,52 @@ void ArmHold::onProgramRunning(bool running, double now)
   program_at_ = now;
 }
 
+void ArmHold::onSafetyMode(int mode)
+{
+  safety_mode_ = mode;
+}
+
+void ArmHold::onRobotMode(int mode)
+{
+  robot_mode_ = mode;
+}
+
+namespace
+{
+
+// ur_dashboard_msgs/SafetyMode's constants, 1 to 13.
+std::string safetyModeName(int mode)
+{
+  static const char* names[] = {"NORMAL",         "REDUCED",
+                                "PROTECTIVE_STOP", "RECOVERY",
+                                "SAFEGUARD_STOP",  "SYSTEM_EMERGENCY_STOP",
+                                "ROBOT_EMERGENCY_STOP", "VIOLATION",
+                                "FAULT",           "VALIDATE_JOINT_ID",
+                                "UNDEFINED_SAFETY_MODE", "AUTOMATIC_MODE_SAFEGUARD_STOP",
+                                "SYSTEM_THREE_POSITION_ENABLING_STOP"};
+  return mode >= 1 && mode <= 13 ? names[mode - 1] : "unknown";
+}
+
+// ur_dashboard_msgs/RobotMode's constants, -1 to 8.
+std::string robotModeName(int mode)
+{
+  static const char* names[] = {"NO_CONTROLLER", "DISCONNECTED", "CONFIRM_SAFETY", "BOOTING",          "POWER_OFF",
+                                "POWER_ON",      "IDLE",         "BACKDRIVE",      "RUNNING",          "UPDATING_FIRMWARE"};
+  return mode >= -1 && mode <= 8 ? names[mode + 1] : "unknown";
+}
+
+}  // namespace
+
 std::optional<std::string> ArmHold::fault(double now, bool count_silence) const
 {
   char text[200];
+  constexpr int kNormal = 1, kReduced = 2, kRunning = 7;
+  if (safety_mode_ && *safety_mode_ != kNormal && *safety_mode_ != kReduced)
+    return "the UR arm's safety mode is " + safetyModeName(*safety_mode_) + " (" + std::to_string(*safety_mode_) +
+           "): the arm is stopped";
+  if (robot_mode_ && *robot_mode_ != kRunning)
+    return "the UR arm's robot mode is " + robotModeName(*robot_mode_) + " (" + std::to_string(*robot_mode_) +
+           "), not RUNNING";
   // robot_program_running is latched and sent on change: the last one holds.
   if (program_at_ && !program_running_)
     return std::string("the UR robot program is not running (a protective stop or a halt)");
@@ -45,7 +95,9 @@ std::optional<std::string> ArmHold::fault(double now, bool count_silence) const
   const bool joints_silent = !joints_at_ || now - *joints_at_ > options_.timeout;
   if (joints_silent)
   {
-    if (!count_silence) return std::nullopt;
+    // While the drivers start, only a driver not heard yet may be silent: one
+    // that was heard and went quiet has died.
+    if (!count_silence && !joints_at_) return std::nullopt;
     std::snprintf(text, sizeof text, "no joint states from the arm for over %.2f s", options_.timeout);
     return std::string(text);
   }

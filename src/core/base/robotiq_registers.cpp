@@ -23,6 +23,7 @@ void validate(const RobotiqOptions& o)
   if (!(o.resend_after > o.min_write_period))
     throw std::invalid_argument("resend_after must be longer than min_write_period");
   if (!(o.close_threshold > 0)) throw std::invalid_argument("close_threshold must be positive");
+  if (!(o.activation_timeout > 0)) throw std::invalid_argument("activation_timeout must be positive");
 }
 
 std::uint8_t positionByte(double opening, const RobotiqOptions& o)
@@ -45,6 +46,11 @@ std::optional<std::uint8_t> commandByte(double requested_opening, std::uint8_t p
   if (requested_opening < fingers - o.close_threshold) return static_cast<std::uint8_t>(o.closed_byte);
   if (requested_opening > fingers + o.close_threshold) return positionByte(requested_opening, o);
   return std::nullopt;
+}
+
+bool robotiqFaultNeedsReset(std::uint8_t fault)
+{
+  return fault >= 0x0A;
 }
 
 std::string robotiqFaultText(std::uint8_t fault)

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "grasp_in_clutter/core/base/arm_hold.h"
 
@@ -68,6 +70,54 @@ TEST(ArmHold, SilenceCountsOnlyWhenAsked)
   EXPECT_FALSE(arm.fault(0.3, false));
   arm.onProgramRunning(false, 0.3);
   EXPECT_TRUE(arm.fault(0.3, false));
+  arm.onProgramRunning(true, 0.3);
+  EXPECT_FALSE(arm.fault(0.6, false));
+  const auto died = arm.fault(0.8, false);  // heard, then silent for the timeout: the driver died
+  ASSERT_TRUE(died);
+  EXPECT_NE(died->find("no joint states"), std::string::npos) << *died;
+}
+
+// On the robot the Ridgeback's wheel joints come on /joint_states too, from
+// another publisher: they do not keep a dead arm driver alive.
+TEST(ArmHold, OnlyMessagesWithTheArmsJointsRefreshItsTimeout)
+{
+  ArmHold arm(twoJoints());
+  arm.onProgramRunning(true, 0.0);
+  arm.onJointStates({"shoulder_lift_joint", "elbow_joint"}, {-1.2, 1.5}, 0.0);
+  for (double t = 0.02; t < 1.0; t += 0.02)
+    arm.onJointStates({"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"},
+                      {0.0, 0.0, 0.0, 0.0}, t);
+  const auto f = arm.fault(1.0);
+  ASSERT_TRUE(f) << "the wheels kept the arm's timeout from running out";
+  EXPECT_NE(f->find("no joint states from the arm"), std::string::npos) << *f;
+}
+
+// ur_robot_driver's safety_mode and robot_mode: a protective stop, an
+// e-stop, a fault or an arm not running is a fault naming the mode, even
+// while robot_program_running stays true.
+TEST(ArmHold, TheSafetyAndRobotModesNameAStop)
+{
+  ArmHold arm(twoJoints());
+  arm.onProgramRunning(true, 0.0);
+  arm.onJointStates({"shoulder_lift_joint", "elbow_joint"}, {-1.2, 1.5}, 0.0);
+  arm.onSafetyMode(1);
+  arm.onRobotMode(7);
+  EXPECT_EQ(arm.fault(0.1), std::nullopt);
+  arm.onSafetyMode(2);  // reduced: still moving, still holding
+  EXPECT_EQ(arm.fault(0.1), std::nullopt);
+  for (const auto& [mode, name] : std::vector<std::pair<int, std::string>>{
+           {3, "PROTECTIVE_STOP"}, {6, "SYSTEM_EMERGENCY_STOP"}, {7, "ROBOT_EMERGENCY_STOP"}, {9, "FAULT"}})
+  {
+    arm.onSafetyMode(mode);
+    const auto f = arm.fault(0.1);
+    ASSERT_TRUE(f) << name;
+    EXPECT_NE(f->find(name), std::string::npos) << *f;
+  }
+  arm.onSafetyMode(1);
+  arm.onRobotMode(3);
+  const auto f = arm.fault(0.1);
+  ASSERT_TRUE(f);
+  EXPECT_NE(f->find("POWER_OFF"), std::string::npos) << *f;
 }
 
 TEST(ArmHold, AJointNeverReportedIsAFault)

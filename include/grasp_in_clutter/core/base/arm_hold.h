@@ -3,7 +3,7 @@
 // program running. A protective stop, an arm nudged away or a driver gone
 // quiet all make the fixed gripper-in-base transform wrong, so the planner
 // must not go on. ROS-free; the arm_monitor nodelet feeds it /joint_states
-// and the UR driver's robot_program_running.
+// and the UR driver's robot_program_running, safety_mode and robot_mode.
 #pragma once
 
 #include <optional>
@@ -31,10 +31,17 @@ public:
   void onJointStates(const std::vector<std::string>& names, const std::vector<double>& positions, double now);
   // The driver's robot_program_running (latched, sent on change), arriving at `now`.
   void onProgramRunning(bool running, double now);
+  // The driver's safety_mode and robot_mode (ur_dashboard_msgs/SafetyMode and
+  // RobotMode, latched): anything but NORMAL or REDUCED, and anything but
+  // RUNNING, is a fault that names the mode. Never heard is no fault (a
+  // driver that does not publish them still has robot_program_running).
+  void onSafetyMode(int mode);
+  void onRobotMode(int mode);
 
   // Why the arm does not hold the gripper, naming the joint or the program;
-  // nothing when it does. With count_silence false, messages not heard (yet)
-  // are no fault, only what was heard is judged (while the drivers start).
+  // nothing when it does. With count_silence false, messages not heard yet
+  // are no fault, only what was heard is judged (while the drivers start);
+  // joint states heard and then silent for the timeout still are.
   std::optional<std::string> fault(double now, bool count_silence = true) const;
 
 private:
@@ -42,6 +49,7 @@ private:
   std::vector<std::optional<double>> seen_;  // the last position of each hold joint, if any message had it
   std::optional<double> joints_at_, program_at_;
   bool program_running_ = false;
+  std::optional<int> safety_mode_, robot_mode_;
 };
 
 }  // namespace gic

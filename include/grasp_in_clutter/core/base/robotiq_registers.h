@@ -1,10 +1,11 @@
 // The Robotiq 2F gripper's registers as its ROS driver
 // (robotiq_2f_gripper_control) has them: rPR / gPO, a position byte (0 open,
 // 255 closed), for the opening in metres the stack speaks; the fault codes of
-// gFLT in words; and the rule for writing commands. The driver's Modbus link
-// reports at about 2 Hz and locks up under a 15 Hz command stream, so a
-// command is written only when its byte changes, and at most every
-// min_write_period. ROS-free; the robotiq_adapter nodelet uses it.
+// gFLT in words; and the rule for writing commands. The driver writes only
+// the latest command, once a loop (about 2.2 Hz over Modbus RTU, ros-
+// industrial robotiq issue 201), so a command is published only when its
+// byte changes, and at most every min_write_period. ROS-free; the
+// robotiq_adapter nodelet uses it.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +23,8 @@ struct RobotiqOptions
   int speed = 80;                // rSP: 30 + 80/255 x 220 = 100 mm/s, the model's opening speed
   int force = 10;                // rFR: near the 2F-140's lowest (10 N at 0), as the model assumes
   double min_write_period = 0.1; // s: at most 10 Hz
-  double resend_after = 1.0;     // s: a write the status does not echo (gACT, gPR) by then is written again
+  double resend_after = 1.0;     // s: a command the status does not echo (gPR) by then is written again
+  double activation_timeout = 10.0;  // s from the first status to an active gripper (robotiq_activation.h)
   double close_threshold = 0.003;  // m a request must lie below the fingers to be a closing
 };
 
@@ -44,6 +46,10 @@ std::optional<std::uint8_t> commandByte(double requested_opening, std::uint8_t p
 
 // gFLT in words (the 2F-85/2F-140 manual, section 4.4); "" for 0.
 std::string robotiqFaultText(std::uint8_t fault);
+// A major fault (0x0A and up): only a reset and a new activation (a rising
+// edge of rACT) clear it. The minor ones (0x05, 0x07, 0x08, 0x09) clear
+// themselves.
+bool robotiqFaultNeedsReset(std::uint8_t fault);
 
 // Whether a command byte goes out now: it differs from the last one written,
 // and the last write is at least min_write_period ago. A changed byte held
