@@ -174,7 +174,7 @@ install(TARGETS grasp_demo bench_world count_throws make_scene experiment bench_
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/send_goal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/send_goal.py scripts/preflight.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -247,6 +247,7 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/robot_lost_activation.test DEPENDENCIES test_robot)
     add_rostest(test/ros/robot_startup_fault.test DEPENDENCIES test_robot)
     add_rostest(test/ros/robot_startup_never_activates.test DEPENDENCIES test_robot)
+    add_rostest(test/ros/preflight.test DEPENDENCIES grasp_in_clutter_robotiq)
     add_rostest(test/ros/robot_faults.test DEPENDENCIES test_robot)
     add_rostest(test/ros/robot_lying_down.test DEPENDENCIES test_robot)
     add_rostest(test/ros/robot_static_table.test DEPENDENCIES test_robot)

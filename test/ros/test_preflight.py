@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""scripts/preflight.py against robot.launch over the emulated drivers
+(preflight.test): every check passes when all is well, and each fault
+injected through the emulator fails the check that names it."""
+import os
+import subprocess
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+from grasp_in_clutter.msg import WorldState
+from std_msgs.msg import Bool, Float64, Int8, String, UInt8
+
+PREFLIGHT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "preflight.py")
+
+
+def preflight():
+    """Its lines by check name: 'ok' or 'FAIL', and the exit code."""
+    out = subprocess.run([sys.executable, PREFLIGHT, "--listen", "2"], stdout=subprocess.PIPE,
+                         stderr=subprocess.STDOUT, text=True, timeout=60)
+    lines = {}
+    for line in out.stdout.splitlines():
+        verdict, _, rest = line.partition(" ")
+        if verdict in ("ok", "FAIL"):
+            lines[rest.strip()[:34].strip()] = (verdict, line)
+    return lines, out.returncode, out.stdout
+
+
+def wait_for(condition, timeout):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if condition():
+            return True
+        time.sleep(0.1)
+    return False
+
+
+class Preflight(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_preflight", anonymous=True)
+        cls.estop = rospy.Publisher("/e_stop", Bool, queue_size=1, latch=True)
+        # The stack is up once its world state has the robot tracked.
+        assert wait_for(lambda: not rospy.wait_for_message("/world_state", WorldState, 5.0).robot_stale, 60.0)
+
+    def expect_failed(self, check, inject, undo):
+        inject()
+        try:
+            self.assertTrue(wait_for(lambda: preflight()[0].get(check, ("?",))[0] == "FAIL", 30.0),
+                            "'%s' did not fail:\n%s" % (check, preflight()[2]))
+        finally:
+            undo()
+            time.sleep(1.0)
+            self.estop.publish(Bool(False))
+
+    def test_0_all_checks_pass_when_all_is_well(self):
+        # The gripper activates a few seconds after start-up.
+        ok = wait_for(lambda: preflight()[1] == 0, 60.0)
+        self.assertTrue(ok, preflight()[2])
+
+    def test_a_protective_stop(self):
+        pub = rospy.Publisher("/emulator/safety_mode", Int8, queue_size=1, latch=True)
+        self.expect_failed("UR safety mode", lambda: pub.publish(Int8(3)), lambda: pub.publish(Int8(1)))
+
+    def test_a_gripper_fault(self):
+        pub = rospy.Publisher("/emulator/robotiq_fault", UInt8, queue_size=1, latch=True)
+        self.expect_failed("gripper active", lambda: pub.publish(UInt8(0x0E)), lambda: pub.publish(UInt8(0)))
+
+    def test_an_occluded_body(self):
+        pub = rospy.Publisher("/sim_world/occlude", String, queue_size=1, latch=True)
+        self.expect_failed("mocap body 'object_3'", lambda: pub.publish(String("object_3")),
+                           lambda: pub.publish(String("")))
+
+    def test_an_arm_off_its_hold_pose(self):
+        pub = rospy.Publisher("/emulator/arm_drift", Float64, queue_size=1, latch=True)
+        self.expect_failed("arm at its hold pose", lambda: pub.publish(Float64(0.05)), lambda: pub.publish(Float64(0.0)))
+
+    def test_the_estop_pressed(self):
+        self.expect_failed("e-stop", lambda: self.estop.publish(Bool(True)), lambda: None)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("grasp_in_clutter", "preflight", Preflight)
