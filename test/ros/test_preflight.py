@@ -8,10 +8,18 @@ import sys
 import time
 import unittest
 
-import rospy
-import rostest
-from grasp_in_clutter.msg import WorldState
-from std_msgs.msg import Bool, Float64, Int8, String, UInt8
+# catkin's run_tests target runs this with the PYTHONPATH cached at configure
+# time, which lacks the devel spaces' own message packages: put every prefix's
+# on the path, here and for the preflight it starts.
+_paths = [os.path.join(p, "lib", "python3", "dist-packages") for p in os.environ.get("CMAKE_PREFIX_PATH", "").split(":")
+          if p]
+sys.path[1:1] = _paths
+os.environ["PYTHONPATH"] = ":".join(_paths + [os.environ.get("PYTHONPATH", "")])
+
+import rospy  # noqa: E402
+import rostest  # noqa: E402
+from grasp_in_clutter.msg import WorldState  # noqa: E402
+from std_msgs.msg import Bool, Float64, Int8, String, UInt8  # noqa: E402
 
 PREFLIGHT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "preflight.py")
 
