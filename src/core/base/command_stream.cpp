@@ -7,7 +7,7 @@ namespace gic
 
 void CommandStream::take(const StreamOrder& order)
 {
-  if (order.serial == order_.serial && order.kind == order_.kind)
+  if (order.serial == order_.serial)
   {
     order_.follow_up = order.follow_up;
     return;

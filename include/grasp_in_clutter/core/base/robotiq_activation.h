@@ -41,7 +41,6 @@ public:
   void onStatus(const RobotiqStatus& status, double now);
   Write write() const;
   bool active() const { return state_ == State::kActive; }
-  bool resetting() const { return state_ == State::kReset; }
   // Why the activation failed, naming the gripper's state; "" unless it did.
   const std::string& failure() const { return failure_; }
 
