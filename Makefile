@@ -13,7 +13,7 @@ BIN := $(BUILD)/devel/lib/grasp_in_clutter
 DEBIAN_PACKAGES := \
   ros-base-dev catkin ros-message-generation ros-message-runtime \
   libnodeletlib-dev libnodeletlib-tools pluginlib-dev \
-  libactionlib-dev python3-actionlib libtopic-tools-dev python3-diagnostic-msgs python3-sensor-msgs libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev \
+  libactionlib-dev python3-actionlib libtopic-tools-dev python3-diagnostic-msgs python3-sensor-msgs python3-tf2-msgs libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev \
   ros-geometry-msgs ros-std-msgs ros-visualization-msgs ros-nav-msgs ros-sensor-msgs \
   librostest-dev python3-rostest python3-roslaunch python3-rosmaster python3-rosnode python3-rostopic \
   libdiagnostic-updater-dev libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \

@@ -37,8 +37,10 @@
   <build_depend>robotiq_2f_gripper_control</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>  <!-- preflight.py reads /tf -->
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>tf2_msgs</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

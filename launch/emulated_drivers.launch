@@ -7,7 +7,9 @@
      latest command only, once a loop of about 0.46 s); the
      UR driver's /joint_states and robot_program_running; the Ridgeback's
      /cmd_vel (a body twist at base_link) and e-stop; and
-     /sim_world/ground_truth as in sim.launch.
+     /sim_world/ground_truth as in sim.launch. The mocap driver broadcasts
+     its own tf, world -> each rigid body, as its sample launch does
+     (mocap_tf:=false turns it off).
 
      roslaunch grasp_in_clutter emulated_drivers.launch seed:=3 uncertainty:=low
      rosrun grasp_in_clutter make_scene seed 3 level low out scene.yaml
@@ -27,6 +29,7 @@
   <arg name="scene" default="" doc="a scene file instead of the random scene 'seed'"/>
   <arg name="uncertainty" default="none" doc="none, low, medium or high: how far the world is from the planning scene"/>
   <arg name="mocap" default="optitrack" doc="optitrack (mocap_optitrack) or vrpn (vrpn_client_ros)"/>
+  <arg name="mocap_tf" default="true" doc="the mocap driver's own tf, world -> each rigid body's name (vrpn_client_ros's sample.launch broadcast_tf; mocap_optitrack's tf and child_frame_id)"/>
   <arg name="lying_down" default="" doc="fault: a body reported lying on its side"/>
   <arg name="motive_up_axis" default="y" doc="fault z: Motive streams Z-up and mocap_optitrack swaps y and z anyway"/>
   <arg name="robot_config" default="$(find grasp_in_clutter)/config/robot.yaml"/>
@@ -46,6 +49,7 @@
     <param name="uncertainty" value="$(arg uncertainty)"/>
     <param name="mocap_topic" value="mocap_node/{body}/pose" if="$(eval mocap == 'optitrack')"/>
     <param name="mocap_topic" value="vrpn_client_node/{body}/pose" if="$(eval mocap == 'vrpn')"/>
+    <param name="mocap_tf" value="$(arg mocap_tf)"/>
     <param name="lying_down" value="$(arg lying_down)"/>
     <param name="motive_up_axis" value="$(arg motive_up_axis)"/>
     <!-- The simulated gripper sits behind the emulated Robotiq driver. -->

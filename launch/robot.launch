@@ -21,6 +21,7 @@
   <arg name="overlap" default="true" doc="OR re-plans while the action runs (issue 10); false: the paper's blocking Alg. 2"/>
   <arg name="overlap_lead" default="" doc="s before an action's end its overlapped re-plan starts (a longer one is late); empty: replan.overlap_lead of config/planner.yaml"/>
   <!-- The lab's own config files, so that nothing in the package is edited. -->
+  <arg name="frame_prefix" default="gic/" doc="before the stack's tf frames (gic/table, gic/gripper, gic/&lt;object&gt;), apart from the drivers' frames named after the rigid bodies"/>
   <arg name="robot_config" default="$(find grasp_in_clutter)/config/robot.yaml" doc="the gripper's mount on the base and the base's limits"/>
   <arg name="mocap_config" default="$(find grasp_in_clutter)/config/mocap.yaml" doc="the rigid bodies and their timeouts"/>
   <arg name="planner_config" default="$(find grasp_in_clutter)/config/planner.yaml" doc="the planner's settings (every key optional)"/>
@@ -42,6 +43,7 @@
     <param name="world_config" value="$(arg world_config)"/>
     <param name="scene_file" value="$(arg scene)"/>
     <param name="position_noise" value="$(arg position_noise)"/>
+    <param name="frame_prefix" value="$(arg frame_prefix)"/>
     <param name="pose_topic" value="mocap_node/{body}/pose" if="$(eval mocap == 'optitrack')"/>
     <param name="pose_topic" value="vrpn_client_node/{body}/pose" if="$(eval mocap == 'vrpn')"/>
   </node>
@@ -77,6 +79,7 @@
     <param name="overlap" value="$(arg overlap)"/>
     <param name="overlap_lead" value="$(arg overlap_lead)" if="$(eval overlap_lead != '')"/>
     <param name="realtime_priority" value="$(arg realtime_priority)"/>
+    <param name="frame_prefix" value="$(arg frame_prefix)"/>
   </node>
   <node pkg="nodelet" type="nodelet" name="planner" args="standalone grasp_in_clutter/planner" output="screen"
         if="$(eval planner_machine == 'localhost')">
@@ -87,5 +90,6 @@
     <param name="overlap" value="$(arg overlap)"/>
     <param name="overlap_lead" value="$(arg overlap_lead)" if="$(eval overlap_lead != '')"/>
     <param name="realtime_priority" value="$(arg realtime_priority)"/>
+    <param name="frame_prefix" value="$(arg frame_prefix)"/>
   </node>
 </launch>

@@ -3,7 +3,9 @@
 object of the scene file, one for the base and one for the table, each with
 its Motive (Trackable) ID, publishing /mocap_node/<name>/pose in
 parent_frame_id as the state estimator expects (config/mocap.yaml names the
-base's and the table's bodies).
+base's and the table's bodies). Each body's child_frame_id is mocap/<name>:
+mocap_optitrack broadcasts it on tf (0.1.0 always, from 0.1.1 only with a
+`tf` key, which this leaves out), and the bare name may be a frame already.
 
     scripts/mocap_optitrack_config.py SCENE.yaml --ids ridgeback=1,table=2,target=3,object_1=4 \
         [--base ridgeback] [--table table] [--parent-frame world] > mocap_optitrack.yaml
@@ -51,7 +53,7 @@ def main():
         sys.exit("mocap_optitrack_config: %s not in %s (nor the base or the table)" % (", ".join(unknown), args.scene))
     if len(set(ids.values())) != len(ids):
         sys.exit("mocap_optitrack_config: two bodies share a Motive ID")
-    config = {"rigid_bodies": {str(ids[b]): {"pose": b + "/pose", "child_frame_id": b,
+    config = {"rigid_bodies": {str(ids[b]): {"pose": b + "/pose", "child_frame_id": "mocap/" + b,
                                              "parent_frame_id": args.parent_frame} for b in bodies},
               "optitrack_config": {"multicast_address": "239.255.42.99", "command_port": 1510,
                                    "data_port": 1511, "enable_optitrack": True}}

@@ -5,12 +5,13 @@ robot.launch up. One line per check, and with each failure what to fix:
   - each driver's topics, types and rates (mocap poses per rigid body, the UR
     driver's /joint_states and modes, the Robotiq driver's status, a base
     driver on /cmd_vel);
-  - the frames: every pose in the mocap frame robot.launch expects, and the
-    estimator's table frame in /world_state;
+  - the frames: every pose in one mocap frame, the estimator's table frame
+    in /world_state, and no tf frame with two parents (the drivers' frames
+    apart from the stack's gic/ ones);
   - every rigid body the planning scene names, tracked, upright and on the
     table (/world_state);
-  - the arm at its hold pose, its program running, its safety mode normal
-    and its robot mode running;
+  - the arm at its hold pose, its program running and not paused, its
+    safety mode normal and its robot mode running;
   - the gripper active (gSTA 3, no fault);
   - the e-stop released;
   - real time granted to the planner's command thread.
@@ -31,7 +32,8 @@ import rospy
 import rostopic
 from diagnostic_msgs.msg import DiagnosticArray
 from grasp_in_clutter.msg import WorldState
-from std_msgs.msg import Bool, String
+from std_msgs.msg import Bool, Float64, String
+from tf2_msgs.msg import TFMessage
 
 # What the drivers publish at the least, from their own documents: Motive
 # streams at 120 Hz by default, a CB3 UR5's driver at 125 Hz, the Robotiq
@@ -73,6 +75,24 @@ class Listener:
             if self.count < 2 or self.first_at is None:
                 return 0.0
             return (self.count - 1) / max(1e-3, until - self.first_at)
+
+
+class Parents:
+    """Every parent each tf frame is heard with, on /tf and /tf_static."""
+
+    def __init__(self):
+        self.lock = threading.Lock()
+        self.of = {}
+        self.subs = [rospy.Subscriber(t, TFMessage, self.on) for t in ("/tf", "/tf_static")]
+
+    def on(self, msg):
+        with self.lock:
+            for t in msg.transforms:
+                self.of.setdefault(t.child_frame_id.lstrip("/"), set()).add(t.header.frame_id.lstrip("/"))
+
+    def clashes(self):
+        with self.lock:
+            return {child: sorted(p) for child, p in self.of.items() if len(p) > 1}
 
 
 class Report:
@@ -125,6 +145,8 @@ def main():
     joints = Listener("/joint_states")
     modes = {name: Listener("/ur_hardware_interface/" + name) for name in
              ("robot_program_running", "safety_mode", "robot_mode")}
+    tf_parents = Parents()
+    speed_scaling = Listener("/speed_scaling_factor", Float64)
     robotiq = Listener("/Robotiq2FGripperRobotInput") if "/Robotiq2FGripperRobotInput" in types else None
 
     # The bodies the planning scene names come with the first world state.
@@ -170,6 +192,12 @@ def main():
     report.line(bool(table_frame), "world state frame", "/world_state in '%s'" % table_frame if table_frame else
                 "no /world_state", "start robot.launch (the state estimator)")
 
+    clashes = tf_parents.clashes()
+    report.line(not clashes, "tf frames", "; ".join("'%s' has parents %s" % (c, ", ".join("'%s'" % p for p in ps))
+                                                    for c, ps in sorted(clashes.items())) or "one parent each",
+                "two nodes publish that frame: rename the driver's (mocap_optitrack's child_frame_id), or give "
+                "robot.launch another frame_prefix:= (README, On the real robot)")
+
     # Bodies: tracked, upright, on the table.
     state = world.last
     if state is None:
@@ -204,6 +232,11 @@ def main():
                     "%s (%s)" % (table.get(mode, "unknown"), mode) if mode is not None else "not published",
                     "clear the stop on the pendant (unlock the protective stop, release the e-stop), power on and "
                     "brake-release the arm")
+    speed = speed_scaling.last
+    report.line(speed is not None and speed.data > 1e-3, "UR program not paused",
+                "speed_scaling_factor %.2f" % speed.data if speed is not None else "no /speed_scaling_factor",
+                "press play on the teach pendant, and the speed slider above 0" if speed is not None else
+                "start ur_robot_driver with its default controllers (speed_scaling_state_controller)")
     arm_status = next((s for name, s in list(statuses.items()) if name.endswith("arm hold")), None)
     report.line(arm_status is not None and arm_status.level == 0, "arm at its hold pose",
                 arm_status.message if arm_status else "no arm monitor diagnostics",

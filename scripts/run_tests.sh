@@ -11,6 +11,7 @@
 #   catkin_lint        catkin_lint finds no error
 #   catkin_workspace   the package builds with catkin_make in a workspace
 #   fuzz               5 s of libFuzzer on each harness (scene parser, world state) finds no crash
+#   mocap_optitrack_config  the driver config script: every body, frames apart from the names
 #   stop_mid_goal      robot.launch stopped mid-goal four ways: every node exits, none spins,
 #                      one thread real-time (scripts/stop_mid_goal_check.py)
 set -uo pipefail
@@ -56,6 +57,7 @@ check rviz_screenshot env BUILD="$(cd "$build" && pwd)" bash scripts/rviz_screen
 check catkin_lint catkin_lint -W0 .
 check catkin_workspace bash scripts/build_in_catkin_ws.sh
 check fuzz bash scripts/fuzz.sh 5
+check mocap_optitrack_config /usr/bin/python3 test/scripts/test_mocap_optitrack_config.py
 check stop_mid_goal bash -c "source '$build/devel/setup.bash' && /usr/bin/python3 scripts/stop_mid_goal_check.py"
 
 /usr/bin/python3 scripts/summarize_test_results.py "$results"

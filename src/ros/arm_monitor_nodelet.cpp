@@ -2,7 +2,8 @@
 // (arm_hold: the joints' hold pose and a tolerance) with its robot program
 // running, or the fixed gripper-in-base transform the whole stack uses is
 // wrong. It watches the UR driver's /joint_states, robot_program_running,
-// safety_mode and robot_mode (core/base/arm_hold.h; ros/ur_modes.h) and on a fault presses e_stop and says why on
+// safety_mode, robot_mode and speed_scaling_factor (core/base/arm_hold.h;
+// ros/ur_modes.h) and on a fault presses e_stop and says why on
 // e_stop_reason (latched): the base controller holds zero and the planner
 // ends the goal E_STOPPED with that reason. It presses again whenever the
 // e-stop is released while the fault lasts, and never releases it itself:
@@ -15,6 +16,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Bool.h>
+#include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <pluginlib/class_list_macros.hpp>
 
@@ -66,6 +68,12 @@ private:
         "safety_mode", 1, [this](const topic_tools::ShapeShifter::ConstPtr& m) { onMode(*m, kSafetyModeType); });
     robot_mode_sub_ = nh.subscribe<topic_tools::ShapeShifter>(
         "robot_mode", 1, [this](const topic_tools::ShapeShifter::ConstPtr& m) { onMode(*m, kRobotModeType); });
+    speed_sub_ = nh.subscribe<std_msgs::Float64>("speed_scaling_factor", 1,
+                                                 [this](const std_msgs::Float64::ConstPtr& m)
+                                                 {
+                                                   std::lock_guard<std::mutex> lock(mutex_);
+                                                   arm_->onSpeedScaling(m->data);
+                                                 });
     diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh);
     diagnostics_->setHardwareID("ur5");
     diagnostics_->add("arm hold", this, &ArmMonitorNodelet::diagnose);
@@ -131,7 +139,7 @@ private:
   double grace_until_ = 0.0;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   std::unique_ptr<EStopButton> estop_;
-  ros::Subscriber joints_sub_, program_sub_, safety_sub_, robot_mode_sub_;  // last, so destroyed first
+  ros::Subscriber joints_sub_, program_sub_, safety_sub_, robot_mode_sub_, speed_sub_;  // last, so destroyed first
   ros::Timer timer_;
 };
 

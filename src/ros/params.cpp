@@ -68,6 +68,20 @@ RobotiqOptions robotiqParams(const ros::NodeHandle& nh)
   return o;
 }
 
+StackFrames framesParam(const ros::NodeHandle& nh)
+{
+  StackFrames f;
+  f.prefix = param(nh, "frame_prefix", f.prefix);
+  if (f.prefix.empty())
+    throw std::invalid_argument("parameter " + nh.resolveName("frame_prefix") +
+                                " is empty: the stack's frames would take the rigid bodies' names, which the mocap "
+                                "drivers broadcast on tf");
+  if (f.prefix[0] == '/')
+    throw std::invalid_argument("parameter " + nh.resolveName("frame_prefix") + " '" + f.prefix +
+                                "' starts with '/', which tf2 rejects");
+  return f;
+}
+
 std::string bodyTopic(const std::string& format, const std::string& body)
 {
   const std::string key = "{body}";

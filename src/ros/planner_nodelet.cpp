@@ -66,7 +66,7 @@ private:
   {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    frame_ = param<std::string>(pnh, "table_frame", "table");
+    frame_ = framesParam(pnh).table();
     const std::string world_config = param<std::string>(pnh, "world_config", defaultConfigDir() + "/world.yaml");
     const std::string planner_config = param<std::string>(pnh, "planner_config", defaultConfigDir() + "/planner.yaml");
     const std::string scene_file = param<std::string>(pnh, "scene_file", "");

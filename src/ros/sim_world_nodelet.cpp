@@ -23,6 +23,7 @@
 #include <std_msgs/Int8.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
+#include <tf2_ros/transform_broadcaster.h>
 #include <pluginlib/class_list_macros.hpp>
 
 #include <atomic>
@@ -55,6 +56,12 @@ struct MocapEmulation
   std::string table_body;  // a rigid body on the table (its pivot at the table frame's origin)
   PivotOffsets pivots;
   PlanarPose2 base_link_in_body;
+  // The drivers' own tf, <frame> -> <body> with the pose they publish:
+  // vrpn_client_ros's sample.launch sets broadcast_tf (child: the tracker's
+  // name, vrpn_client_ros.cpp), mocap_optitrack broadcasts a body's
+  // child_frame_id (rigid_body_publisher.cpp; from 0.1.1 only with its `tf`
+  // key, mocap_config.cpp), which labs name after the body.
+  bool broadcast_tf = false;
   bool motive_z_up = false;  // fault: mocap_optitrack's Y-up swap applied to a Z-up stream
   std::string lying_down;    // fault: this body is reported turned a quarter turn about its x axis
 };
@@ -80,7 +87,7 @@ private:
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     mount_ = mountParam(pnh);
-    frame_ = param<std::string>(pnh, "table_frame", "table");
+    frame_ = framesParam(pnh).table();
     base_body_ = param<std::string>(pnh, "base_body", "ridgeback");
     cmd_timeout_ = positiveParam(pnh, "cmd_timeout", 0.25);
     mocap_noise_ = param(pnh, "mocap_noise", 0.0);
@@ -145,17 +152,22 @@ private:
     mocap_.base_link_in_body = planarParam(pnh, "base_link_in_body");
     mocap_.motive_z_up = param<std::string>(pnh, "motive_up_axis", "y") == "z";
     mocap_.lying_down = param<std::string>(pnh, "lying_down", "");
+    mocap_.broadcast_tf = param(pnh, "mocap_tf", false) && !mocap_.frame.empty();
   }
 
   // The UR driver's side (ur_robot_driver's hardware_interface.cpp): the
   // hold pose on /joint_states, and, latched under ur_hardware_interface/,
-  // robot_program_running, safety_mode and robot_mode. Beside it, as on the
+  // robot_program_running, safety_mode and robot_mode; and, with the joint
+  // states, speed_scaling_factor (its speed_scaling_state_controller, at the
+  // control loop's rate, ur5_controllers.yaml). Beside it, as on the
   // robot, the Ridgeback's wheel joints on /joint_states at 50 Hz from
   // another publisher. Faults: emulator/arm_drift (rad/s the first hold
   // joint drifts at; 0 puts it back), emulator/program_running,
   // emulator/safety_mode and emulator/robot_mode (the mode's number), and
   // emulator/arm_joint_states (false: the arm's joint states stop, as when
-  // its driver dies; the wheels' go on).
+  // its driver dies; the wheels' go on), and emulator/program_paused (true:
+  // the speed scaling falls to 0 and robot_program_running stays true, as
+  // pausing on the teach pendant does, controllers.md).
   void startArm(ros::NodeHandle& nh, const ros::NodeHandle& pnh)
   {
     joints_.name = param(pnh, "arm_hold/joints", std::vector<std::string>{});
@@ -183,6 +195,9 @@ private:
                                                { publishUrMode(safety_pub_, kSafetyModeType, m->data); });
     robot_mode_sub_ = nh.subscribe<std_msgs::Int8>("emulator/robot_mode", 1, [this](const std_msgs::Int8::ConstPtr& m)
                                                    { publishUrMode(robot_mode_pub_, kRobotModeType, m->data); });
+    speed_pub_ = nh.advertise<std_msgs::Float64>("speed_scaling_factor", 10);
+    paused_sub_ = nh.subscribe<std_msgs::Bool>("emulator/program_paused", 1,
+                                               [this](const std_msgs::Bool::ConstPtr& m) { paused_ = m->data; });
     arm_states_sub_ = nh.subscribe<std_msgs::Bool>("emulator/arm_joint_states", 1,
                                                    [this](const std_msgs::Bool::ConstPtr& m) { arm_states_ = m->data; });
     wheels_.name = {"front_left_wheel", "front_right_wheel", "rear_left_wheel", "rear_right_wheel"};
@@ -217,6 +232,9 @@ private:
     joints_.velocity.assign(hold_.size(), 0.0);
     joints_.velocity[0] = drift_rate_;
     joints_pub_.publish(joints_);
+    std_msgs::Float64 speed;
+    speed.data = paused_ ? 0.0 : 1.0;
+    speed_pub_.publish(speed);
   }
 
   bool load(const std::string& file, int seed, int other_objects, const std::string& uncertainty, std::string& problem)
@@ -346,6 +364,15 @@ private:
     msg.pose.orientation.y = p.orientation.y();
     msg.pose.orientation.z = p.orientation.z();
     pose_pubs_[body].publish(msg);
+    if (!mocap_.broadcast_tf) return;
+    geometry_msgs::TransformStamped t;
+    t.header = msg.header;
+    t.child_frame_id = body;
+    t.transform.translation.x = msg.pose.position.x;
+    t.transform.translation.y = msg.pose.position.y;
+    t.transform.translation.z = msg.pose.position.z;
+    t.transform.rotation = msg.pose.orientation;
+    driver_tf_.push_back(t);
   }
 
   double noise() { return noise_rng_.gaussian(0.0, mocap_noise_); }
@@ -369,10 +396,14 @@ private:
                  Eigen::Quaterniond(Eigen::AngleAxisd(base.theta, Eigen::Vector3d::UnitZ()))},
                 0.0, stamp);
     if (!mocap_.table_body.empty()) publishPose(mocap_.table_body, RigidPose{}, 0.0, stamp);
+    if (!driver_tf_.empty()) tf_.sendTransform(driver_tf_);
+    driver_tf_.clear();
   }
 
   GripperInBase mount_;
   MocapEmulation mocap_;
+  tf2_ros::TransformBroadcaster tf_;
+  std::vector<geometry_msgs::TransformStamped> driver_tf_;  // this publishMocap's, when broadcast_tf
   std::string frame_, base_body_;
   double cmd_timeout_ = 0.25, mocap_noise_ = 0.0;
   WorldOptions world_options_;
@@ -393,14 +424,15 @@ private:
   sensor_msgs::JointState joints_;  // the emulated UR driver's
   std::vector<double> hold_;
   double drift_ = 0.0, drift_rate_ = 0.0;
-  ros::Publisher joints_pub_, program_pub_, safety_pub_, robot_mode_pub_;
+  ros::Publisher joints_pub_, program_pub_, safety_pub_, robot_mode_pub_, speed_pub_;
+  std::atomic<bool> paused_{false};
   sensor_msgs::JointState wheels_;  // the Ridgeback's, beside the arm's
   std::atomic<bool> arm_states_{true};
   ros::WallTimer joints_timer_, wheels_timer_;
   std::set<std::string> occluded_;
   // After what their callbacks write, so destroyed before it.
   ros::Subscriber cmd_sub_, gripper_sub_, occlude_sub_, jam_sub_, estop_sub_, drift_sub_, program_sub_, safety_sub_,
-      robot_mode_sub_, arm_states_sub_;
+      robot_mode_sub_, arm_states_sub_, paused_sub_;
   ros::ServiceServer load_srv_;
   ros::WallTimer mocap_timer_;
   std::atomic<bool> running_{false};

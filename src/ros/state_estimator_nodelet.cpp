@@ -76,7 +76,8 @@ private:
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     mount_ = mountParam(pnh);
-    frame_ = param<std::string>(pnh, "table_frame", "table");
+    frames_ = framesParam(pnh);
+    frame_ = frames_.table();
     tracking_.timeout = positiveParam(pnh, "timeout", 0.25);
     tracking_.max_jump = positiveParam(pnh, "max_jump", 0.10);
     position_noise_ = param(pnh, "position_noise", 0.0);
@@ -218,8 +219,9 @@ private:
     std::string rejection;
     if (msg.header.frame_id != frame_ && !toTableFrame(msg.header.frame_id, pivot, rejection))
     {
-      // Quiet until the table's rigid body is first seen: the drivers start in any order.
-      if (table_body() && !table_body()->tracker.seen())
+      // Quiet until the table's frame is first found: the drivers start in
+      // any order, and the table's pose reaches our listener after the next.
+      if (table_body() && !table_frame_found_)
       {
         body.last_rejection = rejection;
         return;
@@ -278,6 +280,7 @@ private:
       const Eigen::Isometry3d t = tf2::transformToEigen(tf_buffer_->lookupTransform(frame_, frame, ros::Time(0)));
       pose.position = t * pose.position;
       pose.orientation = Eigen::Quaterniond(t.rotation()) * pose.orientation;
+      table_frame_found_ = true;
       return true;
     }
     catch (const tf2::TransformException& e)
@@ -359,7 +362,8 @@ private:
     broadcastFrames(msg.header, gripper, x);
   }
 
-  // tf: the gripper and every object in the table frame.
+  // tf: the gripper and every object in the table frame, under the stack's
+  // prefix (gic/table -> gic/target), apart from the drivers' frames.
   void broadcastFrames(const std_msgs::Header& header, const PlanarPose2& gripper, const WorldState& x)
   {
     std::vector<geometry_msgs::TransformStamped> transforms;
@@ -377,10 +381,10 @@ private:
       t.transform.rotation.z = q.z();
       transforms.push_back(t);
     };
-    frame("gripper", Eigen::Vector3d(gripper.x, gripper.y, 0.03),
+    frame(frames_.of("gripper"), Eigen::Vector3d(gripper.x, gripper.y, 0.03),
           Eigen::Quaterniond(Eigen::AngleAxisd(gripper.theta, Eigen::Vector3d::UnitZ())));
     for (int i = 0; i < model_->objectCount(); ++i)
-      frame(model_->scene().objects[i].name, x.objects[i].position, x.objects[i].orientation);
+      frame(frames_.of(model_->scene().objects[i].name), x.objects[i].position, x.objects[i].orientation);
     tf_.sendTransform(transforms);
   }
 
@@ -422,7 +426,9 @@ private:
   std::string pose_topic_, table_body_;
   PoseTrackerOptions tracking_;
   WorldOptions world_options_;
-  std::string frame_, robot_body_;
+  StackFrames frames_;
+  bool table_frame_found_ = false;  // a pose has been taken into it
+  std::string frame_, robot_body_;  // frame_: frames_.table()
   double position_noise_ = 0.0, opening_ = 0.0;
   bool opening_seen_ = false;
   std::shared_ptr<const WorldModel> model_;

@@ -81,7 +81,7 @@ private:
   {
     Body b;
     b.pub = nh.advertise<geometry_msgs::PoseStamped>("mocap_node/" + name + "/pose", 10);
-    b.nominal.header.frame_id = "table";
+    b.nominal.header.frame_id = "gic/table";  // the estimator's table frame (~frame_prefix gic/)
     b.nominal.pose.position.x = x;
     b.nominal.pose.position.y = y;
     b.nominal.pose.position.z = 0.025;
@@ -271,7 +271,7 @@ TEST(Mocap, APoseInAnotherFrameIsTransformedWithTf2)
   geometry_msgs::TransformStamped table;
   table.header.stamp = ros::Time::now();
   table.header.frame_id = "world";
-  table.child_frame_id = "table";
+  table.child_frame_id = "gic/table";
   table.transform.translation.x = 1.5;
   table.transform.translation.y = -2.0;
   table.transform.translation.z = 0.74;

@@ -5,6 +5,7 @@ injected through the emulator fails the check that names it."""
 import os
 import subprocess
 import sys
+import threading
 import time
 import unittest
 
@@ -19,7 +20,9 @@ os.environ["PYTHONPATH"] = ":".join(_paths + [os.environ.get("PYTHONPATH", "")])
 import rospy  # noqa: E402
 import rostest  # noqa: E402
 from grasp_in_clutter.msg import WorldState  # noqa: E402
+from geometry_msgs.msg import TransformStamped  # noqa: E402
 from std_msgs.msg import Bool, Float64, Int8, String, UInt8  # noqa: E402
+from tf2_msgs.msg import TFMessage  # noqa: E402
 
 PREFLIGHT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "preflight.py")
 
@@ -72,6 +75,10 @@ class Preflight(unittest.TestCase):
         pub = rospy.Publisher("/emulator/safety_mode", Int8, queue_size=1, latch=True)
         self.expect_failed("UR safety mode", lambda: pub.publish(Int8(3)), lambda: pub.publish(Int8(1)))
 
+    def test_a_paused_program(self):
+        pub = rospy.Publisher("/emulator/program_paused", Bool, queue_size=1, latch=True)
+        self.expect_failed("UR program not paused", lambda: pub.publish(Bool(True)), lambda: pub.publish(Bool(False)))
+
     def test_a_gripper_fault(self):
         pub = rospy.Publisher("/emulator/robotiq_fault", UInt8, queue_size=1, latch=True)
         self.expect_failed("gripper active", lambda: pub.publish(UInt8(0x0E)), lambda: pub.publish(UInt8(0)))
@@ -84,6 +91,22 @@ class Preflight(unittest.TestCase):
     def test_an_arm_off_its_hold_pose(self):
         pub = rospy.Publisher("/emulator/arm_drift", Float64, queue_size=1, latch=True)
         self.expect_failed("arm at its hold pose", lambda: pub.publish(Float64(0.05)), lambda: pub.publish(Float64(0.0)))
+
+    def test_a_frame_with_a_second_parent(self):
+        # Another node broadcasting the stack's gic/target under world.
+        pub = rospy.Publisher("/tf", TFMessage, queue_size=10)
+        stop = threading.Event()
+
+        def broadcast():
+            while not stop.wait(0.05):
+                t = TransformStamped()
+                t.header.stamp = rospy.Time.now()
+                t.header.frame_id, t.child_frame_id = "world", "gic/target"
+                t.transform.rotation.w = 1.0
+                pub.publish(TFMessage([t]))
+
+        thread = threading.Thread(target=broadcast)
+        self.expect_failed("tf frames", thread.start, lambda: (stop.set(), thread.join()))
 
     def test_the_estop_pressed(self):
         self.expect_failed("e-stop", lambda: self.estop.publish(Bool(True)), lambda: None)

@@ -13,10 +13,14 @@
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <std_msgs/UInt8.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
+#include <mutex>
+#include <set>
 #include <string>
 
 #include "rostest_main.h"
@@ -102,6 +106,40 @@ TEST(RobotLaunch, TheWorldStateIsTheGroundTruth)
       << "the estimator's world state never matched the ground truth";
 }
 
+// With the drivers broadcasting their own tf (world -> <rigid body>, as
+// emulated_drivers.launch's mocap_tf does by default), no frame has two
+// parents: the stack's frames hang off its table under its prefix.
+TEST(RobotLaunch, EveryFrameHasOneParent)
+{
+  std::mutex mutex;
+  std::map<std::string, std::set<std::string>> parents;  // child -> every parent heard
+  const auto take = [&](const tf2_msgs::TFMessage::ConstPtr& m)
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& t : m->transforms) parents[t.child_frame_id].insert(t.header.frame_id);
+  };
+  ros::Subscriber tf = rig->nh.subscribe<tf2_msgs::TFMessage>("/tf", 100, take);
+  ros::Subscriber tf_static = rig->nh.subscribe<tf2_msgs::TFMessage>("/tf_static", 10, take);
+  const auto heard = [&](const std::string& frame)
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    return parents.count(frame) > 0;
+  };
+  ASSERT_TRUE(rig->waitFor([&] { return heard("target") && heard("table") && heard("gic/target"); }, 30.0))
+      << "the drivers' frames (target, table) or the stack's (gic/target) never came on tf";
+  ros::WallDuration(1.0).sleep();  // a window of 120 mocap frames and 50 world states: every publisher heard
+  std::lock_guard<std::mutex> lock(mutex);
+  for (const auto& [child, of] : parents)
+  {
+    std::string names;
+    for (const std::string& p : of) names += " '" + p + "'";
+    EXPECT_EQ(of.size(), 1u) << "frame '" << child << "' has parents" << names;
+  }
+  EXPECT_EQ(parents["gic/target"], std::set<std::string>{"gic/table"});
+  EXPECT_EQ(parents["gic/gripper"], std::set<std::string>{"gic/table"});
+  EXPECT_EQ(parents["gic/table"], std::set<std::string>{"world"});
+}
+
 TEST(RobotLaunch, GraspsAndHoldsTheTarget)
 {
   ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
@@ -151,6 +189,20 @@ TEST(RobotLaunch, AProtectiveStopEndsTheGoalNamingIt)
   ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { safety.publish(mode); }, "PROTECTIVE_STOP"));
   mode.data = 1;
   safety.publish(mode);
+  ros::WallDuration(0.5).sleep();
+  ASSERT_NO_FATAL_FAILURE(release());
+}
+
+// Paused on the teach pendant, the program still runs for ur_robot_driver
+// (robot_program_running true); its speed scaling falls to 0.
+TEST(RobotLaunch, APausedProgramEndsTheGoalNamingIt)
+{
+  ros::Publisher paused = rig->nh.advertise<std_msgs::Bool>("emulator/program_paused", 1, true);
+  std_msgs::Bool m;
+  m.data = true;
+  ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { paused.publish(m); }, "paused"));
+  m.data = false;
+  paused.publish(m);
   ros::WallDuration(0.5).sleep();
   ASSERT_NO_FATAL_FAILURE(release());
 }

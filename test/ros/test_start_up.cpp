@@ -122,6 +122,15 @@ TEST(StartUp, ParameterOfTheWrongTypeIsNamed)
                                              {"/estimator_bad_type/timeout", "type"}));
 }
 
+// An empty prefix would give the stack's frames the rigid bodies' names,
+// which the mocap drivers broadcast: two parents for each.
+TEST(StartUp, AnEmptyFramePrefixIsRefusedNamingIt)
+{
+  ros::param::set("/estimator_no_prefix/frame_prefix", std::string(""));
+  ASSERT_NO_FATAL_FAILURE(expectStartRefused("estimator_no_prefix", "grasp_in_clutter/state_estimator",
+                                             {"/estimator_no_prefix/frame_prefix", "rigid bodies' names"}));
+}
+
 }  // namespace
 
 int main(int argc, char** argv)

@@ -62,6 +62,21 @@ PivotOffsets pivotParams(const ros::NodeHandle& nh);
 // min_write_period, resend_after, close_threshold} of config/robot.yaml, validated.
 RobotiqOptions robotiqParams(const ros::NodeHandle& nh);
 
+// The stack's tf frames: `~frame_prefix` (default "gic/") before "table",
+// "gripper" and each object's name. The mocap drivers broadcast frames under
+// the rigid bodies' own names (mocap_optitrack's child_frame_id,
+// vrpn_client_ros's tracker name), so ours must not be those names.
+struct StackFrames
+{
+  std::string prefix = "gic/";
+  std::string table() const { return prefix + "table"; }
+  std::string of(const std::string& name) const { return prefix + name; }
+};
+
+// ~frame_prefix, validated: not empty (the frames would be the rigid bodies'
+// names), no leading '/' (tf2 rejects it).
+StackFrames framesParam(const ros::NodeHandle& nh);
+
 // A rigid body's pose topic: `format` with {body} replaced
 // (mocap_node/{body}/pose for mocap_optitrack, vrpn_client_node/{body}/pose
 // for vrpn_client_ros).

@@ -52,6 +52,11 @@ void ArmHold::onRobotMode(int mode)
   robot_mode_ = mode;
 }
 
+void ArmHold::onSpeedScaling(double factor)
+{
+  speed_scaling_ = factor;
+}
+
 namespace
 {
 
@@ -92,6 +97,9 @@ std::optional<std::string> ArmHold::fault(double now, bool count_silence) const
   if (program_at_ && !program_running_)
     return std::string("the UR robot program is not running (a protective stop or a halt)");
   if (!program_at_ && count_silence) return std::string("no robot_program_running from the UR driver yet");
+  // Not above 0 (NaN included): the program is paused, or the slider at 0.
+  if (speed_scaling_ && !(*speed_scaling_ > 1e-3))
+    return std::string("the UR robot program is paused (speed_scaling_factor 0): press play on the teach pendant");
   const bool joints_silent = !joints_at_ || now - *joints_at_ > options_.timeout;
   if (joints_silent)
   {

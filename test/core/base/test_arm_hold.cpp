@@ -120,6 +120,27 @@ TEST(ArmHold, TheSafetyAndRobotModesNameAStop)
   EXPECT_NE(f->find("POWER_OFF"), std::string::npos) << *f;
 }
 
+// Paused, the program still runs (robot_program_running true) but the speed
+// scaling is 0; any slowdown above 0 still holds.
+TEST(ArmHold, APausedProgramIsAFaultNamingIt)
+{
+  ArmHold arm(twoJoints());
+  arm.onProgramRunning(true, 0.0);
+  arm.onJointStates({"shoulder_lift_joint", "elbow_joint"}, {-1.2, 1.5}, 0.0);
+  EXPECT_EQ(arm.fault(0.1), std::nullopt) << "never heard is no fault";
+  arm.onSpeedScaling(0.3);
+  EXPECT_EQ(arm.fault(0.1), std::nullopt);
+  for (const double paused : {0.0, std::numeric_limits<double>::quiet_NaN()})
+  {
+    arm.onSpeedScaling(paused);
+    const auto f = arm.fault(0.1);
+    ASSERT_TRUE(f) << paused;
+    EXPECT_NE(f->find("paused"), std::string::npos) << *f;
+  }
+  arm.onSpeedScaling(1.0);
+  EXPECT_EQ(arm.fault(0.1), std::nullopt);
+}
+
 TEST(ArmHold, AJointNeverReportedIsAFault)
 {
   ArmHold arm(twoJoints());

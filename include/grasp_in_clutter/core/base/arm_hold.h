@@ -1,6 +1,6 @@
 // Whether the UR5 still holds the gripper where the planner assumes it: the
 // joints at the configured hold pose, within a tolerance, and the robot
-// program running. A protective stop, an arm nudged away or a driver gone
+// program running and not paused. A protective stop, an arm nudged away or a driver gone
 // quiet all make the fixed gripper-in-base transform wrong, so the planner
 // must not go on. ROS-free; the arm_monitor nodelet feeds it /joint_states
 // and the UR driver's robot_program_running, safety_mode and robot_mode.
@@ -37,6 +37,11 @@ public:
   // driver that does not publish them still has robot_program_running).
   void onSafetyMode(int mode);
   void onRobotMode(int mode);
+  // The driver's speed_scaling_factor (std_msgs/Float64, 125 Hz): the speed
+  // slider times the robot's own scaling, which pausing the program brings
+  // to 0 while robot_program_running stays true (ur_robot_driver's
+  // controllers.md). 0 is a fault; never heard is none.
+  void onSpeedScaling(double factor);
 
   // Why the arm does not hold the gripper, naming the joint or the program;
   // nothing when it does. With count_silence false, messages not heard yet
@@ -50,6 +55,7 @@ private:
   std::optional<double> joints_at_, program_at_;
   bool program_running_ = false;
   std::optional<int> safety_mode_, robot_mode_;
+  std::optional<double> speed_scaling_;
 };
 
 }  // namespace gic
