@@ -244,8 +244,15 @@ void graspWithoutPausing(GraspInClutterResult& r, int seed = 3, StreamStats* sta
   EXPECT_LT(s.largest_gap, 0.1) << "at " << s.where << ", over " << s.commands << " commands and " << r.replans
                                 << " re-plans (" << r.late_replans << " late)";
   EXPECT_EQ(s.zeros, 0) << "the first at " << s.first_zero;
+  // The base controller's /cmd_vel over the same span (its 50 Hz timer, at
+  // normal priority); the Ridgeback's own controller zeroes a twist older
+  // than 0.25 s (sim_world's cmd_timeout).
+  const size_t first = firstMove(commands);
+  const double twist_gap =
+      first < commands.size() ? rig->largestTwistGap(commands[first].arrived, commands.back().arrived) : 0.0;
+  EXPECT_LT(twist_gap, 0.25) << "/cmd_vel paused for longer than the base driver's timeout";
   std::cout << "command stream: largest gap " << s.largest_gap << " s (at " << s.where << ") over " << s.commands << " commands (" << s.zeros
-            << " zero), " << r.replans << " re-plans (" << r.late_replans << " late, " << r.fresh_plans
+            << " zero), /cmd_vel largest gap " << twist_gap << " s, " << r.replans << " re-plans (" << r.late_replans << " late, " << r.fresh_plans
             << " fresh), goal to result " << wall << " s wall" << std::endl;
   if (stats) *stats = s;
 }

@@ -174,6 +174,23 @@ public:
     return t.at > since && t.vx == 0.0 && t.vy == 0.0 && t.wz == 0.0;
   }
 
+  // The largest gap between twists on /cmd_vel (the base controller's
+  // output) that arrived in [from, to]; 0 with fewer than two. The last 2000
+  // (40 s at 50 Hz) are kept.
+  double largestTwistGap(ros::WallTime from, ros::WallTime to)
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    double gap = 0.0;
+    const Twist* before = nullptr;
+    for (const Twist& t : twists)
+    {
+      if (t.at < from || t.at > to) continue;
+      if (before) gap = std::max(gap, (t.at - before->at).toSec());
+      before = &t;
+    }
+    return gap;
+  }
+
   // Sends an OR goal for the target on `c`; true once its feedback reports
   // `phase` with at least `actions` executed actions.
   bool sendGoalUntil(Client& c, const std::string& phase, unsigned actions)
