@@ -93,10 +93,12 @@ public:
       grasp_in_clutter::LoadScene srv;
       srv.request.seed = seed;
       srv.request.uncertainty = uncertainty;
+      // Waited for: on a loaded machine a node may still be starting.
+      if (!ros::service::waitForService(service, ros::Duration(30.0))) return service + ": not advertised in 30 s";
       if (!ros::service::call(service, srv)) return service + ": the call failed";
       if (!srv.response.success) return service + ": " + srv.response.message;
     }
-    if (!waitFor([this] { return inStep(); }, 5.0)) return "the estimator never reported the new scene";
+    if (!waitFor([this] { return inStep(); }, 30.0)) return "the estimator never reported the new scene in 30 s";
     return "";
   }
 
