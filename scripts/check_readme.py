@@ -126,8 +126,8 @@ SHORT_FORMS = [
      "--ids ridgeback=1,table=2,target=3,object_1=4"),
     ("/usr/bin/python3 scripts/run_ablation.py docs/results/ablation --table",
      "/usr/bin/python3 scripts/run_ablation.py docs/results/ablation --table"),
-    ("/usr/bin/python3 scripts/compare_levers.py",
-     "/usr/bin/python3 scripts/compare_levers.py docs/results/results.csv "
+    ("/usr/bin/python3 scripts/analysis/compare_levers.py",
+     "/usr/bin/python3 scripts/analysis/compare_levers.py docs/results/results.csv "
      "backoff_clear=docs/results/levers/backoff_clear_OR.csv"),
 ]
 NOT_RUN = {

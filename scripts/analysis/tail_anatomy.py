@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Where OR's extra actions go, from a study's traces (experiment --trace DIR).
 
-    scripts/tail_anatomy.py STUDY.csv TRACE_DIR [--levels medium,high] [--top N]
+    scripts/analysis/tail_anatomy.py STUDY.csv TRACE_DIR [--levels medium,high] [--top N]
 
 For every scene and level that both planners succeeded in, each traced
 run's executed actions are split into back-offs (straight back along the

@@ -3,7 +3,7 @@
 docs/results/results.csv) beside runs of the same scenes with one
 lever changed (docs/results/levers/*.csv), as a markdown table.
 
-    scripts/compare_levers.py BASE.csv NAME=RUNS.csv [NAME=...] [--planner OR] [--levels none,low,medium,high]
+    scripts/analysis/compare_levers.py BASE.csv NAME=RUNS.csv [NAME=...] [--planner OR] [--levels none,low,medium,high]
 
 Only the runs of the planner that every file has are compared, level by
 level; every column counts runs. Success is the paper's; held: the closed

@@ -3,7 +3,7 @@
 against OR overlapped (docs/results/overlap/*.csv) on the same scenes, as a
 markdown table.
 
-    scripts/compare_overlap.py BLOCKING.csv NAME=OVERLAPPED.csv [NAME=...] [--levels medium,high]
+    scripts/analysis/compare_overlap.py BLOCKING.csv NAME=OVERLAPPED.csv [NAME=...] [--levels medium,high]
 
 Only the OR runs of each level that every file has are compared. Success is
 the paper's; held is of the successes; re-plans per run are means; elapsed

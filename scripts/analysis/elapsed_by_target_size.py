@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """OR and NR by how far the planning world's target is from the true size.
 
-    scripts/elapsed_by_target_size.py STUDY.csv [STUDY.csv ...] [--levels medium,high]
+    scripts/analysis/elapsed_by_target_size.py STUDY.csv [STUDY.csv ...] [--levels medium,high]
         [--make-scene build/devel/lib/grasp_in_clutter/make_scene]
 
 For each run's scene and level, `make_scene --seed N --level L` gives the
@@ -22,7 +22,7 @@ import tempfile
 
 import yaml
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # scripts/analysis/ -> root
 BINS = (("under -1 cm", lambda e: e < -0.01), ("-1 to +1 cm", lambda e: -0.01 <= e <= 0.01),
         ("over +1 cm", lambda e: e > 0.01))
 
