@@ -62,7 +62,7 @@ inline std::string optionsText(const PlannerOptions& o)
       << "\nfeasibility.backoff_follow_speed: " << f.backoff_follow_speed
       << "\nfeasibility.backoff_plan_overrun_max: " << f.backoff_plan_overrun_max
       << "\nfeasibility.backoff_clear_distance: " << f.backoff_clear_distance
-      << "\nfeasibility.stuck_replans: " << f.stuck_replans
+      << "\nfeasibility.stuck_replans: " << f.stuck_replans << "\nfeasibility.stuck_progress: " << f.stuck_progress
       << "\nfeasibility.clear_before_target: " << f.clear_before_target
       << "\nfeasibility.clear_reach: " << f.clear_reach << "\n";
   const PbstoOptions& p = o.pbsto;
@@ -73,7 +73,7 @@ inline std::string optionsText(const PlannerOptions& o)
       << "\npbsto.threads: " << p.threads << "\npbsto.freeze_margin: " << p.freeze_margin << "\n";
   const ReplanOptions& r = o.replan;
   out << "replan.many_iterations: " << r.many_iterations << "\nreplan.few_iterations: " << r.few_iterations
-      << "\nreplan.fresh_line: " << r.fresh_line
+      << "\nreplan.fresh_line: " << r.fresh_line << "\nreplan.fresh_line_avoids_failed: " << r.fresh_line_avoids_failed
       << "\nreplan.state_deviation_threshold: " << r.state_deviation_threshold
       << "\nreplan.initial_actions: " << r.initial_actions << "\nreplan.initial_speed: " << r.initial_speed
       << "\nreplan.time_limit: " << r.time_limit << "\nreplan.close_duration: " << r.close_duration

@@ -8,15 +8,14 @@
 namespace gic
 {
 
-namespace
-{
-
-// The straight line's arrival heading: from the gripper at the target.
 double bearingToTarget(const WorldState& x, int target)
 {
   const Eigen::Vector2d to_target = x.objects[target].position.head<2>() - x.robot.head<2>();
   return std::atan2(to_target.y(), to_target.x());
 }
+
+namespace
+{
 
 // The arrival angles from `bearing` that a plan afresh offers: the straight
 // line's (0) and each path's, less the straight line when `skip_straight`

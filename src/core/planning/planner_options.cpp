@@ -133,6 +133,7 @@ void readFeasibility(const YamlFields& doc, FeasibilityOptions& f)
   s.nonNegative("backoff_plan_overrun_max", f.backoff_plan_overrun_max);
   s.nonNegative("backoff_clear_distance", f.backoff_clear_distance);
   s.atLeast("stuck_replans", f.stuck_replans, 0);
+  s.nonNegative("stuck_progress", f.stuck_progress);
   s.flag("clear_before_target", f.clear_before_target);
   s.nonNegative("clear_reach", f.clear_reach);
   s.finish();
@@ -172,6 +173,7 @@ void readReplan(const YamlFields& doc, ReplanOptions& r, double control_duration
   s.atLeast("many_iterations", r.many_iterations, 0);
   s.atLeast("few_iterations", r.few_iterations, 0);
   s.flag("fresh_line", r.fresh_line);
+  s.flag("fresh_line_avoids_failed", r.fresh_line_avoids_failed);
   s.nonNegative("state_deviation_threshold", r.state_deviation_threshold);
   s.atLeast("initial_actions", r.initial_actions, 1);
   s.positive("initial_speed", r.initial_speed);

@@ -64,11 +64,16 @@ std::vector<Control> warmStart(const Pbsto& planner, const Trajectory& p)
   return warm;
 }
 
-// Ours (replan.fresh_line): line 12's candidates beside the warm start.
-std::vector<std::vector<Control>> replanAlternatives(const Pbsto& planner, const WorldState& x)
+// Ours (replan.fresh_line): line 12's candidates beside the warm start; with
+// replan.fresh_line_avoids_failed, none while the straight line would arrive
+// at a side that met clutter.
+std::vector<std::vector<Control>> replanAlternatives(const Pbsto& planner, const WorldState& x,
+                                                     const FailedApproaches& failed)
 {
-  if (!planner.options().replan.fresh_line) return {};
-  return {initialLine(planner.model(), x, planner.cost().target(), planner.options())};
+  const ReplanOptions& r = planner.options().replan;
+  const int target = planner.cost().target();
+  if (!r.fresh_line || (r.fresh_line_avoids_failed && failed.blocks(bearingToTarget(x, target)))) return {};
+  return {initialLine(planner.model(), x, target, planner.options())};
 }
 
 // Ours (replan.overlap): what happened in one action re-planned while it ran.
@@ -190,7 +195,7 @@ private:
           [&]
           {
             return planner_.optimize(*step.predicted, warmStart(planner_, p), r.few_iterations, nextSeed(),
-                                     replanAlternatives(planner_, *step.predicted));
+                                     replanAlternatives(planner_, *step.predicted, failed_));
           },
           lead);
       step.late = !step.replan;
@@ -232,7 +237,7 @@ private:
     if (auto end = tracker_.checkBudget()) return end;
     plan_ = tracker_.timePlanning([&] {  // lines 11-12 (ours: a fresh straight line beside the warm start)
       return planner_.optimize(now, warmStart(planner_, plan_.plan), o_.replan.few_iterations, nextSeed(),
-                               replanAlternatives(planner_, now));
+                               replanAlternatives(planner_, now, failed_));
     });
     countStuck();
     return std::nullopt;
@@ -256,13 +261,23 @@ private:
   }
 
   // Ours (feasibility.stuck_replans), after each line-12 re-plan: too many in
-  // a row whose plan misses the goal, and OR backs off and plans afresh.
+  // a row whose plan misses the goal, and OR backs off and plans afresh;
+  // with feasibility.stuck_progress, only if the grasp point came no nearer
+  // the target over them.
   void countStuck()
   {
-    stuck_ = planner_.graspReady(plan_.plan.states.back()) ? 0 : stuck_ + 1;
+    if (planner_.graspReady(plan_.plan.states.back()))
+    {
+      stuck_ = 0;
+      return;
+    }
+    const double distance = planner_.cost().goalDistance(tracker_.current());
+    if (stuck_++ == 0) stuck_from_ = distance;
     const int patience = o_.feasibility.stuck_replans;
     if (patience <= 0 || stuck_ < patience) return;
     stuck_ = 0;
+    const double progress = o_.feasibility.stuck_progress;
+    if (progress > 0.0 && stuck_from_ - distance > progress) return;  // on its way: count again
     backOffFor(BackOffReason::kStuck);
   }
 
@@ -349,6 +364,7 @@ private:
   BackOffReason reason_ = BackOffReason::kUnsafe;  // and why
   bool skip_straight_ = false;  // ours: that plan leaves the straight line out
   int stuck_ = 0;               // re-plans in a row whose plan does not reach the goal
+  double stuck_from_ = 0.0;     // the grasp point's distance to the target at the first of them
   int missed_in_a_row_ = 0;     // overlapped predictions in a row that did not hold
 };
 

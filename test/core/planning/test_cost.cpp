@@ -225,6 +225,7 @@ TEST(PlannerOptionsFile, BadValuesAndUnknownKeysAreNamed)
                   {bad, "approach.avoid_failed_deg", "[0, 90)"});
   expectRefused("approach: {prefer_clear: often}", {bad, "approach.prefer_clear", "true or false"});
   expectRefused("feasibility: {clear_reach: -0.1}", {bad, "feasibility.clear_reach", "negative"});
+  expectRefused("feasibility: {stuck_progress: -0.01}", {bad, "feasibility.stuck_progress", "negative"});
   expectRefused("pbsto: {update: sometimes}", {bad, "pbsto.update", "best or weighted"});
   expectRefused("pbsto: {noise_scale: [1, 1]}", {bad, "pbsto.noise_scale", "4 numbers"});
   expectRefused("replan: {close_rate: 0.1}", {bad, "replan.close_rate", "negative"});

@@ -307,6 +307,33 @@ TEST(OnlineReplanning, BacksOffWhenStuckOnlyWhenAsked)
   }
 }
 
+// feasibility.stuck_progress: the same slow line gets 2 mm nearer the target
+// every action, so over 3 re-plans it makes about 4 mm of progress. Asked
+// for less than that it is on its way and never backs off; asked for more,
+// it is stuck and backs off as without the lever.
+TEST(OnlineReplanning, DoesNotBackOffWhenStuckWhileItGetsNearer)
+{
+  for (double progress : {0.001, 0.05})
+  {
+    PlannerOptions o = slowLineOnly(12.0);
+    o.feasibility.stuck_replans = 3;
+    o.feasibility.stuck_progress = progress;
+    o.feasibility.backoff_clear_distance = 0.0;
+    Rig s(twoObjects(), o);
+    int backoffs = 0;
+    RunHooks hooks;
+    hooks.on_step = [&](const Control& u, const WorldState&)
+    { backoffs += std::abs(u[kRobotY] + o.feasibility.backoff_distance) < 1e-9; };
+    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+    EXPECT_EQ(r.outcome, Outcome::kTimedOut) << r.message;
+    ASSERT_GE(r.replans, 6) << r.message;
+    if (progress < 0.004)
+      EXPECT_EQ(backoffs, 0) << "stuck_progress " << progress;
+    else
+      EXPECT_GE(backoffs, 1) << "stuck_progress " << progress;
+  }
+}
+
 // replan.fresh_line, both positions: with no iterations and no samples a
 // re-plan rolls out its candidates only, the warm start (line 11) and, when
 // asked, a fresh straight line from the observed state beside it. The
@@ -539,6 +566,42 @@ TEST(Replanning, GoesThroughTheClutterOnceEverySideHasFailedOnlyWhenAsked)
         EXPECT_GE(c.backoffs, 2) << name << ": " << c.message;
       }
     }
+}
+
+// replan.fresh_line_avoids_failed, both positions: OR meets the box before
+// the target head on, backs off and plans afresh from the one approach path
+// (60 degrees). The re-plan after that path's first action is from nearly
+// where the back-off ended, so the straight line from there would arrive at
+// the heading that failed: on, it is left out (the warm start alone, one
+// rollout) and the path goes round the box; off, it is rolled out beside the
+// warm start (two), wins, and meets the box again.
+TEST(OnlineReplanning, LeavesOutTheFreshLineTowardAFailedSideOnlyWhenAsked)
+{
+  for (bool avoid : {false, true})
+  {
+    PlannerOptions o = straightLineOnly(true, 20.0);
+    o.approach.angles = {radians(60)};
+    o.approach.avoid_failed = radians(20);
+    o.replan.fresh_line_avoids_failed = avoid;
+    o.pbsto.min_steps = 50;  // fewer actions left than this: OR re-plans after every action
+    Rig s(test::boxBeforeTheTarget(), o);
+    int backoffs = 0;
+    RunHooks hooks;
+    hooks.on_step = [&](const Control& u, const WorldState&) { backoffs += isBackOff(u, o); };
+    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+    const std::string name = avoid ? "on" : "off";
+    const auto fresh = std::find(r.replan_fresh.begin(), r.replan_fresh.end(), true);
+    ASSERT_NE(fresh, r.replan_fresh.end()) << name << ": no back-off and fresh plan: " << r.message;
+    const size_t next = static_cast<size_t>(fresh - r.replan_fresh.begin()) + 1;
+    ASSERT_LT(next, r.replan_rollouts.size()) << name << ": no re-plan after the fresh plan: " << r.message;
+    EXPECT_FALSE(r.replan_fresh[next]) << name;
+    EXPECT_EQ(r.replan_rollouts[next], avoid ? 1 : 2) << name;
+    // Off, that line drives into the box again from the side just left.
+    if (avoid)
+      EXPECT_EQ(backoffs, 2) << name << ": " << r.message;
+    else
+      EXPECT_GE(backoffs, 3) << name << ": " << r.message;
+  }
 }
 
 // An overlapped action runs in three parts (to the window, to the lead

@@ -75,6 +75,9 @@ struct FreshStart
 FreshStart freshStart(const WorldModel& model, const WorldState& x, int target, const PlannerOptions& o,
                       bool skip_straight, FailedApproaches& failed);
 
+// The straight line's arrival heading: from the gripper at the target.
+double bearingToTarget(const WorldState& x, int target);
+
 // The paper's straight line: replan.initial_actions at replan.initial_speed.
 std::vector<Control> initialLine(const WorldModel& model, const WorldState& x, int target, const PlannerOptions& o);
 

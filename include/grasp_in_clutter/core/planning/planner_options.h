@@ -77,6 +77,10 @@ struct ReplanOptions
   // out beside line 11's warm start and replaces it when cheaper. false: the
   // paper's line 12, the warm start alone.
   bool fresh_line = true;
+  // Ours (lever): that line is left out while it would arrive at a heading
+  // the run backed off from clutter at (approach.avoid_failed_deg), as a plan
+  // made afresh leaves it out. false: rolled out whatever its heading.
+  bool fresh_line_avoids_failed = false;
   double state_deviation_threshold = 0.5;  // SD_thresh
   int initial_actions = 6;                 // the initial straight line
   double initial_speed = 0.04;             // m/s
@@ -136,6 +140,10 @@ struct FeasibilityOptions
   // Lever, OR: after this many re-plans in a row whose plan does not reach
   // the goal, back off and plan afresh. 0: off.
   int stuck_replans = 10;
+  // Lever: those re-plans count as stuck only if the grasp point came no
+  // nearer the target than this over them [m]; nearer, the count starts
+  // again, so that a gripper walking back from afar is not stuck. 0: off.
+  double stuck_progress = 0.0;
   // Lever: when another object is between the fingers in line before the
   // target (WorldModel::clutterBeforeObject), back off past it and plan
   // afresh without the straight line; OR checks after every action, NR
