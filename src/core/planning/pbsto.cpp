@@ -226,7 +226,10 @@ void Pbsto::rollOutSample(int k, const Batch& batch, const Snapshot& start, std:
 // reached the goal (it is returned at once, lines 8-9).
 void Pbsto::rollOutWeightedMean(const Batch& batch, const Snapshot& start, int worker)
 {
-  if (std::find(cut_.begin(), cut_.begin() + batch.samples, 1) != cut_.begin() + batch.samples) return;
+  // With robust rollouts a sample at the goal may yet be rejected.
+  if (robust_models_.empty() &&
+      std::find(cut_.begin(), cut_.begin() + batch.samples, 1) != cut_.begin() + batch.samples)
+    return;
   if (!weightedMean(batch.samples)) return;
   weighted_cut_ = rollout(*worlds_[worker], start, weighted_, true);
   weighted_rolled_ = true;
@@ -267,6 +270,12 @@ void Pbsto::countWork(const Batch& batch, PbstoResult& result) const
 void Pbsto::keepCheapestOfLine1(const Batch& batch, PbstoResult& result)
 {
   if (!result.plan.stable) ++result.unstable_rollouts, result.last_problem = result.plan.problem;
+  if (!robust_models_.empty())
+  {
+    std::vector<Trajectory*> line1{&result.plan};
+    for (int a = 0; a + 1 < batch.line1; ++a) line1.push_back(&alternatives_[a]);
+    scoreRobustly(line1, result);
+  }
   for (int a = 0; a + 1 < batch.line1; ++a)
     if (alternatives_[a].stable && alternatives_[a].cost < result.plan.cost) std::swap(result.plan, alternatives_[a]);
 }
@@ -276,6 +285,7 @@ void Pbsto::keepCheapestOfLine1(const Batch& batch, PbstoResult& result)
 // sample (-1: none), and the weighted mean, if cheaper, takes its place.
 bool Pbsto::returnSampleAtGoal(const Batch& batch, PbstoResult& result, int& best)
 {
+  const bool robust = !robust_models_.empty();
   const auto returnPlan = [&](Trajectory& reached)
   {
     std::swap(result.plan, reached);
@@ -283,7 +293,16 @@ bool Pbsto::returnSampleAtGoal(const Batch& batch, PbstoResult& result, int& bes
     result.safe = true;
     return true;
   };
+  // Robust rollouts: the first of the goal-reaching ones still finite once re-scored.
+  const auto returnFirstRobust = [&](const std::vector<Trajectory*>& reached)
+  {
+    scoreRobustly(reached, result);
+    for (Trajectory* t : reached)
+      if (std::isfinite(t->cost)) return returnPlan(*t);
+    return false;
+  };
   best = -1;
+  std::vector<Trajectory*> reached;
   for (int k = 0; k < batch.samples; ++k)
   {
     if (!samples_[k].stable)
@@ -292,13 +311,101 @@ bool Pbsto::returnSampleAtGoal(const Batch& batch, PbstoResult& result, int& bes
       result.last_problem = samples_[k].problem;
       continue;
     }
-    if (cut_[k]) return returnPlan(samples_[k]);
+    if (cut_[k])
+    {
+      if (!robust) return returnPlan(samples_[k]);
+      reached.push_back(&samples_[k]);
+      continue;
+    }
     if (best < 0 || samples_[k].cost < samples_[best].cost) best = k;
   }
+  if (!reached.empty() && returnFirstRobust(reached)) return true;
   if (!weighted_rolled_ || best < 0) return false;
-  if (weighted_cut_) return returnPlan(weighted_);
+  if (weighted_cut_) return robust ? returnFirstRobust({&weighted_}) : returnPlan(weighted_);
   if (weighted_.stable && weighted_.cost < samples_[best].cost) std::swap(samples_[best], weighted_);
   return false;
+}
+
+void Pbsto::rescoreCheapestSamples(const Batch& batch, int& best, PbstoResult& result)
+{
+  if (robust_models_.empty() || best < 0) return;
+  std::vector<Trajectory*> cheapest;
+  for (int k = 0; k < batch.samples; ++k)
+    if (samples_[k].stable && !cut_[k] && std::isfinite(samples_[k].cost)) cheapest.push_back(&samples_[k]);
+  std::stable_sort(cheapest.begin(), cheapest.end(),
+                   [](const Trajectory* a, const Trajectory* b) { return a->cost < b->cost; });
+  if (static_cast<int>(cheapest.size()) > options_.robust.candidates) cheapest.resize(options_.robust.candidates);
+  scoreRobustly(cheapest, result);
+  best = -1;
+  for (int k = 0; k < batch.samples; ++k)
+    if (std::find(cheapest.begin(), cheapest.end(), &samples_[k]) != cheapest.end() &&
+        (best < 0 || samples_[k].cost < samples_[best].cost))
+      best = k;
+}
+
+void Pbsto::setRobustModels(std::vector<std::shared_ptr<const WorldModel>> models)
+{
+  if (static_cast<int>(models.size()) > options_.robust.worlds) models.resize(options_.robust.worlds);
+  robust_models_ = std::move(models);
+  robust_worlds_.clear();
+  robust_height_offset_.clear();
+  for (const auto& m : robust_models_)
+  {
+    if (m->objectCount() != model_->objectCount())
+      throw std::invalid_argument("a robust planning world has other objects than the planning world");
+    robust_worlds_.emplace_back();
+    for (int w = 0; w < pool_.size(); ++w)
+    {
+      robust_worlds_.back().push_back(std::make_unique<World>(m));
+      if (options_.pbsto.freeze_margin > 0.0) robust_worlds_.back().back()->enableFreezing(options_.pbsto.freeze_margin);
+    }
+    std::vector<double> offset;
+    for (int i = 0; i < m->objectCount(); ++i)
+      offset.push_back(0.5 * (m->scene().objects[i].height - model_->scene().objects[i].height));
+    robust_height_offset_.push_back(offset);
+  }
+  robust_starts_.resize(robust_models_.size());
+}
+
+void Pbsto::startRobustWorlds(const WorldState& x0)
+{
+  for (size_t m = 0; m < robust_models_.size(); ++m)
+  {
+    WorldState x = x0;
+    for (size_t i = 0; i < x.objects.size(); ++i)
+      if (x.objects[i].tilt() < 0.3) x.objects[i].position.z() += robust_height_offset_[m][i];
+    World& first = *robust_worlds_[m].front();
+    first.setState(x);
+    if (options_.pbsto.freeze_margin > 0.0) first.freezeOutOfReach();
+    robust_starts_[m] = first.snapshot();
+  }
+}
+
+void Pbsto::scoreRobustly(const std::vector<Trajectory*>& candidates, PbstoResult& result)
+{
+  const int M = robustWorlds(), C = static_cast<int>(candidates.size());
+  if (M == 0 || C == 0) return;
+  if (static_cast<int>(robust_trials_.size()) < M * C) robust_trials_.resize(M * C);
+  pool_.parallelFor(M * C,
+                    [&](int task, int worker)
+                    {
+                      const int c = task / M, m = task % M;
+                      Trajectory& trial = robust_trials_[task];
+                      trial.controls = candidates[c]->controls;
+                      rollout(*robust_worlds_[m][worker], robust_starts_[m], trial, false);
+                    });
+  for (int c = 0; c < C; ++c)
+  {
+    Trajectory& t = *candidates[c];
+    double sum = t.cost;
+    for (int m = 0; m < M; ++m)
+    {
+      const Trajectory& trial = robust_trials_[c * M + m];
+      countRollout(trial, result);
+      sum += trial.stable && trial.safe ? trial.cost : std::numeric_limits<double>::infinity();
+    }
+    t.cost = sum / (M + 1);
+  }
 }
 
 // Lines 10-13: the best sample replaces the plan only if it is cheaper.
@@ -316,6 +423,7 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
   first.setState(x0);
   if (options_.pbsto.freeze_margin > 0.0) first.freezeOutOfReach();
   const Snapshot start = first.snapshot();  // every rollout starts here, frozen alike
+  startRobustWorlds(x0);
   result.plan.controls = initial;
   alternatives_.resize(alternatives.size());
   for (size_t a = 0; a < alternatives.size(); ++a) alternatives_[a].controls = alternatives[a];
@@ -330,7 +438,8 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
     result.iterations = iteration + 1;
     int best = -1;
     if (returnSampleAtGoal(batch, result, best)) return result;  // lines 8-9
-    keepCheapestSample(best, result);                            // lines 10-13
+    rescoreCheapestSamples(batch, best, result);
+    keepCheapestSample(best, result);  // lines 10-13
     if (result.iterations >= max_iterations || reachesGoal(result.plan)) break;
     if ((interrupt_ && interrupt_()) || (enough && enough(result)))
     {

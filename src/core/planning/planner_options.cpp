@@ -198,6 +198,14 @@ void readReplan(const YamlFields& doc, ReplanOptions& r, double control_duration
   s.finish();
 }
 
+void readRobust(const YamlFields& doc, RobustOptions& r)
+{
+  Section s(doc, "robust");
+  s.atLeast("worlds", r.worlds, 0);
+  s.atLeast("candidates", r.candidates, 1);
+  s.finish();
+}
+
 }  // namespace
 
 PlannerOptions loadPlannerOptions(const std::string& path)
@@ -211,6 +219,7 @@ PlannerOptions loadPlannerOptions(const std::string& path)
   readFeasibility(doc, o.feasibility);
   readPbsto(doc, o.pbsto);
   readReplan(doc, o.replan, o.pbsto.control_duration);
+  readRobust(doc, o.robust);
   doc.rejectUnknownKeys();
   return o;
 }

@@ -42,6 +42,15 @@ RunRecord runExperiment(const RunSpec& spec, const StudySetup& setup, const Plan
   const auto& true_model = worlds.execution_model;
   const auto& planning_model = worlds.planning_model;
   Pbsto planner(planning_model, planner_options, planning_model->targetIndex());
+  if (planner_options.robust.worlds > 0 && noiseMultiplier(spec.level) > 0.0)
+  {
+    // Lever (robust.worlds): more planning worlds drawn around the estimate with the level's noise.
+    std::vector<std::shared_ptr<const WorldModel>> drawn;
+    for (int m = 0; m < planner_options.robust.worlds; ++m)
+      drawn.push_back(WorldModel::build(makePlanningScene(planning, spec.level, spec.scene_seed * 1000003 + 17 * (m + 1)),
+                                        setup.planning_world, "robust planning world"));
+    planner.setRobustModels(std::move(drawn));
+  }
   SimExecutionWorld execution(true_model, planning, executionVelocityNoise(spec.level), spec.scene_seed * 7919 + 1,
                               setup.base);
 

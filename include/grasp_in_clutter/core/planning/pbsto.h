@@ -104,6 +104,12 @@ public:
   // them once (as mujoco_mpc's agent keeps its planner), not once per goal.
   void setTarget(int target);
 
+  // Lever (options().robust): the drawn planning worlds in which candidates
+  // are re-scored, each with the planning world's objects. More than
+  // robust.worlds are cut to that many; none: robust scoring off.
+  void setRobustModels(std::vector<std::shared_ptr<const WorldModel>> models);
+  int robustWorlds() const { return static_cast<int>(robust_models_.size()); }
+
   // The contacts of every physics step the workers have run (benchmarks).
   ContactCount contactCount() const;
 
@@ -129,6 +135,15 @@ private:
   void keepCheapestOfLine1(const Batch& batch, PbstoResult& result);
   bool returnSampleAtGoal(const Batch& batch, PbstoResult& result, int& best);
   void keepCheapestSample(int best, PbstoResult& result);
+  // Robust rollouts: each drawn world's start, the observed poses with every
+  // upright object standing on the table at its drawn height.
+  void startRobustWorlds(const WorldState& x0);
+  // Sets each candidate's cost to the mean over the nominal and the drawn
+  // worlds, +infinity if unsafe or broken in any.
+  void scoreRobustly(const std::vector<Trajectory*>& candidates, PbstoResult& result);
+  // The cheapest robust.candidates samples not at the goal, re-scored; best
+  // becomes the cheapest of them (-1: none).
+  void rescoreCheapestSamples(const Batch& batch, int& best, PbstoResult& result);
 
   void addNoise(const std::vector<Control>& mean, std::uint64_t seed, int iteration, int sample,
                 std::vector<Control>& out) const;
@@ -151,6 +166,12 @@ private:
   bool weighted_rolled_ = false, weighted_cut_ = false;
   Control control_min_, control_max_;
   std::function<bool()> interrupt_;
+  // Robust rollouts: per drawn model, one World per worker.
+  std::vector<std::shared_ptr<const WorldModel>> robust_models_;
+  std::vector<std::vector<std::unique_ptr<World>>> robust_worlds_;
+  std::vector<std::vector<double>> robust_height_offset_;
+  std::vector<Snapshot> robust_starts_;
+  std::vector<Trajectory> robust_trials_;
 };
 
 }  // namespace gic

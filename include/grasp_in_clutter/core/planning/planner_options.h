@@ -167,9 +167,21 @@ struct ApproachOptions
   bool prefer_clear = true;
 };
 
+// Lever: robust rollouts. The best few candidates of each iteration are also
+// rolled out in `worlds` planning worlds drawn around the estimate with the
+// uncertainty level's own noise (shape, mass, friction); a candidate's cost
+// is the mean over those and the nominal world, +infinity if it is unsafe
+// or breaks in any. 0: off (the paper).
+struct RobustOptions
+{
+  int worlds = 0;
+  int candidates = 2;  // re-scored per iteration, the cheapest first
+};
+
 struct PlannerOptions
 {
   CostWeights cost;
+  RobustOptions robust;
   ApproachOptions approach;
   FeasibilityOptions feasibility;
   PbstoOptions pbsto;
