@@ -199,6 +199,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/planning/test_replanning.cpp
     test/core/study/test_experiment.cpp
     test/core/study/test_run_trace.cpp
+    test/core/study/test_committed_configs.cpp
     test/core/base/test_arm_hold.cpp
     test/core/base/test_base_control.cpp
     test/core/base/test_command_stream.cpp
