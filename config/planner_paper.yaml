@@ -15,7 +15,6 @@ feasibility:
   backoff_clear_distance: 0  # a back-off goes on until the fingers are clear
   stuck_replans: 0       # OR backs off after this many re-plans that miss the goal
   clear_before_target: false # back off from clutter before the target
-  clear_reach: 0         # its reach past the fingertips
 pbsto:
   update: best           # the weighted mean competes with the best of K
   freeze_margin: 0       # objects out of reach frozen in a rollout

@@ -8,7 +8,7 @@
   <arg name="objects" default="15" doc="other objects in the random scene besides the target (the paper's 15)"/>
   <arg name="planner_config" default="$(find grasp_in_clutter)/config/planner.yaml" doc="the planner's settings"/>
   <arg name="world_config" default="$(find grasp_in_clutter)/config/world.yaml" doc="the planning world's physics (the planner's and the estimator's)"/>
-  <arg name="execution_world_config" default="$(arg world_config)" doc="the simulated world's own physics: another file runs the plans in physics unlike the planner's"/>
+  <arg name="execution_world_config" default="" doc="the simulated world's own physics, an overlay on world_config of what differs (config/world_execution_unlike.yaml); empty: the planner's"/>
   <arg name="uncertainty" default="none" doc="none, low, medium or high"/>
   <arg name="rviz" default="false"/>
   <arg name="threads" default="0" doc="planner threads, 0 = one per core"/>
@@ -38,7 +38,8 @@
       <param name="uncertainty" value="$(arg uncertainty)"/>
       <param name="speedup" value="$(arg speedup)"/>
       <param name="objects" value="$(arg objects)"/>
-      <param name="world_config" value="$(arg execution_world_config)"/>
+      <param name="world_config" value="$(arg world_config)"/>
+      <param name="execution_world_config" value="$(arg execution_world_config)"/>
     </node>
 
     <node pkg="nodelet" type="nodelet" name="state_estimator" args="load grasp_in_clutter/state_estimator $(arg manager)" output="screen">

@@ -118,24 +118,24 @@ private:
                  model_->scene().objects.size());
   }
 
-  // The planner's options from its file, with what the robot changes.
+  // The planner's options: the stack's own choices (~stack_config,
+  // config/planner_stack.yaml: overlap on, planning charged its wall time),
+  // the user's ~planner_config over them, and the launch files' arguments.
   void loadOptions(const ros::NodeHandle& pnh, const std::string& planner_config)
   {
     // A bad file stops the nodelet here, with the file and the field named.
-    options_ = loadPlannerOptions(planner_config);
-    // On the robot, planning costs the goal's time budget what it takes.
-    options_.replan.charge_per_rollout_action = 0.0;
-    // OR re-plans while the action runs (issue 10): on the robot the base
-    // must never wait on a stale or missing command. false: the paper's
-    // blocking Alg. 2 (config/planner.yaml's replan.overlap, the study's).
-    options_.replan.overlap = param(pnh, "overlap", true);
+    const std::string stack_config =
+        param<std::string>(pnh, "stack_config", defaultConfigDir() + "/planner_stack.yaml");
+    options_ = loadPlannerOptions(planner_config, loadPlannerOptions(stack_config));
+    // false: the paper's blocking Alg. 2 (robot.launch's and sim.launch's overlap argument).
+    options_.replan.overlap = param(pnh, "overlap", options_.replan.overlap);
     // How long before an action ends its re-plan starts (replan.overlap_lead
     // by default); a re-plan that takes longer is late and the plan in force
     // runs on (late.test sets it too short for any re-plan).
     options_.replan.overlap_lead = positiveParam(pnh, "overlap_lead", options_.replan.overlap_lead);
-    if (options_.replan.overlap_lead + options_.replan.overlap_velocity_window >= options_.pbsto.control_duration)
+    if (options_.replan.overlap_lead + PlannerConstants::kOverlapVelocityWindow >= options_.pbsto.control_duration)
       throw std::invalid_argument("parameter " + pnh.resolveName("overlap_lead") +
-                                  " with replan.overlap_velocity_window must be shorter than pbsto.control_duration");
+                                  " with the 50 ms velocity window must be shorter than pbsto.control_duration");
   }
 
   void subscribeEStop(ros::NodeHandle& nh)

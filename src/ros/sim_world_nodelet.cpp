@@ -96,6 +96,9 @@ private:
     speedup_ = sim_time_ ? positiveParam(pnh, "speedup", 1.0) : 1.0;
     if (sim_time_) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 1);
     world_options_ = loadWorldOptions(param<std::string>(pnh, "world_config", defaultConfigDir() + "/world.yaml"));
+    // Physics unlike the planner's: an overlay of what differs.
+    const std::string unlike = param<std::string>(pnh, "execution_world_config", "");
+    if (!unlike.empty()) world_options_ = loadWorldOptions(unlike, &world_options_);
     std::string problem;
     if (!load(param<std::string>(pnh, "scene_file", ""), param(pnh, "seed", 0), param(pnh, "objects", 15),
               param<std::string>(pnh, "uncertainty", "none"), problem))

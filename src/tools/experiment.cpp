@@ -205,7 +205,7 @@ int main(int argc, char** argv)
   {
     gic::StudySetup setup(gic::loadWorldOptions(args.world_config));
     if (!args.execution_world_config.empty())
-      setup.execution_world = gic::loadWorldOptions(args.execution_world_config);
+      setup.execution_world = gic::loadWorldOptions(args.execution_world_config, &setup.planning_world);
     setup.other_objects = args.objects;
     setup.base = args.robot_config == "none" ? std::nullopt : std::optional(gic::loadBaseConfig(args.robot_config));
     if (!args.scene_file.empty()) setup.scene = gic::loadSceneFile(args.scene_file);

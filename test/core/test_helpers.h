@@ -40,49 +40,9 @@ inline PlannerOptions paperOptions(int threads = 2)
 // option sets).
 inline std::string optionsText(const PlannerOptions& o)
 {
-  std::ostringstream out;
-  out.precision(17);
-  const auto list = [](const auto& values)
-  {
-    std::ostringstream text;
-    text.precision(17);
-    for (double v : values) text << v << " ";
-    return text.str();
-  };
-  const CostWeights& c = o.cost;
-  out << "cost.w_g: " << c.w_g << "\ncost.w_phi: " << c.w_phi << "\ncost.w_e: " << c.w_e << "\ncost.k: " << c.k
-      << "\ncost.w_a: " << c.w_a << "\ncost.w_d: " << c.w_d << "\ncost.safe_zone_margin: " << c.safe_zone_margin
-      << "\ncost.w_clear: " << c.w_clear << "\ncost.w_target: " << c.w_target << "\n";
-  const ApproachOptions& a = o.approach;
-  out << "approach.angles: " << list(a.angles) << "\napproach.via_distance: " << a.via_distance
-      << "\napproach.avoid_failed: " << a.avoid_failed << "\napproach.prefer_clear: " << a.prefer_clear << "\n";
-  const FeasibilityOptions& f = o.feasibility;
-  out << "feasibility.reject_unsafe: " << f.reject_unsafe << "\nfeasibility.backoff_distance: " << f.backoff_distance
-      << "\nfeasibility.backoff_iterations: " << f.backoff_iterations
-      << "\nfeasibility.backoff_follow_speed: " << f.backoff_follow_speed
-      << "\nfeasibility.backoff_plan_overrun_max: " << f.backoff_plan_overrun_max
-      << "\nfeasibility.backoff_clear_distance: " << f.backoff_clear_distance
-      << "\nfeasibility.stuck_replans: " << f.stuck_replans
-      << "\nfeasibility.clear_before_target: " << f.clear_before_target
-      << "\nfeasibility.clear_reach: " << f.clear_reach << "\n";
-  const PbstoOptions& p = o.pbsto;
-  out << "pbsto.samples: " << p.samples << "\npbsto.update: " << static_cast<int>(p.update)
-      << "\npbsto.weight_sharpness: " << p.weight_sharpness << "\npbsto.sampling_stddev: " << p.sampling_stddev
-      << "\npbsto.noise_scale: " << list(p.noise_scale) << "\npbsto.cost_threshold: " << p.cost_threshold
-      << "\npbsto.min_steps: " << p.min_steps << "\npbsto.control_duration: " << p.control_duration
-      << "\npbsto.threads: " << p.threads << "\npbsto.freeze_margin: " << p.freeze_margin << "\n";
-  const ReplanOptions& r = o.replan;
-  out << "replan.many_iterations: " << r.many_iterations << "\nreplan.few_iterations: " << r.few_iterations
-      << "\nreplan.fresh_line: " << r.fresh_line
-      << "\nreplan.state_deviation_threshold: " << r.state_deviation_threshold
-      << "\nreplan.initial_actions: " << r.initial_actions << "\nreplan.initial_speed: " << r.initial_speed
-      << "\nreplan.time_limit: " << r.time_limit << "\nreplan.close_duration: " << r.close_duration
-      << "\nreplan.close_rate: " << r.close_rate << "\nreplan.grasp_attempts: " << r.grasp_attempts
-      << "\nreplan.charge_per_rollout_action: " << r.charge_per_rollout_action << "\nreplan.overlap: " << r.overlap
-      << "\nreplan.overlap_lead: " << r.overlap_lead << "\nreplan.overlap_lead_factor: " << r.overlap_lead_factor
-      << "\nreplan.overlap_lead_max: " << r.overlap_lead_max
-      << "\nreplan.overlap_velocity_window: " << r.overlap_velocity_window << "\n";
-  return out.str();
+  std::string text;
+  for (const PlannerSetting& s : plannerSettings()) text += s.key() + ": " + settingText(s, o) + "\n";
+  return text;
 }
 
 // One object on an otherwise empty table, for hand-built situations.

@@ -202,7 +202,7 @@ std::optional<RunResult> ExecutionTracker::grasp()
   closing_terminal_ = cost_.terminal(current_);
   const double opening_before = current_.robot[kGripperOpening];
   result_.grasped =
-      world_.closeGripper(cost_.target(), Control(0.0, 0.0, 0.0, options_.close_rate), options_.close_duration);
+      world_.closeGripper(cost_.target(), Control(0.0, 0.0, 0.0, PlannerConstants::kCloseRate), PlannerConstants::kCloseDuration);
   ++grasp_attempts_;
   // An object can leave the table while the gripper closes: that is a drop.
   observe();
@@ -229,12 +229,12 @@ std::optional<RunResult> ExecutionTracker::grasp()
   closing_terminal_.reset();  // the run goes on from the re-opened gripper
   // Open again at the closing rate, long enough to reach the full opening.
   // With replan.overlap the robot never stands: it backs off slowly meanwhile
-  // (feasibility.backoff_follow_speed), as before the fresh plan that follows.
-  const double open_time = (model_.scene().robot.gripper - current_.robot[kGripperOpening]) / -options_.close_rate;
-  const double back = options_.overlap ? planner_.options().feasibility.backoff_follow_speed : 0.0;
+  // (PlannerConstants::kBackoffFollowSpeed), as before the fresh plan that follows.
+  const double open_time = (model_.scene().robot.gripper - current_.robot[kGripperOpening]) / -PlannerConstants::kCloseRate;
+  const double back = options_.overlap ? PlannerConstants::kBackoffFollowSpeed : 0.0;
   const double heading = current_.robot[kRobotRotation];
-  const Control reopen(-back * std::cos(heading), -back * std::sin(heading), 0.0, -options_.close_rate);
-  if (auto end = execute(reopen, std::max(open_time, options_.close_duration))) return finish(*end, "");
+  const Control reopen(-back * std::cos(heading), -back * std::sin(heading), 0.0, -PlannerConstants::kCloseRate);
+  if (auto end = execute(reopen, std::max(open_time, PlannerConstants::kCloseDuration))) return finish(*end, "");
   return std::nullopt;
 }
 

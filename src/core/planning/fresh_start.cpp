@@ -54,21 +54,21 @@ void FailedApproaches::exhaust()
   exhausted_ = true;
 }
 
-bool sideIsClear(const WorldModel& model, const WorldState& x, int target, double heading, const PlannerOptions& o)
+bool sideIsClear(const WorldModel& model, const WorldState& x, int target, double heading)
 {
   WorldState arrived = x;  // the gripper at the goal pose, nothing else moved
   const Eigen::Vector2d palm = palmAtGrasp(model, x.objects[target].position.head<2>(), heading);
   arrived.robot[kRobotX] = palm.x();
   arrived.robot[kRobotY] = palm.y();
   arrived.robot[kRobotRotation] = heading;
-  return !model.clutterBeforeObject(arrived, target, o.feasibility.clear_reach);
+  return !model.clutterBeforeObject(arrived, target, PlannerConstants::kClearReach);
 }
 
 bool backOffFromClutter(const WorldModel& model, const PlannerOptions& o, const WorldState& now, int target,
                         const FailedApproaches& failed)
 {
   return o.feasibility.clear_before_target && !failed.exhausted() &&
-         model.clutterBeforeObject(now, target, o.feasibility.clear_reach);
+         model.clutterBeforeObject(now, target, PlannerConstants::kClearReach);
 }
 
 std::vector<Control> initialLine(const WorldModel& model, const WorldState& x, int target, const PlannerOptions& o)
@@ -88,7 +88,7 @@ FreshStart freshStart(const WorldModel& model, const WorldState& x, int target, 
   {
     std::vector<double> clear;
     for (double angle : open)
-      if (sideIsClear(model, x, target, bearing + angle, o)) clear.push_back(angle);
+      if (sideIsClear(model, x, target, bearing + angle)) clear.push_back(angle);
     if (!clear.empty()) open = std::move(clear);
   }
   FreshStart start;
@@ -96,7 +96,7 @@ FreshStart freshStart(const WorldModel& model, const WorldState& x, int target, 
   {
     std::vector<Control> controls =
         angle == 0.0 ? initialLine(model, x, target, o)
-                     : approachControls(model, x, target, {angle, o.approach.via_distance}, o.replan.initial_actions,
+                     : approachControls(model, x, target, {angle, PlannerConstants::kViaDistance}, o.replan.initial_actions,
                                         o.replan.initial_speed, o.pbsto.control_duration);
     if (start.first.empty())
       start.first = std::move(controls);

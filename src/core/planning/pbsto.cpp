@@ -64,7 +64,8 @@ void Pbsto::addNoise(const std::vector<Control>& mean, std::uint64_t seed, int i
                      std::vector<Control>& out) const
 {
   Rng rng(mix(seed ^ mix(static_cast<std::uint64_t>(iteration) << 20 ^ sample)));
-  const Control stddev = options_.pbsto.sampling_stddev * options_.pbsto.noise_scale;
+  const Control stddev = options_.pbsto.sampling_stddev * Control(PlannerConstants::kNoiseScale[0], PlannerConstants::kNoiseScale[1],
+                                                                  PlannerConstants::kNoiseScale[2], PlannerConstants::kNoiseScale[3]);
   out.resize(mean.size());
   for (size_t t = 0; t < mean.size(); ++t)
     for (int j = 0; j < 4; ++j)
@@ -192,7 +193,7 @@ bool Pbsto::weightedMean(int samples)
   {
     const Trajectory& t = samples_[k];
     if (!usable(t)) continue;
-    const double w = spread > 0.0 ? std::exp(-options_.pbsto.weight_sharpness * (t.cost - low) / spread) : 1.0;
+    const double w = spread > 0.0 ? std::exp(-PlannerConstants::kWeightSharpness * (t.cost - low) / spread) : 1.0;
     for (size_t i = 0; i < n; ++i) weighted_.controls[i] += w * t.controls[i];
     total += w;
   }

@@ -178,7 +178,7 @@ private:
     Trajectory& p = plan_.plan;
     const Control u0 = p.controls.front();
     const double lead = tracker_.overlapLead();
-    if (auto end = tracker_.executeToLead(u0, o_.pbsto.control_duration, lead, r.overlap_velocity_window)) return end;
+    if (auto end = tracker_.executeToLead(u0, o_.pbsto.control_duration, lead, PlannerConstants::kOverlapVelocityWindow)) return end;
     step.predicted =
         planner_.predict(tracker_.beforeLead(), tracker_.current(), tracker_.leadWindow(), u0, tracker_.leadRest());
     p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
@@ -294,16 +294,16 @@ private:
   // while it runs: the robot does not wait. A plan not ready at the back-off's
   // end comes `overrun` seconds late (the same rule as a late re-plan); the
   // robot goes on backing off slowly until then
-  // (feasibility.backoff_follow_speed) and the plan starts where it is.
+  // (PlannerConstants::kBackoffFollowSpeed) and the plan starts where it is.
   std::optional<Outcome> backOffWhilePlanningAfresh()
   {
-    const double dt = o_.pbsto.control_duration, window = o_.replan.overlap_velocity_window;
+    const double dt = o_.pbsto.control_duration, window = PlannerConstants::kOverlapVelocityWindow;
     const double lead = dt - 2.0 * window;  // all of the back-off after its first observations
     const Control back = backOffControl(planner_, tracker_.current());
     if (auto end = tracker_.executeToLead(back, dt, lead, window)) return end;
     const WorldState predicted =
         planner_.predict(tracker_.beforeLead(), tracker_.current(), tracker_.leadWindow(), back, tracker_.leadRest());
-    const Control slow = backAlongHeading(predicted, o_.feasibility.backoff_follow_speed);
+    const Control slow = backAlongHeading(predicted, PlannerConstants::kBackoffFollowSpeed);
     tracker_.setFollowUp(slow);
     if (planner_.graspReady(predicted))  // the loop grasps, or plans afresh where the robot is
     {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -224,18 +225,38 @@ TEST(PlannerOptionsFile, BadValuesAndUnknownKeysAreNamed)
     expectRefused(std::string("approach: {avoid_failed_deg: ") + window + "}",
                   {bad, "approach.avoid_failed_deg", "[0, 90)"});
   expectRefused("approach: {prefer_clear: often}", {bad, "approach.prefer_clear", "true or false"});
-  expectRefused("feasibility: {clear_reach: -0.1}", {bad, "feasibility.clear_reach", "negative"});
+  expectRefused("feasibility: {backoff_distance: -0.1}", {bad, "feasibility.backoff_distance", "negative"});
   expectRefused("pbsto: {update: sometimes}", {bad, "pbsto.update", "best or weighted"});
-  expectRefused("pbsto: {noise_scale: [1, 1]}", {bad, "pbsto.noise_scale", "4 numbers"});
-  expectRefused("replan: {close_rate: 0.1}", {bad, "replan.close_rate", "negative"});
+  expectRefused("replan: {initial_speed: 0}", {bad, "replan.initial_speed", "positive"});
   expectRefused("replan: {overlap_lead: 1.0}", {bad, "replan.overlap_lead", "control_duration"});
   expectRefused("replan: {overlap_lead: 0.3, overlap_lead_max: 0.2}", {bad, "replan.overlap_lead_max", "at least"});
   expectRefused("replan: {overlap_lead_max: 0.97}", {bad, "replan.overlap_lead_max", "control_duration"});
   // A lever that was removed is an unknown key now, as is a typo.
   expectRefused("pbsto: {settle_time: 0.2}", {bad, "pbsto.settle_time", "unknown field"});
+  expectRefused("pbsto: {noise_scale: [1, 1, 1, 0]}", {bad, "pbsto.noise_scale", "unknown field"});
   expectRefused("replan: {many_iteration: 50}", {bad, "replan.many_iteration", "unknown field"});
   expectRefused("robust: {worlds: 3}", {bad, "robust", "unknown field"});
   expectRefused("pbsto: [8]", {bad, "pbsto", "map"});
+}
+
+// The one table of settings: no more than 40, and docs/planner.md's table
+// is the table (on a mismatch the expected text is written out to paste).
+TEST(PlannerSettings, AtMostFortyAndTheDocsTableIsTheTable)
+{
+  EXPECT_LE(plannerSettings().size(), 40u);
+  std::ifstream in(std::string(GIC_SOURCE_DIR) + "/docs/planner.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string begin = "<!-- settings table: plannerSettingsTable() -->\n", end = "<!-- end of the settings table -->";
+  const size_t from = doc.find(begin), to = doc.find(end);
+  ASSERT_NE(from, std::string::npos) << "docs/planner.md has no settings table";
+  ASSERT_NE(to, std::string::npos);
+  const std::string expected = plannerSettingsTable();
+  if (doc.substr(from + begin.size(), to - from - begin.size()) != expected)
+  {
+    const std::string out = ::testing::TempDir() + "/settings_table.md";
+    std::ofstream(out) << expected;
+    ADD_FAILURE() << "docs/planner.md's settings table is not plannerSettingsTable(); the table is in " << out;
+  }
 }
 
 // config/planner_paper.yaml switches off every lever of ours and nothing
@@ -253,7 +274,6 @@ TEST(PlannerOptionsFile, PaperConfigSwitchesOffEveryLeverAndNothingElse)
   levers_off.feasibility.backoff_clear_distance = 0.0;
   levers_off.feasibility.stuck_replans = 0;
   levers_off.feasibility.clear_before_target = false;
-  levers_off.feasibility.clear_reach = 0.0;
   levers_off.pbsto.update = PbstoUpdate::kBestOfK;
   levers_off.pbsto.freeze_margin = 0.0;
   levers_off.replan.fresh_line = false;

@@ -520,29 +520,26 @@ TEST(Replanning, BacksOffFromClutterBeforeTheTargetOnlyWhenAsked)
     }
 }
 
-// feasibility.clear_reach, both positions: the same box, now at the grasp
-// point, with the target 2 cm past the fingertips. After OR's first action
-// (1 cm) the target is 1 cm out: within a 1.5 cm reach the run backs
-// off at once; with none it goes on until the target enters the fingers.
-TEST(OnlineReplanning, BacksOffFromClutterBeforeATargetWithinReachOnlyWhenAsked)
+// PlannerConstants::kClearReach: the same box, now at the grasp point, with
+// the target 3.5 cm past the fingertips, out of the 3 cm reach. After OR's
+// first action (1 cm) it is within it, and the run backs off at once.
+TEST(OnlineReplanning, BacksOffFromClutterBeforeATargetWithinReach)
 {
-  for (double reach : {0.0, 0.015})
-  {
-    PlannerOptions o = straightLineOnly(true, 6.0);
-    o.feasibility.clear_reach = reach;
-    Scene scene = test::boxBeforeTheTarget();
-    scene.robot.y = -0.13;            // the 4 cm target 11 to 15 cm along the fingers (tips at 9)
-    scene.objects[1].pose.y = -0.08;  // the box at the grasp point, 3.5 to 6.5 cm along
-    Rig s(scene, o);
-    ASSERT_FALSE(s.model->clutterBeforeObject(s.world.observe(), 0, reach)) << "reach " << reach;
-    std::vector<Control> controls;
-    RunHooks hooks;
-    hooks.on_step = [&](const Control& u, const WorldState&) { controls.push_back(u); };
-    const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
-    ASSERT_GE(controls.size(), 2u) << "reach " << reach << ": " << r.message;
-    EXPECT_GT(controls[0][kRobotY], 0.0) << "reach " << reach << ": the plan's first action";
-    EXPECT_EQ(isBackOff(controls[1], o), reach > 0.0) << "reach " << reach;
-  }
+  const double reach = PlannerConstants::kClearReach;
+  PlannerOptions o = straightLineOnly(true, 6.0);
+  Scene scene = test::boxBeforeTheTarget();
+  scene.robot.y = -0.145;           // the 4 cm target 12.5 to 16.5 cm along the fingers (tips at 9)
+  scene.objects[1].pose.y = -0.08;  // the box at the grasp point, 5 to 8 cm along
+  Rig s(scene, o);
+  ASSERT_FALSE(s.model->clutterBeforeObject(s.world.observe(), 0, reach)) << "the target starts within reach";
+  ASSERT_TRUE(s.model->clutterBeforeObject(s.world.observe(), 0, reach + 0.01)) << "the box is not in line";
+  std::vector<Control> controls;
+  RunHooks hooks;
+  hooks.on_step = [&](const Control& u, const WorldState&) { controls.push_back(u); };
+  const RunResult r = runOnlineReplanning(s.planner, s.world, 1, hooks);
+  ASSERT_GE(controls.size(), 2u) << r.message;
+  EXPECT_GT(controls[0][kRobotY], 0.0) << "the plan's first action";
+  EXPECT_TRUE(isBackOff(controls[1], o)) << "no back-off once the target came within reach";
 }
 
 // approach.avoid_failed_deg, both positions, OR and NR: in the same scene
@@ -737,7 +734,7 @@ TEST(OnlineReplanning, ALateFreshPlanKeepsTheRobotBackingOffSlowly)
   const BackOffRun run = runBackingOff(o);
   ASSERT_GE(run.fresh_plans, 1) << run.result.message;
   EXPECT_GE(run.result.late_replans, run.fresh_plans);
-  const double slow = o.feasibility.backoff_follow_speed;
+  const double slow = PlannerConstants::kBackoffFollowSpeed;
   const auto creeping = [&](const Control& u)
   { return std::abs(u[kRobotY] + slow) < 1e-12 && std::abs(u[kRobotX]) < 1e-12 && u[kRobotRotation] == 0.0; };
   EXPECT_GE(std::count_if(run.executed.begin(), run.executed.end(), creeping), run.fresh_plans);
@@ -776,7 +773,7 @@ TEST(OnlineReplanning, AFreshPlanPastTheOverrunLimitStopsIterating)
   EXPECT_GT(*std::max_element(unlimited.begin(), unlimited.end()), one_batch);
 }
 
-// replan.overlap_velocity_window: the prediction from the lead point starts
+// PlannerConstants::kOverlapVelocityWindow: the prediction from the lead point starts
 // with the velocities of the poses' change over the window. A box observed
 // 2.5 cm further on than 50 ms before slides on (0.5 m/s against friction
 // 0.4: about 3 cm); predicted from rest it stays where it was seen.

@@ -166,5 +166,23 @@ TEST(WorldOptionsFile, BadValueIsNamed)
   }
 }
 
+// config/world_execution_unlike.yaml is an overlay: over config/world.yaml it
+// changes the step, the contacts' stiffness and the table's friction and
+// keeps the rest (the 200 N push limit among it); alone it lacks keys, named.
+TEST(WorldOptionsFile, TheUnlikeExecutionWorldChangesOnlyWhatItGives)
+{
+  const std::string dir = std::string(GIC_SOURCE_DIR) + "/config/";
+  const WorldOptions planner = loadWorldOptions(dir + "world.yaml");
+  const WorldOptions unlike = loadWorldOptions(dir + "world_execution_unlike.yaml", &planner);
+  EXPECT_EQ(unlike.physics.timestep, 0.005);
+  EXPECT_EQ(unlike.physics.contact_timeconst, 0.02);
+  EXPECT_EQ(unlike.physics.table_friction, 0.2);
+  EXPECT_EQ(unlike.physics.servo_force_limit, planner.physics.servo_force_limit);
+  EXPECT_EQ(unlike.physics.solver_iterations, planner.physics.solver_iterations);
+  EXPECT_EQ(unlike.regions.pregrasp_half_length, planner.regions.pregrasp_half_length);
+  test::expectInputError([&] { loadWorldOptions(dir + "world_execution_unlike.yaml"); },
+                         {"world_execution_unlike.yaml", "physics.solver_iterations"});
+}
+
 }  // namespace
 }  // namespace gic

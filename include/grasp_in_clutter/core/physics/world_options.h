@@ -66,7 +66,9 @@ struct WorldOptions
 };
 
 // Reads config/world.yaml; throws InputError naming the file and the field.
-WorldOptions loadWorldOptions(const std::string& path);
+// With a base, the file is an overlay: it gives only what differs from the
+// base (config/world_execution_unlike.yaml over config/world.yaml).
+WorldOptions loadWorldOptions(const std::string& path, const WorldOptions* base = nullptr);
 // The package's models/ folder: $GIC_MODELS_DIR if set, else the source tree's.
 std::string defaultModelsDir();
 // The package's config/ folder: $GIC_CONFIG_DIR if set, else the source tree's.

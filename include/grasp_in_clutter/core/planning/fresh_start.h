@@ -51,13 +51,13 @@ private:
 
 // Ours (feasibility.clear_before_target): the run at `now` backs off: another
 // object is in line before the target (WorldModel::clutterBeforeObject
-// within feasibility.clear_reach) and not every side has failed yet.
+// within PlannerConstants::kClearReach) and not every side has failed yet.
 bool backOffFromClutter(const WorldModel& model, const PlannerOptions& o, const WorldState& now, int target,
                         const FailedApproaches& failed);
 
 // An approach arriving at `heading` (the target at the grasp point) meets no
 // other object in line before the target at its goal pose, nothing moved.
-bool sideIsClear(const WorldModel& model, const WorldState& x, int target, double heading, const PlannerOptions& o);
+bool sideIsClear(const WorldModel& model, const WorldState& x, int target, double heading);
 
 // The initial sequences of a plan made afresh, the first one and the others
 // rolled out beside it (Pbsto::optimize): the straight line and the approach
