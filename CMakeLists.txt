@@ -73,6 +73,9 @@ add_library(grasp_in_clutter_core
   src/core/planning/pbsto.cpp
   src/core/planning/planner_options.cpp
   src/core/planning/replanning.cpp
+  src/core/planning/online_replanning.cpp
+  src/core/planning/naive_replanning.cpp
+  src/core/planning/recovery.cpp
   src/core/planning/state_deviation.cpp
   src/core/planning/straight_line.cpp
   src/core/planning/adaptive_lead.cpp
@@ -196,7 +199,9 @@ if(CATKIN_ENABLE_TESTING)
     test/core/planning/test_back_off.cpp
     test/core/planning/test_fresh_start.cpp
     test/core/planning/test_pbsto.cpp
-    test/core/planning/test_replanning.cpp
+    test/core/planning/test_executors.cpp
+    test/core/planning/test_recovery.cpp
+    test/core/planning/test_overlap.cpp
     test/core/study/test_experiment.cpp
     test/core/study/test_run_trace.cpp
     test/core/study/test_committed_configs.cpp

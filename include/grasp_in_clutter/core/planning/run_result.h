@@ -22,7 +22,7 @@ enum class Outcome
 
 const char* outcomeName(Outcome outcome);
 
-// Why an executor backed off (ours: the rules of replanning.cpp).
+// Why an executor backed off (ours: the recovery policy, recovery.h).
 enum class BackOffReason
 {
   kClutter,  // another object in line before the target (feasibility.clear_before_target)
