@@ -17,7 +17,7 @@ namespace
 {
 
 // The distances to try, farthest first.
-std::vector<double> backOffDistances(Pbsto& planner, const WorldState& x)
+std::vector<double> backOffDistances(const Pbsto& planner, const WorldState& x)
 {
   const FeasibilityOptions& f = planner.options().feasibility;
   constexpr double kClearance = 0.01;  // m between the fingertips and the object left behind
@@ -40,7 +40,7 @@ std::vector<double> backOffDistances(Pbsto& planner, const WorldState& x)
 bool pushesToTheEdge(const Pbsto& planner, const WorldState& x, const WorldState& end)
 {
   constexpr double kPushed = 0.01;  // m
-  if (planner.predictsFailure(end)) return true;
+  if (planner.task().forbids(end)) return true;
   for (size_t i = 0; i < end.objects.size(); ++i)
   {
     const Eigen::Vector3d& p = end.objects[i].position;
@@ -51,16 +51,16 @@ bool pushesToTheEdge(const Pbsto& planner, const WorldState& x, const WorldState
 
 }  // namespace
 
-Control backOffControl(Pbsto& planner, const WorldState& x)
+Control backOffControl(const Pbsto& planner, ActionPredictor& predictor, const WorldState& x)
 {
   const double dt = planner.options().pbsto.control_duration;
   const std::vector<double> distances = backOffDistances(planner, x);
   // A state that already predicts a failure says nothing of the back-off.
-  if (planner.predictsFailure(x)) return backAlongHeading(x, distances.front() / dt);
+  if (planner.task().forbids(x)) return backAlongHeading(x, distances.front() / dt);
   for (double distance : distances)
   {
     const Control u = backAlongHeading(x, distance / dt);
-    if (!pushesToTheEdge(planner, x, planner.predict(x, x, 0.0, u, dt))) return u;
+    if (!pushesToTheEdge(planner, x, predictor.predict(x, u, dt))) return u;
   }
   return backAlongHeading(x, distances.back() / dt);
 }

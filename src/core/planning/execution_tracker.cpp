@@ -190,7 +190,7 @@ std::optional<Outcome> ExecutionTracker::catchUp(const Control& follow_up, doubl
 
 bool ExecutionTracker::targetInPregrasp() const
 {
-  return planner_.graspReady(current_);
+  return planner_.task().graspReady(current_);
 }
 
 std::optional<RunResult> ExecutionTracker::grasp()

@@ -8,7 +8,7 @@ namespace gic
 {
 
 // Alg. 3 with our levers, one run.
-RunResult naiveReplanning(Pbsto& planner, ExecutionTracker& tracker, std::uint64_t seed)
+RunResult naiveReplanning(Pbsto& planner, ActionPredictor& predictor, ExecutionTracker& tracker, std::uint64_t seed)
 {
   const PlannerOptions& o = planner.options();
   const int target = planner.cost().target();
@@ -20,12 +20,12 @@ RunResult naiveReplanning(Pbsto& planner, ExecutionTracker& tracker, std::uint64
     {
       if (auto done = tracker.grasp()) return *done;
       // Ours: not held, the gripper is open again; back off and plan afresh.
-      if (auto end = backOff(planner, tracker, BackOffReason::kNotHeld)) return tracker.finish(*end, "");
+      if (auto end = backOff(planner, predictor, tracker, BackOffReason::kNotHeld)) return tracker.finish(*end, "");
       continue;
     }
     if (recovery.clutterAhead(tracker.current()))  // ours: back off past it
     {
-      if (auto end = backOff(planner, tracker, recovery.take())) return tracker.finish(*end, "");
+      if (auto end = backOff(planner, predictor, tracker, recovery.take())) return tracker.finish(*end, "");
       continue;
     }
     const WorldState x = tracker.current();  // line 2
@@ -37,7 +37,7 @@ RunResult naiveReplanning(Pbsto& planner, ExecutionTracker& tracker, std::uint64
     });
     if (recovery.unsafe(plan))  // ours: no safe candidate; the next plan starts afresh
     {
-      if (auto end = backOff(planner, tracker, BackOffReason::kUnsafe)) return tracker.finish(*end, "");
+      if (auto end = backOff(planner, predictor, tracker, BackOffReason::kUnsafe)) return tracker.finish(*end, "");
       continue;
     }
     // Every rollout broke at its first step (the planning physics cannot

@@ -31,7 +31,7 @@ bool standsNext(const Trajectory& p)
 bool needsReplan(const Pbsto& planner, const Trajectory& p, const WorldState& x)
 {
   const PlannerOptions& o = planner.options();
-  return !planner.graspReady(p.states.back()) ||
+  return !planner.task().graspReady(p.states.back()) ||
          stateDeviation(p.states.front(), x) > o.replan.state_deviation_threshold ||
          static_cast<int>(p.controls.size()) < o.pbsto.min_steps || standsNext(p);
 }
@@ -66,8 +66,9 @@ struct OverlappedAction
 class OnlineReplanning
 {
 public:
-  OnlineReplanning(Pbsto& planner, ExecutionTracker& tracker, std::uint64_t seed)
+  OnlineReplanning(Pbsto& planner, ActionPredictor& predictor, ExecutionTracker& tracker, std::uint64_t seed)
     : planner_(planner),
+      predictor_(predictor),
       tracker_(tracker),
       o_(planner.options()),
       target_(planner.cost().target()),
@@ -138,7 +139,7 @@ private:
   }
 
   // Ours (replan.overlap): observes the lead (adaptive_lead.h) before u_0's end, predicts
-  // the end (Pbsto::predict), shifts the plan (lines 5-6) and applies lines
+  // the end (ActionPredictor), shifts the plan (lines 5-6) and applies lines
   // 8-10 to the prediction; if they ask for a re-plan, runs line 12 from the
   // prediction before the rest of the action.
   std::optional<Outcome> executeOverlapped(OverlappedAction& step)
@@ -149,7 +150,7 @@ private:
     const double lead = tracker_.overlapLead();
     if (auto end = tracker_.executeToLead(u0, o_.pbsto.control_duration, lead, PlannerConstants::kOverlapVelocityWindow)) return end;
     step.predicted =
-        planner_.predict(tracker_.beforeLead(), tracker_.current(), tracker_.leadWindow(), u0, tracker_.leadRest());
+        predictor_.predict(tracker_.beforeLead(), tracker_.current(), tracker_.leadWindow(), u0, tracker_.leadRest());
     p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
     if (p.states.size() > 1) p.states.erase(p.states.begin());
     // If the re-plan is late, what runs on after the boundary: the plan's next
@@ -158,7 +159,7 @@ private:
                                                             r.initial_speed, o_.pbsto.control_duration)
                                        : p.controls.front());
     step.on_course = !needsReplan(planner_, p, *step.predicted);  // lines 8-10 on the prediction
-    if (!step.on_course && !planner_.graspReady(*step.predicted))
+    if (!step.on_course && !planner_.task().graspReady(*step.predicted))
     {
       tracker_.report(Phase::kReplanning, p.cost, stateDeviation(p.states.front(), *step.predicted));
       step.replan = tracker_.timeOverlappedPlanning(
@@ -235,7 +236,7 @@ private:
       noteBackOff(tracker_, reason);
       return backOffWhilePlanningAfresh();
     }
-    if (auto end = backOff(planner_, tracker_, reason)) return end;
+    if (auto end = backOff(planner_, predictor_, tracker_, reason)) return end;
     if (tracker_.targetInPregrasp()) return std::nullopt;
     return planAfresh(tracker_.current());
   }
@@ -250,13 +251,13 @@ private:
   {
     const double dt = o_.pbsto.control_duration, window = PlannerConstants::kOverlapVelocityWindow;
     const double lead = dt - 2.0 * window;  // all of the back-off after its first observations
-    const Control back = backOffControl(planner_, tracker_.current());
+    const Control back = backOffControl(planner_, predictor_, tracker_.current());
     if (auto end = tracker_.executeToLead(back, dt, lead, window)) return end;
     const WorldState predicted =
-        planner_.predict(tracker_.beforeLead(), tracker_.current(), tracker_.leadWindow(), back, tracker_.leadRest());
+        predictor_.predict(tracker_.beforeLead(), tracker_.current(), tracker_.leadWindow(), back, tracker_.leadRest());
     const Control slow = backAlongHeading(predicted, PlannerConstants::kBackoffFollowSpeed);
     tracker_.setFollowUp(slow);
-    if (planner_.graspReady(predicted))  // the loop grasps, or plans afresh where the robot is
+    if (planner_.task().graspReady(predicted))  // the loop grasps, or plans afresh where the robot is
     {
       if (auto end = tracker_.executeRest()) return end;
       return tracker_.targetInPregrasp() ? std::nullopt : planAfresh(tracker_.current());
@@ -294,6 +295,7 @@ private:
   }
 
   Pbsto& planner_;
+  ActionPredictor& predictor_;
   ExecutionTracker& tracker_;
   const PlannerOptions& o_;
   const int target_;
@@ -306,9 +308,9 @@ private:
 
 }  // namespace
 
-RunResult onlineReplanning(Pbsto& planner, ExecutionTracker& tracker, std::uint64_t seed)
+RunResult onlineReplanning(Pbsto& planner, ActionPredictor& predictor, ExecutionTracker& tracker, std::uint64_t seed)
 {
-  return OnlineReplanning(planner, tracker, seed).run();
+  return OnlineReplanning(planner, predictor, tracker, seed).run();
 }
 
 }  // namespace gic

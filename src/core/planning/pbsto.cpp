@@ -103,7 +103,7 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
       return false;
     }
     world.readState(trajectory.states[t + 1]);
-    if (options_.feasibility.reject_unsafe && predictsFailure(trajectory.states[t + 1]))
+    if (options_.feasibility.reject_unsafe && task().forbids(trajectory.states[t + 1]))
     {
       trajectory.safe = false;  // kept to be drawn; never chosen
       stopAfter(t, std::numeric_limits<double>::infinity());
@@ -124,15 +124,6 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
   return false;
 }
 
-WorldState Pbsto::predict(const WorldState& earlier, const WorldState& x, double window, const Control& u, double rest)
-{
-  World& world = *worlds_.front();
-  world.setState(x);
-  if (window > 0.0) world.setVelocitiesFrom(earlier, x, window);
-  if (!world.stepPhysics(u, world.worldModel().stepsFor(rest)).ok) return x;
-  return world.state();
-}
-
 ContactCount Pbsto::contactCount() const
 {
   ContactCount total;
@@ -146,24 +137,12 @@ ContactCount Pbsto::contactCount() const
 
 bool Pbsto::reachesGoal(const WorldState& final_state, double cost) const
 {
-  return cost <= options_.pbsto.cost_threshold && graspReady(final_state);
+  return cost <= options_.pbsto.cost_threshold && task().graspReady(final_state);
 }
 
 bool Pbsto::reachesGoal(const Trajectory& trajectory) const
 {
   return trajectory.stable && !trajectory.states.empty() && reachesGoal(trajectory.states.back(), trajectory.cost);
-}
-
-bool Pbsto::graspReady(const WorldState& state) const
-{
-  return model_->inPregrasp(state, cost_.target());
-}
-
-bool Pbsto::predictsFailure(const WorldState& state) const
-{
-  for (int i = 0; i < model_->objectCount(); ++i)
-    if (model_->objectOffTable(state, i)) return true;
-  return model_->objectToppled(state, cost_.target());
 }
 
 int Pbsto::noisySamples() const

@@ -34,7 +34,7 @@ bool Recovery::clutterAhead(const WorldState& now)
 
 void Recovery::afterReplan(const PbstoResult& plan)
 {
-  stuck_ = planner_.graspReady(plan.plan.states.back()) ? 0 : stuck_ + 1;
+  stuck_ = planner_.task().graspReady(plan.plan.states.back()) ? 0 : stuck_ + 1;
   const int patience = planner_.options().feasibility.stuck_replans;
   if (patience <= 0 || stuck_ < patience) return;
   stuck_ = 0;

@@ -20,10 +20,12 @@ void noteBackOff(ExecutionTracker& tracker, BackOffReason reason)
   tracker.result().back_offs.push_back({tracker.result().executed_actions, reason});
 }
 
-std::optional<Outcome> backOff(Pbsto& planner, ExecutionTracker& tracker, BackOffReason reason)
+std::optional<Outcome> backOff(const Pbsto& planner, ActionPredictor& predictor, ExecutionTracker& tracker,
+                               BackOffReason reason)
 {
   noteBackOff(tracker, reason);
-  return tracker.execute(backOffControl(planner, tracker.current()), planner.options().pbsto.control_duration);
+  return tracker.execute(backOffControl(planner, predictor, tracker.current()),
+                         planner.options().pbsto.control_duration);
 }
 
 namespace
@@ -44,7 +46,8 @@ RunResult guarded(Pbsto& planner, ExecutionWorld& world, const RunHooks& hooks, 
   ExecutionTracker tracker(world, planner, hooks, time_limit > 0.0 ? time_limit : planner.options().replan.time_limit);
   try
   {
-    return body(tracker);
+    ActionPredictor predictor(planner.sharedModel(), planner.options().pbsto.freeze_margin);
+    return body(predictor, tracker);
   }
   catch (const std::exception& e)
   {
@@ -58,14 +61,16 @@ RunResult runOnlineReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64
                               double time_limit)
 {
   return guarded(planner, world, hooks, time_limit,
-                 [&](ExecutionTracker& tracker) { return onlineReplanning(planner, tracker, seed); });
+                 [&](ActionPredictor& predictor, ExecutionTracker& tracker)
+                 { return onlineReplanning(planner, predictor, tracker, seed); });
 }
 
 RunResult runNaiveReplanning(Pbsto& planner, ExecutionWorld& world, std::uint64_t seed, const RunHooks& hooks,
                              double time_limit)
 {
   return guarded(planner, world, hooks, time_limit,
-                 [&](ExecutionTracker& tracker) { return naiveReplanning(planner, tracker, seed); });
+                 [&](ActionPredictor& predictor, ExecutionTracker& tracker)
+                 { return naiveReplanning(planner, predictor, tracker, seed); });
 }
 
 RunResult runStrategy(Strategy strategy, Pbsto& planner, ExecutionWorld& world, std::uint64_t seed,

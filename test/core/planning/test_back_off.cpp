@@ -34,17 +34,18 @@ TEST(BackOff, IsShortenedWhereItWouldPushAnObjectOffTheTable)
   const auto model = WorldModel::build(cylinderBehindThePalm(), test::worldOptions());
   const PlannerOptions o = test::shippedOptions(1);
   Pbsto planner(model, o, model->targetIndex());
+  ActionPredictor predictor(model, o.pbsto.freeze_margin);
   const WorldState x = model->initialState();
   const Control usual = backAlongHeading(x, o.feasibility.backoff_distance / o.pbsto.control_duration);
-  ASSERT_TRUE(planner.predictsFailure(planner.predict(x, x, 0.0, usual, o.pbsto.control_duration)))
+  ASSERT_TRUE(planner.task().forbids(predictor.predict(x, usual, o.pbsto.control_duration)))
       << "the scene does not test the check: the usual back-off keeps the cylinder on the table";
 
-  const Control back = backOffControl(planner, x);
+  const Control back = backOffControl(planner, predictor, x);
   EXPECT_NEAR(distanceOf(back, o), 0.5 * o.feasibility.backoff_distance, 1e-9);
   EXPECT_GT(back[kRobotY], 0.0);  // still straight back, along +y
   EXPECT_NEAR(back[kRobotX], 0.0, 1e-9);
-  const WorldState end = planner.predict(x, x, 0.0, back, o.pbsto.control_duration);
-  EXPECT_FALSE(planner.predictsFailure(end));
+  const WorldState end = predictor.predict(x, back, o.pbsto.control_duration);
+  EXPECT_FALSE(planner.task().forbids(end));
   EXPECT_LT((end.objects[1].position - x.objects[1].position).norm(), 0.01);
 }
 
@@ -58,13 +59,14 @@ TEST(BackOff, IsShortenedWhereItWouldPushAnObjectToTheEdge)
   const auto model = WorldModel::build(scene, test::worldOptions());
   const PlannerOptions o = test::shippedOptions(1);
   Pbsto planner(model, o, model->targetIndex());
+  ActionPredictor predictor(model, o.pbsto.freeze_margin);
   const WorldState x = model->initialState();
   const Control usual = backAlongHeading(x, o.feasibility.backoff_distance / o.pbsto.control_duration);
-  const WorldState pushed = planner.predict(x, x, 0.0, usual, o.pbsto.control_duration);
-  ASSERT_FALSE(planner.predictsFailure(pushed));
+  const WorldState pushed = predictor.predict(x, usual, o.pbsto.control_duration);
+  ASSERT_FALSE(planner.task().forbids(pushed));
   ASSERT_GT((pushed.objects[1].position - x.objects[1].position).norm(), 0.015);
   ASSERT_FALSE(planner.cost().inSafeZone(pushed.objects[1].position));
-  EXPECT_NEAR(distanceOf(backOffControl(planner, x), o), 0.5 * o.feasibility.backoff_distance, 1e-9);
+  EXPECT_NEAR(distanceOf(backOffControl(planner, predictor, x), o), 0.5 * o.feasibility.backoff_distance, 1e-9);
 }
 
 // Nothing behind the palm: the back-off is the usual one.
@@ -75,7 +77,8 @@ TEST(BackOff, NothingBehindThePalmBacksOffTheUsualDistance)
   const auto model = WorldModel::build(scene, test::worldOptions());
   const PlannerOptions o = test::shippedOptions(1);
   Pbsto planner(model, o, model->targetIndex());
-  EXPECT_NEAR(distanceOf(backOffControl(planner, model->initialState()), o), o.feasibility.backoff_distance, 1e-9);
+  ActionPredictor predictor(model, o.pbsto.freeze_margin);
+  EXPECT_NEAR(distanceOf(backOffControl(planner, predictor, model->initialState()), o), o.feasibility.backoff_distance, 1e-9);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Overlapped re-planning (replan.overlap): each action re-planned while it
 // runs, late re-plans, back-offs planned afresh while they run.
+#include "grasp_in_clutter/core/planning/action_predictor.h"
 #include "replanning_fixtures.h"
 
 namespace gic
@@ -225,12 +226,12 @@ TEST(OnlineReplanning, ThePredictionCarriesTheObservedVelocities)
   Scene scene;
   scene.objects = {test::cylinder("target", 0.2, 0.2), test::box("object_1", 0.0, 0.0)};
   const auto model = WorldModel::build(scene, test::worldOptions());
-  Pbsto planner(model, plannerOptions(), 0);
+  ActionPredictor predictor(model, plannerOptions().pbsto.freeze_margin);
   const WorldState x = model->initialState();
   WorldState earlier = x;
   earlier.objects[1].position.x() -= 0.025;
-  const double from_rest = planner.predict(x, x, 0.0, Control::Zero(), 0.3).objects[1].position.x();
-  const double sliding = planner.predict(earlier, x, 0.05, Control::Zero(), 0.3).objects[1].position.x();
+  const double from_rest = predictor.predict(x, x, 0.0, Control::Zero(), 0.3).objects[1].position.x();
+  const double sliding = predictor.predict(earlier, x, 0.05, Control::Zero(), 0.3).objects[1].position.x();
   EXPECT_NEAR(from_rest, 0.0, 1e-3);
   EXPECT_GT(sliding, 0.02);
   EXPECT_LT(sliding, 0.05);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "grasp_in_clutter/core/physics/world_state.h"
+#include "grasp_in_clutter/core/planning/action_predictor.h"
 #include "grasp_in_clutter/core/planning/pbsto.h"
 
 namespace gic
@@ -17,10 +18,9 @@ Control backAlongHeading(const WorldState& x, double speed);
 // (feasibility.backoff_clear_distance). The back-off is blind behind the
 // palm, so the planning world rolls it out first: when it predicts that the
 // back-off pushes an object to the edge (off the table, the target toppled:
-// Pbsto::predictsFailure; or pushed over 1 cm to end outside the cost's safe
+// GraspTask::forbids; or pushed over 1 cm to end outside the cost's safe
 // zone), it is shortened, to backoff_distance and then to a half and a
 // quarter of it, the first that is predicted not to; none: the shortest.
-// Not while planner.optimize() runs (Pbsto::predict).
-Control backOffControl(Pbsto& planner, const WorldState& x);
+Control backOffControl(const Pbsto& planner, ActionPredictor& predictor, const WorldState& x);
 
 }  // namespace gic

@@ -115,7 +115,7 @@ public:
   // Before planning or acting: time limit and stop request.
   std::optional<Outcome> checkBudget();
 
-  // The run's goal on the observed state (Pbsto::graspReady).
+  // The run's goal on the observed state (GraspTask::graspReady).
   bool targetInPregrasp() const;
   // Closes the gripper. Held: the run ends kSucceeded. Not held: with
   // replan.grasp_attempts left, re-opens the gripper and returns nothing (the

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "grasp_in_clutter/core/planning/action_predictor.h"
 #include "grasp_in_clutter/core/planning/execution_tracker.h"
 #include "grasp_in_clutter/core/planning/pbsto.h"
 #include "grasp_in_clutter/core/planning/run_result.h"
@@ -15,12 +16,14 @@
 namespace gic
 {
 
-RunResult onlineReplanning(Pbsto& planner, ExecutionTracker& tracker, std::uint64_t seed);
-RunResult naiveReplanning(Pbsto& planner, ExecutionTracker& tracker, std::uint64_t seed);
+// `predictor`: the run's, for the back-offs and the overlapped predictions.
+RunResult onlineReplanning(Pbsto& planner, ActionPredictor& predictor, ExecutionTracker& tracker, std::uint64_t seed);
+RunResult naiveReplanning(Pbsto& planner, ActionPredictor& predictor, ExecutionTracker& tracker, std::uint64_t seed);
 
 // The run's record of a back-off about to start (RunResult::back_offs).
 void noteBackOff(ExecutionTracker& tracker, BackOffReason reason);
 // Records and executes the back-off from the current state (back_off.h).
-std::optional<Outcome> backOff(Pbsto& planner, ExecutionTracker& tracker, BackOffReason reason);
+std::optional<Outcome> backOff(const Pbsto& planner, ActionPredictor& predictor, ExecutionTracker& tracker,
+                               BackOffReason reason);
 
 }  // namespace gic

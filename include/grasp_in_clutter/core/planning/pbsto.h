@@ -19,6 +19,7 @@
 
 #include "grasp_in_clutter/core/physics/world.h"
 #include "grasp_in_clutter/core/planning/cost.h"
+#include "grasp_in_clutter/core/planning/grasp_task.h"
 #include "grasp_in_clutter/core/planning/planner_options.h"
 #include "grasp_in_clutter/core/planning/thread_pool.h"
 
@@ -76,24 +77,12 @@ public:
   // Returns whether it was cut short.
   bool rollout(World& world, const Snapshot& start, Trajectory& trajectory, bool cut_at_threshold) const;
 
-  // Ours (replan.overlap): the state at the end of an action already under
-  // way, `rest` seconds of u rolled out in the planning world from x,
-  // observed at the lead point, with the velocities of the change from
-  // `earlier`, observed `window` seconds before (window 0: from rest, as
-  // every rollout starts). x itself if the physics breaks. Not while
-  // optimize() runs.
-  WorldState predict(const WorldState& earlier, const WorldState& x, double window, const Control& u, double rest);
-
   // "Cost <= C_thresh implying success" (lines 2 and 8). Ours: the cost alone
   // cannot say that the target is in the gripper (w_phi phi^2 outweighs d^2
   // and the running terms add up on the way), so success also needs the
   // target in the pre-grasp region of the predicted state.
   bool reachesGoal(const WorldState& final_state, double cost) const;
   bool reachesGoal(const Trajectory& trajectory) const;
-  // The target is in the pre-grasp region in `state`: ready to be grasped.
-  bool graspReady(const WorldState& state) const;
-  // A predicted state the task forbids: an object off the table, the target toppled.
-  bool predictsFailure(const WorldState& state) const;
 
   // Polled between iterations: when it returns true, optimize() returns the
   // best plan so far at once (a preempted goal must not wait for 50 iterations).
@@ -109,6 +98,9 @@ public:
 
   const CostModel& cost() const { return cost_; }
   const WorldModel& model() const { return *model_; }
+  const std::shared_ptr<const WorldModel>& sharedModel() const { return model_; }
+  // The task's predicates for the current target (grasp_task.h).
+  GraspTask task() const { return {*model_, cost_.target()}; }
   int threads() const { return pool_.size(); }
   const PlannerOptions& options() const { return options_; }
 
