@@ -6,44 +6,6 @@
 namespace gic
 {
 
-const char* outcomeName(Outcome outcome)
-{
-  switch (outcome)
-  {
-    case Outcome::kSucceeded: return "succeeded";
-    case Outcome::kNotHeld: return "not_held";
-    case Outcome::kObjectDropped: return "object_dropped";
-    case Outcome::kTimedOut: return "timed_out";
-    case Outcome::kStopped: return "stopped";
-    case Outcome::kError: return "error";
-  }
-  return "?";
-}
-
-const char* backOffReasonName(BackOffReason reason)
-{
-  switch (reason)
-  {
-    case BackOffReason::kClutter: return "clutter";
-    case BackOffReason::kStuck: return "stuck";
-    case BackOffReason::kUnsafe: return "unsafe";
-    case BackOffReason::kNotHeld: return "not_held";
-  }
-  return "?";
-}
-
-const char* phaseName(Phase phase)
-{
-  switch (phase)
-  {
-    case Phase::kPlanning: return "PLANNING";
-    case Phase::kExecuting: return "EXECUTING";
-    case Phase::kReplanning: return "REPLANNING";
-    case Phase::kGrasping: return "GRASPING";
-  }
-  return "?";
-}
-
 ExecutionTracker::ExecutionTracker(ExecutionWorld& world, const Pbsto& planner, const RunHooks& hooks,
                                    double time_limit)
   : world_(world),
@@ -51,7 +13,7 @@ ExecutionTracker::ExecutionTracker(ExecutionWorld& world, const Pbsto& planner, 
     model_(planner.model()),
     cost_(planner.cost()),
     options_(planner.options().replan),
-    time_limit_(time_limit),
+    budget_(time_limit, options_.charge_per_rollout_action),
     hooks_(hooks),
     lead_(options_)
 {
@@ -63,17 +25,11 @@ const WorldState& ExecutionTracker::observe()
   return current_;
 }
 
-double ExecutionTracker::charged(double wall_seconds, const PbstoResult& plan) const
-{
-  return options_.charge_per_rollout_action > 0.0 ? plan.rollout_actions * options_.charge_per_rollout_action
-                                                  : wall_seconds;
-}
-
 void ExecutionTracker::recordPlanning(double wall_seconds, const PbstoResult& plan, bool fresh)
 {
-  const double seconds = charged(wall_seconds, plan);
+  const double seconds = budget_.charge(wall_seconds, plan);
   if (planned_once_) return recordReplan(wall_seconds, plan, seconds, fresh);
-  planning_s_ += seconds;
+  budget_.addPlanning(seconds);
   result_.rollout_actions += plan.rollout_actions;
   result_.initial_plan_s = wall_seconds;
   result_.initial_plan_charged_s = seconds;
@@ -82,7 +38,7 @@ void ExecutionTracker::recordPlanning(double wall_seconds, const PbstoResult& pl
 
 void ExecutionTracker::recordReplan(double wall_seconds, const PbstoResult& plan, double charged_seconds, bool fresh)
 {
-  planning_s_ += charged_seconds;
+  budget_.addPlanning(charged_seconds);
   result_.rollout_actions += plan.rollout_actions;
   result_.replan_s.push_back(wall_seconds);
   result_.replan_rollouts.push_back(plan.rollouts);
@@ -90,15 +46,10 @@ void ExecutionTracker::recordReplan(double wall_seconds, const PbstoResult& plan
   ++result_.replans;
 }
 
-double ExecutionTracker::elapsed() const
-{
-  return planning_s_ + robot_s_;
-}
-
 std::optional<Outcome> ExecutionTracker::checkBudget()
 {
   if (hooks_.stop_requested && hooks_.stop_requested()) return Outcome::kStopped;
-  if (elapsed() > time_limit_) return Outcome::kTimedOut;
+  if (budget_.runOut()) return Outcome::kTimedOut;
   return std::nullopt;
 }
 
@@ -116,7 +67,7 @@ std::optional<Outcome> ExecutionTracker::runPart(Act&& act, double duration)
     result_.message = problem;
     return Outcome::kError;
   }
-  robot_s_ += duration;
+  budget_.addRobotTime(duration);
   observe();
   result_.dropped = model_.objectsOffTable(current_);
   if (!result_.dropped.empty()) return Outcome::kObjectDropped;
@@ -183,7 +134,7 @@ std::optional<Outcome> ExecutionTracker::executeRest()
 std::optional<Outcome> ExecutionTracker::catchUp(const Control& follow_up, double overrun)
 {
   if (!world_.timeRunsWhilePlanning()) return execute(follow_up, overrun);
-  robot_s_ += overrun;
+  budget_.addRobotTime(overrun);
   observe();
   return std::nullopt;
 }
@@ -254,7 +205,7 @@ RunResult ExecutionTracker::finish(Outcome outcome, std::string message)
     else if (outcome == Outcome::kTimedOut)
     {
       std::ostringstream m;
-      m << "the time limit of " << time_limit_ << " s ran out";
+      m << "the time limit of " << budget_.limit() << " s ran out";
       message = m.str();
     }
     else if (outcome == Outcome::kStopped && message.empty())
@@ -265,8 +216,8 @@ RunResult ExecutionTracker::finish(Outcome outcome, std::string message)
   }
   result_.execution_cost += closing_terminal_ ? *closing_terminal_ : cost_.terminal(current_);
   // The paper's elapsed time: from the first move, so without the initial plan.
-  result_.planning_charged_s = planning_s_;
-  result_.elapsed_s = elapsed() - result_.initial_plan_charged_s;
+  result_.planning_charged_s = budget_.planning();
+  result_.elapsed_s = budget_.elapsed() - result_.initial_plan_charged_s;
   return result_;
 }
 

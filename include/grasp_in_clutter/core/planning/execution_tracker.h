@@ -1,7 +1,7 @@
 // The bookkeeping OR and NR share: executing one action and accounting its
-// Eq. (2) cost on the observed states, the run's time budget (planning as
-// charged plus executed robot time), the checks for dropped objects and
-// success, closing the gripper, and the zero-velocity stop on every way out.
+// Eq. (2) cost on the observed states, charging the run's budget
+// (run_budget.h), the checks for dropped objects and success, closing the
+// gripper, and the zero-velocity stop on every way out.
 #pragma once
 
 #include <algorithm>
@@ -16,6 +16,7 @@
 #include "grasp_in_clutter/core/planning/execution_world.h"
 #include "grasp_in_clutter/core/planning/pbsto.h"
 #include "grasp_in_clutter/core/planning/planner_options.h"
+#include "grasp_in_clutter/core/planning/run_budget.h"
 #include "grasp_in_clutter/core/planning/run_result.h"
 
 namespace gic
@@ -83,7 +84,7 @@ public:
         [&](const auto& wall)
         {
           return plan(Pbsto::Enough([&](const PbstoResult& so_far)
-                                    { return overrun_max > 0.0 && charged(wall(), so_far) > lead + overrun_max; }));
+                                    { return overrun_max > 0.0 && budget_.charge(wall(), so_far) > lead + overrun_max; }));
         },
         true);
     overrun = std::max(0.0, seconds - lead);
@@ -128,12 +129,10 @@ public:
 
 private:
   void recordPlanning(double wall_seconds, const PbstoResult& plan, bool fresh);
-  double charged(double wall_seconds, const PbstoResult& plan) const;
   void recordReplan(double wall_seconds, const PbstoResult& plan, double charged_seconds, bool fresh);
   template <typename Act>
   std::optional<Outcome> runPart(Act&& act, double duration);
   void endAction(const Control& u, const WorldState& before);
-  double elapsed() const;
   // An overlapped plan, `plan(wall)` with wall() its wall time so far:
   // recorded as a re-plan charged nothing; returns it with its charged time.
   template <typename F>
@@ -145,7 +144,7 @@ private:
     const double seconds = wall();
     recordReplan(seconds, result, 0.0, fresh);
     result_.unstable_rollouts += result.unstable_rollouts;
-    const double charged_s = charged(seconds, result);
+    const double charged_s = budget_.charge(seconds, result);
     return {std::move(result), charged_s};
   }
 
@@ -154,14 +153,12 @@ private:
   const WorldModel& model_;
   const CostModel& cost_;
   ReplanOptions options_;
-  double time_limit_;
+  RunBudget budget_;
   RunHooks hooks_;
   RunResult result_;
   AdaptiveLead lead_;
   WorldState current_;
   Control previous_control_ = Control::Zero();
-  double planning_s_ = 0.0;  // all planning charged to the budget, initial included
-  double robot_s_ = 0.0;
   bool planned_once_ = false;
   int grasp_attempts_ = 0;
   // c_g where the gripper began the closing the run ends in; the closing is
