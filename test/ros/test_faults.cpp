@@ -30,168 +30,172 @@ namespace
 using Rig = gic::test::StackRig;
 using Twist = Rig::Twist;
 using gic::test::Client;
-Rig* rig = nullptr;
-
-TEST(Faults, ComesUp)
+// Each suite's fixture: the rig of an outside client of the stack (test_support.h).
+class Faults : public gic::test::StackTest
 {
-  ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
+};
+Rig& rig() { return gic::test::StackTest::rig(); }
+
+TEST_F(Faults, ComesUp)
+{
+  ASSERT_TRUE(rig().client.waitForServer(ros::Duration(60.0)));
 }
 
-TEST(Faults, EStopEndsTheGoalAndHoldsZeroUntilReleased)
+TEST_F(Faults, EStopEndsTheGoalAndHoldsZeroUntilReleased)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
-  ASSERT_NO_FATAL_FAILURE(rig->startGoal(rig->client));
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
+  ASSERT_NO_FATAL_FAILURE(rig().startGoal(rig().client));
   std_msgs::Bool press;
   press.data = true;
   const ros::WallTime pressed = ros::WallTime::now();
-  rig->estop_pub.publish(press);
-  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(pressed); }, 0.5)) << "cmd_vel not zero 0.5 s after the e-stop";
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(10.0)));
-  EXPECT_EQ(rig->client.getState(), State::ABORTED);
-  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::E_STOPPED);
-  EXPECT_NE(rig->client.getResult()->message.find("e-stop"), std::string::npos);
+  rig().estop_pub.publish(press);
+  EXPECT_TRUE(rig().waitFor([&] { return rig().zeroSince(pressed); }, 0.5)) << "cmd_vel not zero 0.5 s after the e-stop";
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(rig().client.getState(), State::ABORTED);
+  EXPECT_EQ(rig().client.getResult()->outcome, GraspInClutterResult::E_STOPPED);
+  EXPECT_NE(rig().client.getResult()->message.find("e-stop"), std::string::npos);
   // A goal while it is pressed ends at once; commands sent by hand move nothing.
   GraspInClutterGoal goal;
   goal.target = "target";
-  rig->client.sendGoal(goal);
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(10.0)));
-  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::E_STOPPED);
+  rig().client.sendGoal(goal);
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(rig().client.getResult()->outcome, GraspInClutterResult::E_STOPPED);
   for (int i = 0; i < 20; ++i)
   {
     grasp_in_clutter::GripperVelocity cmd;
     cmd.header.stamp = ros::Time::now();
     cmd.x_dot = 0.05;
-    rig->command_pub.publish(cmd);
+    rig().command_pub.publish(cmd);
     ros::WallDuration(0.02).sleep();
   }
-  EXPECT_FALSE(rig->moving());
+  EXPECT_FALSE(rig().moving());
   press.data = false;
-  rig->estop_pub.publish(press);
+  rig().estop_pub.publish(press);
   ros::WallDuration(0.2).sleep();
 }
 
-TEST(Faults, ASecondGoalPreemptsTheFirst)
+TEST_F(Faults, ASecondGoalPreemptsTheFirst)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
-  ASSERT_NO_FATAL_FAILURE(rig->startGoal(rig->client));
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
+  ASSERT_NO_FATAL_FAILURE(rig().startGoal(rig().client));
   GraspInClutterGoal goal;
   goal.target = "target";
-  rig->second.sendGoal(goal);
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(10.0)));
-  EXPECT_EQ(rig->client.getState(), State::PREEMPTED);
-  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::PREEMPTED);
-  ASSERT_TRUE(rig->second.waitForResult(ros::Duration(120.0)));
-  EXPECT_EQ(rig->second.getResult()->outcome, GraspInClutterResult::SUCCEEDED) << rig->second.getResult()->message;
+  rig().second.sendGoal(goal);
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(rig().client.getState(), State::PREEMPTED);
+  EXPECT_EQ(rig().client.getResult()->outcome, GraspInClutterResult::PREEMPTED);
+  ASSERT_TRUE(rig().second.waitForResult(ros::Duration(120.0)));
+  EXPECT_EQ(rig().second.getResult()->outcome, GraspInClutterResult::SUCCEEDED) << rig().second.getResult()->message;
 }
 
-TEST(Faults, RobotOccludedBrieflyPausesThenResumes)
+TEST_F(Faults, RobotOccludedBrieflyPausesThenResumes)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
-  ASSERT_NO_FATAL_FAILURE(rig->startGoal(rig->client));
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
+  ASSERT_NO_FATAL_FAILURE(rig().startGoal(rig().client));
   const ros::WallTime occluded = ros::WallTime::now();
-  rig->occlude("ridgeback");
+  rig().occlude("ridgeback");
   // The estimator marks the base stale after 0.25 s; the base controller then gives zero.
-  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(occluded + ros::WallDuration(0.3)); }, 1.0))
+  EXPECT_TRUE(rig().waitFor([&] { return rig().zeroSince(occluded + ros::WallDuration(0.3)); }, 1.0))
       << "cmd_vel not zero after the robot's stream stopped";
   ros::WallDuration(1.0).sleep();
-  EXPECT_FALSE(rig->moving());
-  rig->occlude("-ridgeback");
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(120.0)));
-  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::SUCCEEDED) << rig->client.getResult()->message;
+  EXPECT_FALSE(rig().moving());
+  rig().occlude("-ridgeback");
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(120.0)));
+  EXPECT_EQ(rig().client.getResult()->outcome, GraspInClutterResult::SUCCEEDED) << rig().client.getResult()->message;
 }
 
-TEST(Faults, RobotLostForGoodEndsNoStateNamingTheBody)
+TEST_F(Faults, RobotLostForGoodEndsNoStateNamingTheBody)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
-  ASSERT_NO_FATAL_FAILURE(rig->startGoal(rig->client));
-  rig->occlude("ridgeback");
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(30.0)));
-  EXPECT_EQ(rig->client.getState(), State::ABORTED);
-  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::NO_STATE);
-  EXPECT_NE(rig->client.getResult()->message.find("ridgeback"), std::string::npos) << rig->client.getResult()->message;
-  EXPECT_FALSE(rig->moving());
-  rig->occlude("");
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
+  ASSERT_NO_FATAL_FAILURE(rig().startGoal(rig().client));
+  rig().occlude("ridgeback");
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(30.0)));
+  EXPECT_EQ(rig().client.getState(), State::ABORTED);
+  EXPECT_EQ(rig().client.getResult()->outcome, GraspInClutterResult::NO_STATE);
+  EXPECT_NE(rig().client.getResult()->message.find("ridgeback"), std::string::npos) << rig().client.getResult()->message;
+  EXPECT_FALSE(rig().moving());
+  rig().occlude("");
 }
 
-TEST(Faults, AnOccludedObjectIsPlannedWithItsLastPoseAndReported)
+TEST_F(Faults, AnOccludedObjectIsPlannedWithItsLastPoseAndReported)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
   std::atomic<bool> reported{false};
   GraspInClutterGoal goal;
   goal.target = "target";
-  rig->occlude("object_1");
-  rig->client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+  rig().occlude("object_1");
+  rig().client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
                        [&](const grasp_in_clutter::GraspInClutterFeedbackConstPtr& f)
                        {
                          for (const auto& name : f->stale_objects)
                            if (name == "object_1") reported = true;
                        });
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(120.0)));
-  rig->occlude("");
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(120.0)));
+  rig().occlude("");
   EXPECT_TRUE(reported.load());
-  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::SUCCEEDED) << rig->client.getResult()->message;
+  EXPECT_EQ(rig().client.getResult()->outcome, GraspInClutterResult::SUCCEEDED) << rig().client.getResult()->message;
 }
 
-TEST(Faults, ATimeLimitThatRunsOutEndsTimedOut)
+TEST_F(Faults, ATimeLimitThatRunsOutEndsTimedOut)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
   GraspInClutterGoal goal;
   goal.target = "target";
   goal.time_limit = ros::Duration(1.5);
-  rig->client.sendGoal(goal);
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(30.0)));
-  EXPECT_EQ(rig->client.getState(), State::ABORTED);
-  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::TIMED_OUT);
-  EXPECT_NE(rig->client.getResult()->message.find("1.5 s"), std::string::npos) << rig->client.getResult()->message;
-  EXPECT_TRUE(rig->waitFor([] { return !rig->moving(); }, 0.5));
+  rig().client.sendGoal(goal);
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(30.0)));
+  EXPECT_EQ(rig().client.getState(), State::ABORTED);
+  EXPECT_EQ(rig().client.getResult()->outcome, GraspInClutterResult::TIMED_OUT);
+  EXPECT_NE(rig().client.getResult()->message.find("1.5 s"), std::string::npos) << rig().client.getResult()->message;
+  EXPECT_TRUE(rig().waitFor([] { return !rig().moving(); }, 0.5));
 }
 
 // The gripper jammed open: the target reaches the pre-grasp region, closing
 // moves no finger, the planner re-opens, backs off and tries once more
 // (replan.grasp_attempts 2), then the goal ends NOT_HELD with the robot stopped.
-TEST(Faults, AGraspThatHoldsNothingEndsNotHeld)
+TEST_F(Faults, AGraspThatHoldsNothingEndsNotHeld)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
   std_msgs::Bool jam;
   jam.data = true;
-  rig->jam_pub.publish(jam);
+  rig().jam_pub.publish(jam);
   std::atomic<int> graspings{0};
   std::string last_phase;
   GraspInClutterGoal goal;
   goal.target = "target";
-  rig->client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
+  rig().client.sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
                        [&](const grasp_in_clutter::GraspInClutterFeedbackConstPtr& f)
                        {
                          if (f->phase == "GRASPING" && last_phase != "GRASPING") ++graspings;
                          last_phase = f->phase;
                        });
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(150.0)));
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(150.0)));
   jam.data = false;
-  rig->jam_pub.publish(jam);
-  EXPECT_EQ(rig->client.getState(), State::ABORTED);
-  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::NOT_HELD) << rig->client.getResult()->message;
-  EXPECT_FALSE(rig->client.getResult()->grasped);
-  EXPECT_NE(rig->client.getResult()->message.find("does not hold"), std::string::npos)
-      << rig->client.getResult()->message;
+  rig().jam_pub.publish(jam);
+  EXPECT_EQ(rig().client.getState(), State::ABORTED);
+  EXPECT_EQ(rig().client.getResult()->outcome, GraspInClutterResult::NOT_HELD) << rig().client.getResult()->message;
+  EXPECT_FALSE(rig().client.getResult()->grasped);
+  EXPECT_NE(rig().client.getResult()->message.find("does not hold"), std::string::npos)
+      << rig().client.getResult()->message;
   EXPECT_EQ(graspings.load(), 2);
-  EXPECT_TRUE(rig->waitFor([] { return !rig->moving(); }, 0.5));
+  EXPECT_TRUE(rig().waitFor([] { return !rig().moving(); }, 0.5));
 }
 
 // No goal is active; commands go straight to the base controller.
-TEST(Faults, BaseControllerLimitsAnyInput)
+TEST_F(Faults, BaseControllerLimitsAnyInput)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
   auto send = [&](double vx, double vy)
   {
     grasp_in_clutter::GripperVelocity cmd;
     cmd.header.stamp = ros::Time::now();
     cmd.x_dot = vx;
     cmd.y_dot = vy;
-    rig->command_pub.publish(cmd);
+    rig().command_pub.publish(cmd);
   };
   // NaN: ignored, the base stays at zero.
   for (int i = 0; i < 10; ++i, ros::WallDuration(0.02).sleep()) send(std::nan(""), 0.0);
-  EXPECT_FALSE(rig->moving());
+  EXPECT_FALSE(rig().moving());
   // Far too large, then flipping sign at every message: speed <= 1.1 m/s,
   // change between outputs <= 2.5 m/s^2 over their interval.
   const ros::WallTime start = ros::WallTime::now();
@@ -199,8 +203,8 @@ TEST(Faults, BaseControllerLimitsAnyInput)
   send(0.0, 0.0);
   std::vector<Twist> seen;
   {
-    std::lock_guard<std::mutex> lock(rig->mutex);
-    for (const Twist& t : rig->twists)
+    std::lock_guard<std::mutex> lock(rig().mutex);
+    for (const Twist& t : rig().twists)
       if (t.at > start) seen.push_back(t);
   }
   ASSERT_GT(seen.size(), 40u);
@@ -219,14 +223,14 @@ TEST(Faults, BaseControllerLimitsAnyInput)
   EXPECT_GT(fastest, 0.3);  // it did speed up under the large command
   // No command for cmd_timeout: zero.
   const ros::WallTime quiet = ros::WallTime::now();
-  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(quiet + ros::WallDuration(0.25)); }, 0.6));
+  EXPECT_TRUE(rig().waitFor([&] { return rig().zeroSince(quiet + ros::WallDuration(0.25)); }, 0.6));
 }
 
 // Goals at 10 Hz for 10 s: each preempts the one before; every one ends
 // with a definite state, and the server still serves a goal afterwards.
-TEST(Faults, AGoalStormLeavesEveryGoalWithAnOutcome)
+TEST_F(Faults, AGoalStormLeavesEveryGoalWithAnOutcome)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
   actionlib::ActionClient<GraspInClutterAction> storm("grasp_in_clutter");
   ASSERT_TRUE(storm.waitForActionServerToStart(ros::Duration(10.0)));
   std::vector<actionlib::ClientGoalHandle<GraspInClutterAction>> handles;
@@ -241,7 +245,7 @@ TEST(Faults, AGoalStormLeavesEveryGoalWithAnOutcome)
       if (h.getCommState() != actionlib::CommState::DONE) return false;
     return true;
   };
-  EXPECT_TRUE(rig->waitFor(done, 20.0)) << "some goals never ended";
+  EXPECT_TRUE(rig().waitFor(done, 20.0)) << "some goals never ended";
   int preempted = 0;
   for (auto& h : handles)
   {
@@ -252,30 +256,30 @@ TEST(Faults, AGoalStormLeavesEveryGoalWithAnOutcome)
     preempted += state == actionlib::TerminalState::PREEMPTED || state == actionlib::TerminalState::RECALLED;
   }
   EXPECT_GE(preempted, 99);
-  EXPECT_TRUE(rig->waitFor([] { return !rig->moving(); }, 1.0));
+  EXPECT_TRUE(rig().waitFor([] { return !rig().moving(); }, 1.0));
   // Still responsive: an invalid goal gets its answer at once.
   GraspInClutterGoal bad;
   bad.target = "nothing";
-  rig->client.sendGoal(bad);
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(5.0)));
-  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::INVALID_GOAL);
+  rig().client.sendGoal(bad);
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(5.0)));
+  EXPECT_EQ(rig().client.getResult()->outcome, GraspInClutterResult::INVALID_GOAL);
 }
 
-TEST(Faults, ThePlannerGoingAwayMidGoalLeavesTheBaseAtZero)
+TEST_F(Faults, ThePlannerGoingAwayMidGoalLeavesTheBaseAtZero)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
-  ASSERT_NO_FATAL_FAILURE(rig->startGoal(rig->client));
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
+  ASSERT_NO_FATAL_FAILURE(rig().startGoal(rig().client));
   // Shut the planner's loader down while it executes: the manager unloads
   // the nodelet. (rosservice cannot call unload_nodelet here: Debian ships no
   // Python type for nodelet/NodeletUnload.)
   ASSERT_EQ(std::system("rosnode kill /planner > /dev/null 2>&1"), 0);
   const ros::WallTime gone = ros::WallTime::now();
-  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(gone) && !rig->moving(); }, 1.5))
+  EXPECT_TRUE(rig().waitFor([&] { return rig().zeroSince(gone) && !rig().moving(); }, 1.5))
       << "cmd_vel not zero after the planner went away";
   ros::WallDuration(0.5).sleep();
-  EXPECT_FALSE(rig->moving());
+  EXPECT_FALSE(rig().moving());
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_faults", rig); }
+int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_faults"); }

@@ -33,14 +33,18 @@ namespace
 {
 
 using Rig = gic::test::StackRig;
-Rig* rig = nullptr;
+// Each suite's fixture: the rig of an outside client of the stack (test_support.h).
+class RobotLaunch : public gic::test::StackTest
+{
+};
+Rig& rig() { return gic::test::StackTest::rig(); }
 
 // In the ground truth: the target near the gripper (the grasp point lies
 // ahead of the palm centre) and the fingers closed on it, not on air: the
 // opening at least half the target's narrowest width.
 ::testing::AssertionResult targetBetweenTheFingers()
 {
-  const grasp_in_clutter::WorldState truth = rig->groundTruth();
+  const grasp_in_clutter::WorldState truth = rig().groundTruth();
   for (const auto& o : truth.objects)
   {
     if (o.name != "target") continue;
@@ -63,53 +67,53 @@ void release()
 {
   std_msgs::Bool m;
   m.data = false;
-  rig->estop_pub.publish(m);
-  ASSERT_TRUE(rig->waitFor([] { return !estopPressed(); }, 5.0)) << "the e-stop did not release";
+  rig().estop_pub.publish(m);
+  ASSERT_TRUE(rig().waitFor([] { return !estopPressed(); }, 5.0)) << "the e-stop did not release";
 }
 
 // Starts a goal, injects a fault once the base moves, and checks the goal
 // ends E_STOPPED naming `cause`, with /cmd_vel zero within 0.5 s of the press.
 void faultEndsTheGoal(const std::function<void()>& inject, const std::string& cause)
 {
-  ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
+  ASSERT_TRUE(rig().client.waitForServer(ros::Duration(60.0)));
   // The press is the e-stop reason that names this cause: each presser's
   // latched last message (an earlier fault's press, which may arrive late)
   // names another.
   ros::WallTime pressed;
-  ros::Subscriber press_sub = rig->nh.subscribe<std_msgs::String>(
+  ros::Subscriber press_sub = rig().nh.subscribe<std_msgs::String>(
       "e_stop_reason", 10,
       [&](const std_msgs::String::ConstPtr& m)
       {
         if (m->data.find(cause) != std::string::npos) pressed = ros::WallTime::now();
       });
-  ASSERT_NO_FATAL_FAILURE(rig->startGoal(rig->client));
+  ASSERT_NO_FATAL_FAILURE(rig().startGoal(rig().client));
   const ros::WallTime injected = ros::WallTime::now();
   inject();
-  ASSERT_TRUE(rig->waitFor([&] { return !pressed.isZero(); }, 5.0)) << "nothing pressed the e-stop for " << cause;
-  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(pressed); }, 0.5))
+  ASSERT_TRUE(rig().waitFor([&] { return !pressed.isZero(); }, 5.0)) << "nothing pressed the e-stop for " << cause;
+  EXPECT_TRUE(rig().waitFor([&] { return rig().zeroSince(pressed); }, 0.5))
       << "cmd_vel not zero 0.5 s after the press, " << (pressed - injected).toSec() << " s after the injection";
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(10.0)));
-  EXPECT_EQ(rig->client.getState(), State::ABORTED);
-  const auto result = rig->client.getResult();
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(rig().client.getState(), State::ABORTED);
+  const auto result = rig().client.getResult();
   EXPECT_EQ(result->outcome, GraspInClutterResult::E_STOPPED) << result->message;
   EXPECT_NE(result->message.find(cause), std::string::npos) << result->message;
   ros::WallDuration(0.5).sleep();
-  EXPECT_FALSE(rig->moving()) << "the base moves with the e-stop pressed";
+  EXPECT_FALSE(rig().moving()) << "the base moves with the e-stop pressed";
 }
 
 // Through the drivers' frames, names and pivots, the estimator's world
 // state is the simulator's: the robot within 1 mm, each object within 5 cm
 // (the planning scene's sizes differ from the truth's at low uncertainty).
-TEST(RobotLaunch, TheWorldStateIsTheGroundTruth)
+TEST_F(RobotLaunch, TheWorldStateIsTheGroundTruth)
 {
-  EXPECT_TRUE(rig->waitFor([] { return rig->scene.inStep(); }, 30.0))
+  EXPECT_TRUE(rig().waitFor([] { return rig().scene.inStep(); }, 30.0))
       << "the estimator's world state never matched the ground truth";
 }
 
 // With the drivers broadcasting their own tf (world -> <rigid body>, as
 // emulated_drivers.launch's mocap_tf does by default), no frame has two
 // parents: the stack's frames hang off its table under its prefix.
-TEST(RobotLaunch, EveryFrameHasOneParent)
+TEST_F(RobotLaunch, EveryFrameHasOneParent)
 {
   std::mutex mutex;
   std::map<std::string, std::set<std::string>> parents;  // child -> every parent heard
@@ -118,14 +122,14 @@ TEST(RobotLaunch, EveryFrameHasOneParent)
     std::lock_guard<std::mutex> lock(mutex);
     for (const auto& t : m->transforms) parents[t.child_frame_id].insert(t.header.frame_id);
   };
-  ros::Subscriber tf = rig->nh.subscribe<tf2_msgs::TFMessage>("/tf", 100, take);
-  ros::Subscriber tf_static = rig->nh.subscribe<tf2_msgs::TFMessage>("/tf_static", 10, take);
+  ros::Subscriber tf = rig().nh.subscribe<tf2_msgs::TFMessage>("/tf", 100, take);
+  ros::Subscriber tf_static = rig().nh.subscribe<tf2_msgs::TFMessage>("/tf_static", 10, take);
   const auto heard = [&](const std::string& frame)
   {
     std::lock_guard<std::mutex> lock(mutex);
     return parents.count(frame) > 0;
   };
-  ASSERT_TRUE(rig->waitFor([&] { return heard("target") && heard("table") && heard("gic/target"); }, 30.0))
+  ASSERT_TRUE(rig().waitFor([&] { return heard("target") && heard("table") && heard("gic/target"); }, 30.0))
       << "the drivers' frames (target, table) or the stack's (gic/target) never came on tf";
   ros::WallDuration(1.0).sleep();  // a window of 120 mocap frames and 50 world states: every publisher heard
   std::lock_guard<std::mutex> lock(mutex);
@@ -140,11 +144,11 @@ TEST(RobotLaunch, EveryFrameHasOneParent)
   EXPECT_EQ(parents["gic/table"], std::set<std::string>{"world"});
 }
 
-TEST(RobotLaunch, GraspsAndHoldsTheTarget)
+TEST_F(RobotLaunch, GraspsAndHoldsTheTarget)
 {
-  ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
-  ASSERT_TRUE(rig->waitFor([] { return rig->scene.inStep(); }, 30.0)) << "the world state is not the ground truth";
-  const GraspInClutterResult r = rig->run(0);
+  ASSERT_TRUE(rig().client.waitForServer(ros::Duration(60.0)));
+  ASSERT_TRUE(rig().waitFor([] { return rig().scene.inStep(); }, 30.0)) << "the world state is not the ground truth";
+  const GraspInClutterResult r = rig().run(0);
   EXPECT_EQ(r.outcome, GraspInClutterResult::SUCCEEDED) << r.message;
   EXPECT_TRUE(r.grasped);
   EXPECT_TRUE(r.object_detected) << "the Robotiq's gOBJ never reported the target between the fingers";
@@ -152,12 +156,12 @@ TEST(RobotLaunch, GraspsAndHoldsTheTarget)
   // Held: still between the fingers a second later, and the base at rest.
   ros::WallDuration(1.0).sleep();
   EXPECT_TRUE(targetBetweenTheFingers());
-  EXPECT_FALSE(rig->moving());
+  EXPECT_FALSE(rig().moving());
 }
 
-TEST(RobotLaunch, AnArmThatDriftsEndsTheGoal)
+TEST_F(RobotLaunch, AnArmThatDriftsEndsTheGoal)
 {
-  ros::Publisher drift = rig->nh.advertise<std_msgs::Float64>("emulator/arm_drift", 1, true);
+  ros::Publisher drift = rig().nh.advertise<std_msgs::Float64>("emulator/arm_drift", 1, true);
   std_msgs::Float64 rate;
   rate.data = 0.05;  // rad/s: past the 0.02 rad tolerance in 0.4 s
   ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { drift.publish(rate); }, "shoulder_pan_joint"));
@@ -167,9 +171,9 @@ TEST(RobotLaunch, AnArmThatDriftsEndsTheGoal)
   ASSERT_NO_FATAL_FAILURE(release());
 }
 
-TEST(RobotLaunch, AStoppedRobotProgramEndsTheGoal)
+TEST_F(RobotLaunch, AStoppedRobotProgramEndsTheGoal)
 {
-  ros::Publisher program = rig->nh.advertise<std_msgs::Bool>("emulator/program_running", 1, true);
+  ros::Publisher program = rig().nh.advertise<std_msgs::Bool>("emulator/program_running", 1, true);
   std_msgs::Bool running;
   running.data = false;
   ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { program.publish(running); }, "program"));
@@ -181,9 +185,9 @@ TEST(RobotLaunch, AStoppedRobotProgramEndsTheGoal)
 
 // ur_robot_driver keeps robot_program_running true through a protective
 // stop; its safety_mode says it.
-TEST(RobotLaunch, AProtectiveStopEndsTheGoalNamingIt)
+TEST_F(RobotLaunch, AProtectiveStopEndsTheGoalNamingIt)
 {
-  ros::Publisher safety = rig->nh.advertise<std_msgs::Int8>("emulator/safety_mode", 1, true);
+  ros::Publisher safety = rig().nh.advertise<std_msgs::Int8>("emulator/safety_mode", 1, true);
   std_msgs::Int8 mode;
   mode.data = 3;
   ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { safety.publish(mode); }, "PROTECTIVE_STOP"));
@@ -195,9 +199,9 @@ TEST(RobotLaunch, AProtectiveStopEndsTheGoalNamingIt)
 
 // Paused on the teach pendant, the program still runs for ur_robot_driver
 // (robot_program_running true); its speed scaling falls to 0.
-TEST(RobotLaunch, APausedProgramEndsTheGoalNamingIt)
+TEST_F(RobotLaunch, APausedProgramEndsTheGoalNamingIt)
 {
-  ros::Publisher paused = rig->nh.advertise<std_msgs::Bool>("emulator/program_paused", 1, true);
+  ros::Publisher paused = rig().nh.advertise<std_msgs::Bool>("emulator/program_paused", 1, true);
   std_msgs::Bool m;
   m.data = true;
   ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { paused.publish(m); }, "paused"));
@@ -209,9 +213,9 @@ TEST(RobotLaunch, APausedProgramEndsTheGoalNamingIt)
 
 // The arm's driver dies while the Ridgeback's wheel joints still come on
 // /joint_states: the arm monitor's timeout still runs out.
-TEST(RobotLaunch, ADeadArmDriverEndsTheGoalThoughTheWheelsStillReport)
+TEST_F(RobotLaunch, ADeadArmDriverEndsTheGoalThoughTheWheelsStillReport)
 {
-  ros::Publisher arm = rig->nh.advertise<std_msgs::Bool>("emulator/arm_joint_states", 1, true);
+  ros::Publisher arm = rig().nh.advertise<std_msgs::Bool>("emulator/arm_joint_states", 1, true);
   std_msgs::Bool on;
   on.data = false;
   ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { arm.publish(on); }, "no joint states from the arm"));
@@ -221,13 +225,13 @@ TEST(RobotLaunch, ADeadArmDriverEndsTheGoalThoughTheWheelsStillReport)
   ASSERT_NO_FATAL_FAILURE(release());
 }
 
-TEST(RobotLaunch, AGripperFaultEndsTheGoal)
+TEST_F(RobotLaunch, AGripperFaultEndsTheGoal)
 {
-  ros::Publisher fault = rig->nh.advertise<std_msgs::UInt8>("emulator/robotiq_fault", 1, true);
+  ros::Publisher fault = rig().nh.advertise<std_msgs::UInt8>("emulator/robotiq_fault", 1, true);
   std_msgs::UInt8 code;
   code.data = 0x0E;
   ASSERT_NO_FATAL_FAILURE(faultEndsTheGoal([&] { fault.publish(code); }, "Robotiq gripper fault 0x0E"));
-  EXPECT_NE(rig->client.getResult()->message.find("overcurrent"), std::string::npos);
+  EXPECT_NE(rig().client.getResult()->message.find("overcurrent"), std::string::npos);
   code.data = 0;
   fault.publish(code);
   ros::WallDuration(1.0).sleep();  // the driver's next status says no fault
@@ -239,41 +243,41 @@ TEST(RobotLaunch, AGripperFaultEndsTheGoal)
 // Run by robot_never_activates.test only: a gripper whose activation never
 // ends presses the e-stop at robotiq/activation_timeout, and a goal then is
 // refused naming it, not left to fail NOT_HELD closing by closing.
-TEST(RobotLaunch, AnInactiveGripperRefusesTheGoalNamingIt)
+TEST_F(RobotLaunch, AnInactiveGripperRefusesTheGoalNamingIt)
 {
-  ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
-  ASSERT_TRUE(rig->waitFor([] { return estopPressed(); }, 30.0)) << "the adapter never gave up the activation";
-  const GraspInClutterResult r = rig->run(0);
+  ASSERT_TRUE(rig().client.waitForServer(ros::Duration(60.0)));
+  ASSERT_TRUE(rig().waitFor([] { return estopPressed(); }, 30.0)) << "the adapter never gave up the activation";
+  const GraspInClutterResult r = rig().run(0);
   EXPECT_EQ(r.outcome, GraspInClutterResult::E_STOPPED) << r.message;
   EXPECT_NE(r.message.find("did not activate within"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("gSTA 1"), std::string::npos) << r.message;
 }
 
-TEST(RobotLaunch, AnObjectLyingDownIsRefusedByName)
+TEST_F(RobotLaunch, AnObjectLyingDownIsRefusedByName)
 {
-  ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
+  ASSERT_TRUE(rig().client.waitForServer(ros::Duration(60.0)));
   const ros::WallTime sent = ros::WallTime::now();
-  const GraspInClutterResult r = rig->run(0);
+  const GraspInClutterResult r = rig().run(0);
   EXPECT_EQ(r.outcome, GraspInClutterResult::STATE_FAULT) << r.message;
   EXPECT_NE(r.message.find("'target'"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("not upright"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("axis"), std::string::npos) << r.message;
-  EXPECT_TRUE(rig->waitFor([&] { return rig->zeroSince(sent); }, 0.5));
-  EXPECT_FALSE(rig->moving());
+  EXPECT_TRUE(rig().waitFor([&] { return rig().zeroSince(sent); }, 0.5));
+  EXPECT_FALSE(rig().moving());
 }
 
 // Motive set to stream Z-up while mocap_optitrack swaps y and z anyway, with
 // the table at a fixed pose in world: every object lies on its side.
-TEST(RobotLaunch, AZUpStreamIsRefusedNamingTheAxisConvention)
+TEST_F(RobotLaunch, AZUpStreamIsRefusedNamingTheAxisConvention)
 {
-  ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
-  const GraspInClutterResult r = rig->run(0);
+  ASSERT_TRUE(rig().client.waitForServer(ros::Duration(60.0)));
+  const GraspInClutterResult r = rig().run(0);
   EXPECT_EQ(r.outcome, GraspInClutterResult::STATE_FAULT) << r.message;
   EXPECT_NE(r.message.find("not upright"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("mocap_optitrack swaps y and z"), std::string::npos) << r.message;
-  EXPECT_FALSE(rig->moving());
+  EXPECT_FALSE(rig().moving());
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_robot", rig); }
+int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_robot"); }

@@ -36,14 +36,30 @@ namespace
 {
 
 using Rig = gic::test::StackRig;
-Rig* rig = nullptr;
+// Each suite's fixture: the rig of an outside client of the stack (test_support.h).
+class Stack : public gic::test::StackTest
+{
+};
+class StackBackOff : public gic::test::StackTest
+{
+};
+class StackBusy : public gic::test::StackTest
+{
+};
+class StackCoast : public gic::test::StackTest
+{
+};
+class StackLate : public gic::test::StackTest
+{
+};
+Rig& rig() { return gic::test::StackTest::rig(); }
 
 // One OR goal; `recorded` gets the planner's command stream during it.
 GraspInClutterResult runRecorded(std::vector<Rig::Command>& recorded, double time_limit = 120.0)
 {
-  rig->record(true);
-  const GraspInClutterResult r = rig->run(GraspInClutterGoal::ONLINE_REPLANNING, time_limit);
-  recorded = rig->takeCommands();
+  rig().record(true);
+  const GraspInClutterResult r = rig().run(GraspInClutterGoal::ONLINE_REPLANNING, time_limit);
+  recorded = rig().takeCommands();
   return r;
 }
 
@@ -54,19 +70,19 @@ int offTable(const grasp_in_clutter::WorldState& s)
   return n;
 }
 
-TEST(Stack, ComesUp)
+TEST_F(Stack, ComesUp)
 {
-  ASSERT_TRUE(rig->client.waitForServer(ros::Duration(60.0)));
-  ASSERT_TRUE(rig->waitFor([] { return rig->scene.inStep(); }, 30.0)) << "the estimator never reported the scene";
+  ASSERT_TRUE(rig().client.waitForServer(ros::Duration(60.0)));
+  ASSERT_TRUE(rig().waitFor([] { return rig().scene.inStep(); }, 30.0)) << "the estimator never reported the scene";
 }
 
 // The planner, the base controller and the estimator each report on
 // /diagnostics (their task names; in one manager they share its node name).
-TEST(Stack, EveryNodeletReportsOnDiagnostics)
+TEST_F(Stack, EveryNodeletReportsOnDiagnostics)
 {
   std::mutex m;
   std::set<std::string> seen;
-  ros::Subscriber sub = rig->nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+  ros::Subscriber sub = rig().nh.subscribe<diagnostic_msgs::DiagnosticArray>(
       "/diagnostics", 10,
       [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& msg)
       {
@@ -78,27 +94,27 @@ TEST(Stack, EveryNodeletReportsOnDiagnostics)
     std::lock_guard<std::mutex> lock(m);
     return seen.count("planner") && seen.count("base controller") && seen.count("mocap bodies");
   };
-  EXPECT_TRUE(rig->waitFor(all, 10.0)) << "not every nodelet reported on /diagnostics";
+  EXPECT_TRUE(rig().waitFor(all, 10.0)) << "not every nodelet reported on /diagnostics";
 }
 
-TEST(Stack, UnknownTargetIsInvalid)
+TEST_F(Stack, UnknownTargetIsInvalid)
 {
   GraspInClutterGoal goal;
   goal.target = "teapot";
-  rig->client.sendGoal(goal);
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(30.0)));
-  const auto r = rig->client.getResult();
+  rig().client.sendGoal(goal);
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(30.0)));
+  const auto r = rig().client.getResult();
   EXPECT_EQ(r->outcome, GraspInClutterResult::INVALID_GOAL);
   EXPECT_NE(r->message.find("teapot"), std::string::npos) << r->message;
-  EXPECT_EQ(rig->client.getState(), actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_EQ(rig().client.getState(), actionlib::SimpleClientGoalState::ABORTED);
 }
 
 // A gripper velocity sent to the base controller moves the simulated gripper
 // at that velocity within 5% (the transform and its inverse agree).
-TEST(Stack, BaseControllerMovesTheGripperAtTheCommandedVelocity)
+TEST_F(Stack, BaseControllerMovesTheGripperAtTheCommandedVelocity)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
-  const auto before = rig->groundTruth();
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
+  const auto before = rig().groundTruth();
   const double vx = 0.03, vy = -0.02, duration = 2.0;
   ros::Rate rate(50);
   const ros::WallTime start = ros::WallTime::now();
@@ -108,36 +124,36 @@ TEST(Stack, BaseControllerMovesTheGripperAtTheCommandedVelocity)
     cmd.header.stamp = ros::Time::now();
     cmd.x_dot = vx;
     cmd.y_dot = vy;
-    rig->command_pub.publish(cmd);
+    rig().command_pub.publish(cmd);
     rate.sleep();
   }
   const double elapsed = (ros::WallTime::now() - start).toSec();
-  const auto after = rig->groundTruth();
+  const auto after = rig().groundTruth();
   // The velocity over the interval, discounting the ramp-up of the 2.5 m/s^2 limit (< 20 ms).
   EXPECT_NEAR((after.robot_x - before.robot_x) / elapsed, vx, 0.05 * std::abs(vx));
   EXPECT_NEAR((after.robot_y - before.robot_y) / elapsed, vy, 0.05 * std::abs(vy));
   EXPECT_NEAR(after.robot_rotation, before.robot_rotation, 0.01);
 }
 
-TEST(Stack, CancelStopsTheBaseWithinHalfASecond)
+TEST_F(Stack, CancelStopsTheBaseWithinHalfASecond)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
-  ASSERT_TRUE(rig->sendGoalUntil(rig->client, "EXECUTING", 1));
-  ASSERT_TRUE(rig->waitFor(
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
+  ASSERT_TRUE(rig().sendGoalUntil(rig().client, "EXECUTING", 1));
+  ASSERT_TRUE(rig().waitFor(
       [&]
       {
-        const Rig::Twist t = rig->last();
+        const Rig::Twist t = rig().last();
         return std::hypot(t.vx, t.vy) > 1e-4;
       },
       5.0))
       << "the base never moved";
-  rig->client.cancelGoal();
+  rig().client.cancelGoal();
   const ros::WallTime cancelled = ros::WallTime::now();
-  const bool zero = rig->waitFor([&] { return rig->zeroSince(cancelled); }, 0.5);
+  const bool zero = rig().waitFor([&] { return rig().zeroSince(cancelled); }, 0.5);
   EXPECT_TRUE(zero) << "cmd_vel not zero 0.5 s after the cancel";
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(10.0)));
-  EXPECT_EQ(rig->client.getState(), actionlib::SimpleClientGoalState::PREEMPTED);
-  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::PREEMPTED);
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(rig().client.getState(), actionlib::SimpleClientGoalState::PREEMPTED);
+  EXPECT_EQ(rig().client.getResult()->outcome, GraspInClutterResult::PREEMPTED);
 }
 
 bool isZero(const grasp_in_clutter::GripperVelocity& v)
@@ -229,14 +245,14 @@ constexpr int kLaunchedScene = -1;
 void graspWithoutPausing(GraspInClutterResult& r, int seed = 3, StreamStats* stats = nullptr,
                          double time_limit = 120.0)
 {
-  if (seed != kLaunchedScene) ASSERT_NO_FATAL_FAILURE(rig->reload(seed));
+  if (seed != kLaunchedScene) ASSERT_NO_FATAL_FAILURE(rig().reload(seed));
   std::vector<Rig::Command> commands;
   const ros::WallTime sent = ros::WallTime::now();
   r = runRecorded(commands, time_limit);
   const double wall = (ros::WallTime::now() - sent).toSec();
   EXPECT_EQ(r.outcome, GraspInClutterResult::SUCCEEDED) << r.message;
-  EXPECT_EQ(rig->client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
-  EXPECT_EQ(offTable(rig->groundTruth()), 0);
+  EXPECT_EQ(rig().client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_EQ(offTable(rig().groundTruth()), 0);
   EXPECT_GE(r.replans, 1u) << "no re-plan: the stream test shows nothing";
   const StreamStats s = streamOutsideClosings(commands);
   EXPECT_GT(s.commands, 0) << "the planner never moved the robot";
@@ -249,7 +265,7 @@ void graspWithoutPausing(GraspInClutterResult& r, int seed = 3, StreamStats* sta
   // than 0.25 s (sim_world's cmd_timeout).
   const size_t first = firstMove(commands);
   const double twist_gap =
-      first < commands.size() ? rig->largestTwistGap(commands[first].arrived, commands.back().arrived) : 0.0;
+      first < commands.size() ? rig().largestTwistGap(commands[first].arrived, commands.back().arrived) : 0.0;
   EXPECT_LT(twist_gap, 0.25) << "/cmd_vel paused for longer than the base driver's timeout";
   std::cout << "command stream: largest gap " << s.largest_gap << " s (at " << s.where << ") over " << s.commands << " commands (" << s.zeros
             << " zero), /cmd_vel largest gap " << twist_gap << " s, " << r.replans << " re-plans (" << r.late_replans << " late, " << r.fresh_plans
@@ -260,7 +276,7 @@ void graspWithoutPausing(GraspInClutterResult& r, int seed = 3, StreamStats* sta
 // Overlapped re-planning (the planner's ~overlap, on by default): from the
 // first move to the first closing of the fingers, the command stream never
 // pauses for a re-plan: no gap over 0.1 s, no zero command.
-TEST(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream)
+TEST_F(Stack, GraspsWithOnlineReplanningWithoutPausingTheCommandStream)
 {
   GraspInClutterResult r;
   graspWithoutPausing(r);
@@ -280,18 +296,18 @@ void backOffWithoutPausing()
 {
   std_msgs::Bool jam;
   jam.data = true;
-  rig->jam_pub.publish(jam);
+  rig().jam_pub.publish(jam);
   // Freed once the first closing is over: at the first command after it
   // that does not close the fingers (the re-open).
   std::thread free_gripper(
       []
       {
-        const bool reopened = rig->waitFor(
+        const bool reopened = rig().waitFor(
             []
             {
-              std::lock_guard<std::mutex> lock(rig->mutex);
+              std::lock_guard<std::mutex> lock(rig().mutex);
               bool closed = false;
-              for (const auto& c : rig->commands)
+              for (const auto& c : rig().commands)
               {
                 if (closes(c.velocity)) closed = true;
                 else if (closed && !isZero(c.velocity)) return true;
@@ -301,7 +317,7 @@ void backOffWithoutPausing()
             kBackOffTimeLimit + 30.0);
         std_msgs::Bool free;
         free.data = false;
-        rig->jam_pub.publish(free);
+        rig().jam_pub.publish(free);
         EXPECT_TRUE(reopened) << "the jammed closing was never followed by a re-open";
       });
   GraspInClutterResult r;
@@ -312,7 +328,7 @@ void backOffWithoutPausing()
   EXPECT_GE(r.fresh_plans, 1u) << "the goal never planned afresh: the test shows nothing";
 }
 
-TEST(StackBackOff, PlansAfreshWhileBackingOffWithoutPausingTheCommandStream) { backOffWithoutPausing(); }
+TEST_F(StackBackOff, PlansAfreshWhileBackingOffWithoutPausingTheCommandStream) { backOffWithoutPausing(); }
 
 // The CPU seconds used so far by every process called `name` (/proc/*/stat).
 double cpuSecondsOf(const std::string& name)
@@ -345,7 +361,7 @@ double cpuSecondsOf(const std::string& name)
 // Run by busy.test only: the same, beside busy.test's competing load (a
 // 2-thread study), which must be alive and busy throughout, or the test
 // shows nothing.
-TEST(StackBusy, PlansAfreshWhileBackingOffBesideALiveLoad)
+TEST_F(StackBusy, PlansAfreshWhileBackingOffBesideALiveLoad)
 {
   const double load_before = cpuSecondsOf("experiment");
   const ros::WallTime start = ros::WallTime::now();
@@ -359,7 +375,7 @@ TEST(StackBusy, PlansAfreshWhileBackingOffBesideALiveLoad)
 // end, too late for any re-plan: every overlapped re-plan is late, the old
 // plan's next control (or, none left, a straight step) follows at each
 // boundary, and the stream still never pauses or stops.
-TEST(StackLate, LateReplansLetThePlanInForceRunOnWithoutPausing)
+TEST_F(StackLate, LateReplansLetThePlanInForceRunOnWithoutPausing)
 {
   GraspInClutterResult r;
   ASSERT_NO_FATAL_FAILURE(graspWithoutPausing(r));
@@ -370,9 +386,9 @@ TEST(StackLate, LateReplansLetThePlanInForceRunOnWithoutPausing)
 // limit, as a hung planner would. The command stream then zeroes at once
 // (within two command periods of the last command, never silent first), and
 // when the planner comes back the goal goes on to an end.
-TEST(StackCoast, AReplanOutlastingTheCoastLimitZeroesTheStreamAtOnce)
+TEST_F(StackCoast, AReplanOutlastingTheCoastLimitZeroesTheStreamAtOnce)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
   std::vector<Rig::Command> commands;
   const ros::WallTime sent = ros::WallTime::now();
   const auto r = runRecorded(commands);
@@ -394,54 +410,54 @@ TEST(StackCoast, AReplanOutlastingTheCoastLimitZeroesTheStreamAtOnce)
 
 // A cancel while an overlapped re-plan is in flight (the feedback says
 // REPLANNING after the first action) still zeroes /cmd_vel within 0.5 s.
-TEST(Stack, CancelDuringAReplanStopsTheBaseWithinHalfASecond)
+TEST_F(Stack, CancelDuringAReplanStopsTheBaseWithinHalfASecond)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
-  ASSERT_TRUE(rig->sendGoalUntil(rig->client, "REPLANNING", 1)) << "no re-plan after the first move";
-  rig->client.cancelGoal();
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
+  ASSERT_TRUE(rig().sendGoalUntil(rig().client, "REPLANNING", 1)) << "no re-plan after the first move";
+  rig().client.cancelGoal();
   const ros::WallTime cancelled = ros::WallTime::now();
-  const bool zero = rig->waitFor([&] { return rig->zeroSince(cancelled); }, 0.5);
+  const bool zero = rig().waitFor([&] { return rig().zeroSince(cancelled); }, 0.5);
   EXPECT_TRUE(zero) << "cmd_vel not zero 0.5 s after the cancel";
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(10.0)));
-  EXPECT_EQ(rig->client.getState(), actionlib::SimpleClientGoalState::PREEMPTED);
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(rig().client.getState(), actionlib::SimpleClientGoalState::PREEMPTED);
 }
 
-TEST(Stack, GraspsWithNaiveReplanning)
+TEST_F(Stack, GraspsWithNaiveReplanning)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
-  const auto r = rig->run(GraspInClutterGoal::NAIVE_REPLANNING);
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
+  const auto r = rig().run(GraspInClutterGoal::NAIVE_REPLANNING);
   EXPECT_EQ(r.outcome, GraspInClutterResult::SUCCEEDED) << r.message;
-  EXPECT_EQ(offTable(rig->groundTruth()), 0);
+  EXPECT_EQ(offTable(rig().groundTruth()), 0);
 }
 
 // The e-stop while an overlapped re-plan is in flight: /cmd_vel and the
 // planner's own command stream are zero within 0.5 s, and the goal ends
 // E_STOPPED.
-TEST(Stack, EStopDuringAReplanZeroesTheCommandStreamWithinHalfASecond)
+TEST_F(Stack, EStopDuringAReplanZeroesTheCommandStreamWithinHalfASecond)
 {
-  ASSERT_NO_FATAL_FAILURE(rig->reload());
-  ASSERT_TRUE(rig->sendGoalUntil(rig->client, "REPLANNING", 1)) << "no re-plan after the first move";
-  rig->record(true);
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
+  ASSERT_TRUE(rig().sendGoalUntil(rig().client, "REPLANNING", 1)) << "no re-plan after the first move";
+  rig().record(true);
   std_msgs::Bool press;
   press.data = true;
   const ros::WallTime pressed = ros::WallTime::now();
-  rig->estop_pub.publish(press);
-  const bool zero = rig->waitFor(
+  rig().estop_pub.publish(press);
+  const bool zero = rig().waitFor(
       [&]
       {
-        if (!rig->zeroSince(pressed)) return false;
-        std::lock_guard<std::mutex> l(rig->mutex);
-        return !rig->commands.empty() && isZero(rig->commands.back().velocity);
+        if (!rig().zeroSince(pressed)) return false;
+        std::lock_guard<std::mutex> l(rig().mutex);
+        return !rig().commands.empty() && isZero(rig().commands.back().velocity);
       },
       0.5);
   EXPECT_TRUE(zero) << "cmd_vel or the planner's gripper_velocity not zero 0.5 s after the e-stop";
-  ASSERT_TRUE(rig->client.waitForResult(ros::Duration(10.0)));
-  EXPECT_EQ(rig->client.getResult()->outcome, GraspInClutterResult::E_STOPPED);
-  rig->record(false);
+  ASSERT_TRUE(rig().client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(rig().client.getResult()->outcome, GraspInClutterResult::E_STOPPED);
+  rig().record(false);
   press.data = false;  // the last test: nothing after it needs the release to have arrived
-  rig->estop_pub.publish(press);
+  rig().estop_pub.publish(press);
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_stack", rig); }
+int main(int argc, char** argv) { return gic::test::runRostests(argc, argv, "test_stack"); }

@@ -298,4 +298,22 @@ inline bool environmentHas(const std::string& node, const std::string& variable)
   return false;
 }
 
+// The fixture of the tests of a running stack: its StackRig (the clients,
+// publishers and subscribers an outside node has) is made before a suite's
+// first test, once ROS is up, and gone after its last. A file derives one
+// class per suite from it; rig() is the suite's rig, for the tests and the
+// helpers they call.
+class StackTest : public ::testing::Test
+{
+public:
+  static StackRig& rig() { return *rig_; }
+
+protected:
+  static void SetUpTestSuite() { rig_ = std::make_unique<StackRig>(); }
+  static void TearDownTestSuite() { rig_.reset(); }
+
+private:
+  static inline std::unique_ptr<StackRig> rig_;
+};
+
 }  // namespace gic::test
