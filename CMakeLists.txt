@@ -74,6 +74,9 @@ add_library(grasp_in_clutter_core
   src/core/planning/planner_options.cpp
   src/core/planning/replanning.cpp
   src/core/planning/online_replanning.cpp
+  src/core/planning/or_run.cpp
+  src/core/planning/blocking_schedule.cpp
+  src/core/planning/overlapped_schedule.cpp
   src/core/planning/naive_replanning.cpp
   src/core/planning/recovery.cpp
   src/core/planning/run_result.cpp
