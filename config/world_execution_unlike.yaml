@@ -6,6 +6,6 @@ physics:
   timestep: 0.005          # s: 4 x finer than the planner's 0.02
   # Stiffer contacts than the planner's 0.05 s; at 0.01 s (2 x the step, the
   # stiffest MuJoCo allows) resting cylinders tumble over on their own
-  # (docs/study.md, "Denser clutter, and physics unlike the planner's").
+  # (docs/notebook/execution_physics.md).
   contact_timeconst: 0.02
   table_friction: 0.2      # twice the planner's
