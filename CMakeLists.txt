@@ -80,6 +80,7 @@ add_library(grasp_in_clutter_core
   src/core/planning/naive_replanning.cpp
   src/core/planning/recovery.cpp
   src/core/planning/run_result.cpp
+  src/core/planning/run_recorder.cpp
   src/core/planning/state_deviation.cpp
   src/core/planning/straight_line.cpp
   src/core/planning/adaptive_lead.cpp

@@ -309,7 +309,14 @@ public:
   static StackRig& rig() { return *rig_; }
 
 protected:
-  static void SetUpTestSuite() { rig_ = std::make_unique<StackRig>(); }
+  // Its action clients connected before the first test: a goal sent by a
+  // client the server has not yet seen is lost.
+  static void SetUpTestSuite()
+  {
+    rig_ = std::make_unique<StackRig>();
+    rig_->client.waitForServer(ros::Duration(60.0));
+    rig_->second.waitForServer(ros::Duration(60.0));
+  }
   static void TearDownTestSuite() { rig_.reset(); }
 
 private:

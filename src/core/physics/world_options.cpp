@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <optional>
+#include <type_traits>
 
 #include "grasp_in_clutter/core/common/errors.h"
 #include "grasp_in_clutter/core/common/yaml_fields.h"
@@ -32,49 +33,43 @@ WorldOptions loadWorldOptions(const std::string& path, const WorldOptions* base)
     if (base && !doc.has(name)) return std::nullopt;
     return doc.map(name);
   };
-  const auto number = [&](const YamlFields& f, const char* key, double& value, bool required, double lo, double hi)
+  // A number or a whole number, by the value's type, checked to [lo, hi].
+  const auto read = [&](const YamlFields& f, const char* key, auto& value, bool required, double lo, double hi)
   {
-    if (base || !required)
-      value = f.number(key, value);
+    const bool optional = base || !required;
+    if constexpr (std::is_same_v<std::decay_t<decltype(value)>, int>)
+      value = optional ? f.integer(key, value) : f.integer(key);
     else
-      value = f.number(key);
-    requireRange(f, key, value, lo, hi);
-  };
-  const auto integer = [&](const YamlFields& f, const char* key, int& value, bool required, int lo, int hi)
-  {
-    if (base || !required)
-      value = f.integer(key, value);
-    else
-      value = f.integer(key);
+      value = optional ? f.number(key, value) : f.number(key);
     requireRange(f, key, value, lo, hi);
   };
 
   if (const auto physics = section("physics"))
   {
     PhysicsOptions& p = options.physics;
-    number(*physics, "timestep", p.timestep, true, 1e-4, 0.02);
-    integer(*physics, "solver_iterations", p.solver_iterations, true, 1, 1000);
-    number(*physics, "solver_tolerance", p.solver_tolerance, true, 0.0, 1.0);
+    read(*physics, "timestep", p.timestep, true, 1e-4, 0.02);
+    read(*physics, "solver_iterations", p.solver_iterations, true, 1, 1000);
+    read(*physics, "solver_tolerance", p.solver_tolerance, true, 0.0, 1.0);
     p.multiccd = physics->flag("multiccd", p.multiccd);
-    number(*physics, "contact_timeconst", p.contact_timeconst, true, 0.0, 10.0);
+    read(*physics, "contact_timeconst", p.contact_timeconst, true, 0.0, 10.0);
     if (p.contact_timeconst < 2.0 * p.timestep)
       throw InputError(path, "physics.contact_timeconst", "must be at least twice physics.timestep");
-    number(*physics, "table_friction", p.table_friction, true, 0.0, 10.0);
-    number(*physics, "max_object_speed", p.max_object_speed, false, 0.0, 1000.0);
-    number(*physics, "servo_force_limit", p.servo_force_limit, false, 0.0, 1e6);
-    number(*physics, "servo_torque_limit", p.servo_torque_limit, false, 0.0, 1e6);
-    integer(*physics, "contacts_per_object", p.contacts_per_object, false, 1, 1000);
+    read(*physics, "table_friction", p.table_friction, true, 0.0, 10.0);
+    read(*physics, "max_object_speed", p.max_object_speed, false, 0.0, 1000.0);
+    read(*physics, "servo_force_limit", p.servo_force_limit, false, 0.0, 1e6);
+    read(*physics, "servo_torque_limit", p.servo_torque_limit, false, 0.0, 1e6);
+    read(*physics, "contacts_per_object", p.contacts_per_object, false, 1, 1000);
     physics->rejectUnknownKeys();
   }
 
   if (const auto regions = section("regions"))
   {
     TaskRegionOptions& r = options.regions;
-    number(*regions, "pregrasp_half_length", r.pregrasp_half_length, true, 0.001, 0.2);
-    number(*regions, "pregrasp_half_width", r.pregrasp_half_width, true, 0.001, 0.2);
-    number(*regions, "pregrasp_max_tilt", r.pregrasp_max_tilt, true, 0.0, 3.15);
-    number(*regions, "off_table_drop", r.off_table_drop, true, 0.0, 1.0);
-    number(*regions, "topple_tilt", r.topple_tilt, true, 0.0, 3.15);
+    read(*regions, "pregrasp_half_length", r.pregrasp_half_length, true, 0.001, 0.2);
+    read(*regions, "pregrasp_half_width", r.pregrasp_half_width, true, 0.001, 0.2);
+    read(*regions, "pregrasp_max_tilt", r.pregrasp_max_tilt, true, 0.0, 3.15);
+    read(*regions, "off_table_drop", r.off_table_drop, true, 0.0, 1.0);
+    read(*regions, "topple_tilt", r.topple_tilt, true, 0.0, 3.15);
     regions->rejectUnknownKeys();
   }
 

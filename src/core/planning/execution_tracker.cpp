@@ -25,27 +25,6 @@ const WorldState& ExecutionTracker::observe()
   return current_;
 }
 
-void ExecutionTracker::recordPlanning(double wall_seconds, const PbstoResult& plan, bool fresh)
-{
-  const double seconds = budget_.charge(wall_seconds, plan);
-  if (planned_once_) return recordReplan(wall_seconds, plan, seconds, fresh);
-  budget_.addPlanning(seconds);
-  result_.rollout_actions += plan.rollout_actions;
-  result_.initial_plan_s = wall_seconds;
-  result_.initial_plan_charged_s = seconds;
-  planned_once_ = true;
-}
-
-void ExecutionTracker::recordReplan(double wall_seconds, const PbstoResult& plan, double charged_seconds, bool fresh)
-{
-  budget_.addPlanning(charged_seconds);
-  result_.rollout_actions += plan.rollout_actions;
-  result_.replan_s.push_back(wall_seconds);
-  result_.replan_rollouts.push_back(plan.rollouts);
-  result_.replan_fresh.push_back(fresh);
-  ++result_.replans;
-}
-
 std::optional<Outcome> ExecutionTracker::checkBudget()
 {
   if (hooks_.stop_requested && hooks_.stop_requested()) return Outcome::kStopped;
@@ -219,20 +198,6 @@ RunResult ExecutionTracker::finish(Outcome outcome, std::string message)
   result_.planning_charged_s = budget_.planning();
   result_.elapsed_s = budget_.elapsed() - result_.initial_plan_charged_s;
   return result_;
-}
-
-void ExecutionTracker::report(Phase phase, double predicted_cost, double deviation)
-{
-  if (!hooks_.on_progress) return;
-  Progress p;
-  p.phase = phase;
-  p.executed_actions = result_.executed_actions;
-  p.replans = result_.replans;
-  p.late_replans = result_.late_replans;
-  p.predicted_cost = predicted_cost;
-  p.state_deviation = deviation;
-  p.last_replan_s = result_.replan_s.empty() ? 0.0 : result_.replan_s.back();
-  hooks_.on_progress(p);
 }
 
 }  // namespace gic

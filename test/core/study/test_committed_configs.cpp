@@ -15,13 +15,33 @@ namespace gic
 namespace
 {
 
-std::vector<std::filesystem::path> committedConfigs()
+// The planner and world configs under `folder` (recursively): the study
+// data's, the package's own, the tests'.
+std::vector<std::filesystem::path> configsUnder(const std::string& folder, bool recursive)
 {
   std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(GIC_SOURCE_DIR) + "/docs/results"))
-    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
+  const auto take = [&](const std::filesystem::path& p)
+  {
+    const std::string name = p.filename().string();
+    if (p.extension() == ".yaml" && (recursive || name.rfind("planner", 0) == 0 || name.rfind("world", 0) == 0))
+      files.push_back(p);
+  };
+  const std::string root = std::string(GIC_SOURCE_DIR) + "/" + folder;
+  if (recursive)
+  {
+    for (const auto& e : std::filesystem::recursive_directory_iterator(root))
+      if (e.is_regular_file()) take(e.path());
+  }
+  else
+  {
+    for (const auto& e : std::filesystem::directory_iterator(root))
+      if (e.is_regular_file()) take(e.path());
+  }
   return files;
 }
+
+// A world config that gives only some keys is an overlay on config/world.yaml.
+bool isOverlay(const std::filesystem::path& file) { return file.filename() == "world_execution_unlike.yaml"; }
 
 // A world config has the world's sections; anything else is a planner config.
 bool isWorldConfig(const std::filesystem::path& file)
@@ -33,15 +53,15 @@ bool isWorldConfig(const std::filesystem::path& file)
   return false;
 }
 
-TEST(CommittedConfigs, EveryConfigUnderDocsResultsLoads)
+void expectAllLoad(const std::vector<std::filesystem::path>& files)
 {
-  const auto files = committedConfigs();
+  const WorldOptions world = loadWorldOptions(std::string(GIC_SOURCE_DIR) + "/config/world.yaml");
   for (const auto& file : files)
   {
     try
     {
       if (isWorldConfig(file))
-        loadWorldOptions(file.string());
+        loadWorldOptions(file.string(), isOverlay(file) ? &world : nullptr);
       else
         loadPlannerOptions(file.string());
     }
@@ -50,6 +70,21 @@ TEST(CommittedConfigs, EveryConfigUnderDocsResultsLoads)
       ADD_FAILURE() << file.string() << ": " << e.what();
     }
   }
+}
+
+TEST(CommittedConfigs, EveryConfigUnderDocsResultsLoads)
+{
+  expectAllLoad(configsUnder("docs/results", true));
+}
+
+// The package's planner and world configs, and the tests' own.
+TEST(CommittedConfigs, EveryPlannerAndWorldConfigOfThePackageAndItsTestsLoads)
+{
+  const auto package = configsUnder("config", false), tests = configsUnder("test/data", false);
+  ASSERT_GE(package.size(), 5u);
+  ASSERT_GE(tests.size(), 1u);
+  expectAllLoad(package);
+  expectAllLoad(tests);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // The bookkeeping OR and NR share: executing one action and accounting its
 // Eq. (2) cost on the observed states, charging the run's budget
-// (run_budget.h), the checks for dropped objects and success, closing the
+// (run_budget.h) and recording its plans (run_recorder.h), the checks for dropped objects and success, closing the
 // gripper, and the zero-velocity stop on every way out.
 #pragma once
 
@@ -17,6 +17,7 @@
 #include "grasp_in_clutter/core/planning/pbsto.h"
 #include "grasp_in_clutter/core/planning/planner_options.h"
 #include "grasp_in_clutter/core/planning/run_budget.h"
+#include "grasp_in_clutter/core/planning/run_recorder.h"
 #include "grasp_in_clutter/core/planning/run_result.h"
 
 namespace gic
@@ -41,10 +42,11 @@ public:
   {
     const auto start = std::chrono::steady_clock::now();
     PbstoResult result = plan();
-    recordPlanning(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), result, fresh);
-    result_.unstable_rollouts += result.unstable_rollouts;
-    if (!result.last_problem.empty()) result_.last_unstable_problem = result.last_problem;
-    if (hooks_.on_plan) hooks_.on_plan(result.plan);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double charged = budget_.charge(wall, result);
+    budget_.addPlanning(charged);
+    recorder_.planned(wall, charged, result, fresh);
+    recorder_.taken(result);
     return result;
   }
 
@@ -62,7 +64,7 @@ public:
     lead_.record(seconds);
     result_.late_replans += late;
     if (late) return std::nullopt;
-    if (hooks_.on_plan) hooks_.on_plan(result.plan);
+    recorder_.taken(result);
     return std::move(result);
   }
 
@@ -89,7 +91,7 @@ public:
         true);
     overrun = std::max(0.0, seconds - lead);
     result_.late_replans += overrun > 0.0;
-    if (hooks_.on_plan) hooks_.on_plan(result.plan);
+    recorder_.taken(result);
     return std::move(result);
   }
   // What the robot did while a plan came `overrun` seconds late: it ran
@@ -124,12 +126,10 @@ public:
   std::optional<RunResult> grasp();
   RunResult finish(Outcome outcome, std::string message);
 
-  void report(Phase phase, double predicted_cost, double deviation);
+  void report(Phase phase, double predicted_cost, double deviation) { recorder_.report(phase, predicted_cost, deviation); }
   RunResult& result() { return result_; }
 
 private:
-  void recordPlanning(double wall_seconds, const PbstoResult& plan, bool fresh);
-  void recordReplan(double wall_seconds, const PbstoResult& plan, double charged_seconds, bool fresh);
   template <typename Act>
   std::optional<Outcome> runPart(Act&& act, double duration);
   void endAction(const Control& u, const WorldState& before);
@@ -142,8 +142,7 @@ private:
     const auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     PbstoResult result = plan(wall);
     const double seconds = wall();
-    recordReplan(seconds, result, 0.0, fresh);
-    result_.unstable_rollouts += result.unstable_rollouts;
+    recorder_.plannedOverlapped(seconds, result, fresh);  // the robot did not wait: the budget is not charged
     const double charged_s = budget_.charge(seconds, result);
     return {std::move(result), charged_s};
   }
@@ -156,10 +155,10 @@ private:
   RunBudget budget_;
   RunHooks hooks_;
   RunResult result_;
+  RunRecorder recorder_{result_, hooks_};
   AdaptiveLead lead_;
   WorldState current_;
   Control previous_control_ = Control::Zero();
-  bool planned_once_ = false;
   int grasp_attempts_ = 0;
   // c_g where the gripper began the closing the run ends in; the closing is
   // not one of the executed controls (execution_cost).

@@ -66,7 +66,6 @@ struct RunResult
   std::vector<BackOff> back_offs;    // every back-off, in order (the trace's "back_offs")
   std::vector<std::string> dropped;  // objects off the table
   int unstable_rollouts = 0;         // planning rollouts discarded (physics broke)
-  std::string last_unstable_problem;
 };
 
 enum class Phase
