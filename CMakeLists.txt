@@ -70,6 +70,8 @@ add_library(grasp_in_clutter_core
   # planning/: Eq. (2), PBSTO, OR and NR
   src/core/planning/cost.cpp
   src/core/planning/execution_tracker.cpp
+  src/core/planning/action_runner.cpp
+  src/core/planning/grasp_attempts.cpp
   src/core/planning/pbsto.cpp
   src/core/planning/planner_options.cpp
   src/core/planning/replanning.cpp

@@ -155,7 +155,7 @@ Micro microBenchmarks(const gic::StudySetup& setup, gic::PlannerOptions options,
   m.rollout_ms = quantile(rollout_ms, 0.5);
   m.iteration_ms = quantile(iteration_ms, 0.5);
   m.full_contacts = static_cast<double>(full_contacts) / full_steps;
-  m.rollout_contacts = planner.contactCount().mean();
+  m.rollout_contacts = planning.contactCount().mean();  // the nominal rollouts, in a frozen worker's world
   return m;
 }
 

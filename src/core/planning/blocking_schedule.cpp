@@ -14,7 +14,7 @@ public:
   std::optional<Outcome> executeNextAction(OrRun& run, ScheduledAction&) override
   {
     Trajectory& p = run.plan.plan;
-    if (auto end = run.tracker.execute(p.controls.front(), run.o.pbsto.control_duration)) return end;  // line 4
+    if (auto end = run.tracker.actions().execute(p.controls.front(), run.o.pbsto.control_duration)) return end;  // line 4
     p.controls.erase(p.controls.begin());                                                              // line 5
     if (p.states.size() > 1) p.states.erase(p.states.begin());                                         // line 6
     return std::nullopt;
@@ -24,7 +24,7 @@ public:
   {
     if (auto end = backOff(run.planner, run.predictor, run.tracker, reason)) return end;
     if (run.tracker.targetInPregrasp()) return std::nullopt;  // the loop grasps
-    return run.planAfresh(run.tracker.current());
+    return run.planAfresh(run.tracker.actions().current());
   }
 };
 

@@ -13,7 +13,7 @@ RunResult naiveReplanning(Pbsto& planner, ActionPredictor& predictor, ExecutionT
   const PlannerOptions& o = planner.options();
   const int target = planner.cost().target();
   Recovery recovery(planner);  // ours: when to back off, and where a plan starts
-  tracker.observe();
+  tracker.actions().observe();
   for (std::uint64_t call = 0;; ++call)  // line 1: until grasped
   {
     if (tracker.targetInPregrasp())
@@ -23,15 +23,15 @@ RunResult naiveReplanning(Pbsto& planner, ActionPredictor& predictor, ExecutionT
       if (auto end = backOff(planner, predictor, tracker, BackOffReason::kNotHeld)) return tracker.finish(*end, "");
       continue;
     }
-    if (recovery.clutterAhead(tracker.current()))  // ours: back off past it
+    if (recovery.clutterAhead(tracker.actions().current()))  // ours: back off past it
     {
       if (auto end = backOff(planner, predictor, tracker, recovery.take())) return tracker.finish(*end, "");
       continue;
     }
-    const WorldState x = tracker.current();  // line 2
+    const WorldState x = tracker.actions().current();  // line 2
     tracker.report(call == 0 ? Phase::kPlanning : Phase::kReplanning, 0.0, 0.0);
     if (auto end = tracker.checkBudget()) return tracker.finish(*end, "");
-    PbstoResult plan = tracker.timePlanning([&] {  // lines 3-4
+    PbstoResult plan = tracker.planning().blocking([&] {  // lines 3-4
       FreshStart start = recovery.initialStart(x);
       return planner.optimize(x, start.first, o.replan.many_iterations, seed + call, start.others);
     });
@@ -49,7 +49,7 @@ RunResult naiveReplanning(Pbsto& planner, ActionPredictor& predictor, ExecutionT
     for (const Control& u : plan.plan.controls)  // line 5: open loop
     {
       tracker.report(Phase::kExecuting, plan.plan.cost, 0.0);
-      if (auto end = tracker.execute(u, o.pbsto.control_duration)) return tracker.finish(*end, "");
+      if (auto end = tracker.actions().execute(u, o.pbsto.control_duration)) return tracker.finish(*end, "");
     }
   }
 }

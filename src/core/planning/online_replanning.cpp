@@ -55,10 +55,10 @@ private:
   // and the approach paths).
   std::optional<Outcome> planInitially()
   {
-    const WorldState& x = tracker_.observe();
+    const WorldState& x = tracker_.actions().observe();
     tracker_.report(Phase::kPlanning, 0.0, 0.0);
     if (auto end = tracker_.checkBudget()) return end;
-    run_.plan = tracker_.timePlanning(
+    run_.plan = tracker_.planning().blocking(
         [&]
         {
           FreshStart start = run_.recovery.initialStart(x);
@@ -75,7 +75,7 @@ private:
     if (standsNext(p))
     {
       if (p.controls.empty()) p.controls.emplace_back();
-      p.controls.front() = run_.straightStep(tracker_.current());
+      p.controls.front() = run_.straightStep(tracker_.actions().current());
     }
     tracker_.report(Phase::kExecuting, p.cost, 0.0);
     return schedule_->executeNextAction(run_, action);
@@ -84,7 +84,7 @@ private:
   // Lines 8-14 on the state just observed (line 7).
   std::optional<Outcome> replanIfNeeded(ScheduledAction& action)
   {
-    const WorldState& now = tracker_.current();
+    const WorldState& now = tracker_.actions().current();
     const bool off_course = run_.needsReplan(run_.plan.plan, now);  // lines 8-10
     if (run_.recovery.clutterAhead(now)) return std::nullopt;      // ours: back off past it
     if (tookScheduledReplan(action, now))
@@ -107,7 +107,7 @@ private:
     tracker_.report(Phase::kReplanning, run_.plan.plan.cost, stateDeviation(run_.plan.plan.states.front(), now));
     if (auto end = tracker_.checkBudget()) return end;
     // Lines 11-12 (ours: a fresh straight line beside the warm start).
-    run_.plan = tracker_.timePlanning([&] { return run_.replan(now, run_.plan.plan); });
+    run_.plan = tracker_.planning().blocking([&] { return run_.replan(now, run_.plan.plan); });
     run_.recovery.afterReplan(run_.plan);
     return std::nullopt;
   }

@@ -56,7 +56,7 @@ std::optional<Outcome> OrRun::planAfresh(const WorldState& x)
 {
   tracker.report(Phase::kReplanning, plan.plan.cost, 0.0);
   if (auto end = tracker.checkBudget()) return end;
-  plan = tracker.timePlanning([&] { return freshPlan(x); }, /*fresh=*/true);
+  plan = tracker.planning().blocking([&] { return freshPlan(x); }, /*fresh=*/true);
   return std::nullopt;
 }
 

@@ -25,25 +25,25 @@ public:
     ExecutionTracker& tracker = run.tracker;
     Trajectory& p = run.plan.plan;
     const Control u0 = p.controls.front();
-    const double lead = tracker.overlapLead();
+    const double lead = tracker.planning().lead();
     if (auto end =
-            tracker.executeToLead(u0, run.o.pbsto.control_duration, lead, PlannerConstants::kOverlapVelocityWindow))
+            tracker.actions().executeToLead(u0, run.o.pbsto.control_duration, lead, PlannerConstants::kOverlapVelocityWindow))
       return end;
     step.predicted =
-        run.predictor.predict(tracker.beforeLead(), tracker.current(), tracker.leadWindow(), u0, tracker.leadRest());
+        run.predictor.predict(tracker.actions().beforeLead(), tracker.actions().current(), tracker.actions().leadWindow(), u0, tracker.actions().leadRest());
     p.controls.erase(p.controls.begin());  // lines 5-6, ahead of u0's end
     if (p.states.size() > 1) p.states.erase(p.states.begin());
     // If the re-plan is late, what runs on after the boundary: the plan's next
     // control, or (none left, or a stand) the straight step the loop would take next.
-    tracker.setFollowUp(standsNext(p) ? run.straightStep(*step.predicted) : p.controls.front());
+    tracker.actions().setFollowUp(standsNext(p) ? run.straightStep(*step.predicted) : p.controls.front());
     step.on_course = !run.needsReplan(p, *step.predicted);  // lines 8-10 on the prediction
     if (!step.on_course && !run.planner.task().graspReady(*step.predicted))
     {
       tracker.report(Phase::kReplanning, p.cost, stateDeviation(p.states.front(), *step.predicted));
-      step.replan = tracker.timeOverlappedPlanning([&] { return run.replan(*step.predicted, p); }, lead);  // line 12
+      step.replan = tracker.planning().overlapped([&] { return run.replan(*step.predicted, p); }, lead);  // line 12
       step.late = !step.replan;
     }
-    return tracker.executeRest();
+    return tracker.actions().executeRest();
   }
 
   // The back-off is scripted, so its end is predicted once it is under way,
@@ -57,29 +57,29 @@ public:
     noteBackOff(tracker, reason);
     const double dt = run.o.pbsto.control_duration, window = PlannerConstants::kOverlapVelocityWindow;
     const double lead = dt - 2.0 * window;  // all of the back-off after its first observations
-    const Control back = backOffControl(run.planner, run.predictor, tracker.current());
-    if (auto end = tracker.executeToLead(back, dt, lead, window)) return end;
+    const Control back = backOffControl(run.planner, run.predictor, tracker.actions().current());
+    if (auto end = tracker.actions().executeToLead(back, dt, lead, window)) return end;
     const WorldState predicted =
-        run.predictor.predict(tracker.beforeLead(), tracker.current(), tracker.leadWindow(), back, tracker.leadRest());
+        run.predictor.predict(tracker.actions().beforeLead(), tracker.actions().current(), tracker.actions().leadWindow(), back, tracker.actions().leadRest());
     const Control slow = backAlongHeading(predicted, PlannerConstants::kBackoffFollowSpeed);
-    tracker.setFollowUp(slow);
+    tracker.actions().setFollowUp(slow);
     if (run.planner.task().graspReady(predicted))  // the loop grasps, or plans afresh where the robot is
     {
-      if (auto end = tracker.executeRest()) return end;
-      return tracker.targetInPregrasp() ? std::nullopt : run.planAfresh(tracker.current());
+      if (auto end = tracker.actions().executeRest()) return end;
+      return tracker.targetInPregrasp() ? std::nullopt : run.planAfresh(tracker.actions().current());
     }
     tracker.report(Phase::kReplanning, run.plan.plan.cost, 0.0);
     double overrun = 0.0;
-    PbstoResult fresh = tracker.timeOverlappedFreshPlanning(
+    PbstoResult fresh = tracker.planning().overlappedFresh(
         [&](const Pbsto::Enough& too_late) { return run.freshPlan(predicted, too_late); }, lead, overrun);
-    if (auto end = tracker.executeRest()) return end;
+    if (auto end = tracker.actions().executeRest()) return end;
     // A prediction that did not hold is counted; the plan is taken all the
     // same, and the next action's overlapped re-plan starts from its own
     // prediction, rather than the robot stopping for a plan from the state observed.
-    if (stateDeviation(predicted, tracker.current()) > run.o.replan.state_deviation_threshold)
+    if (stateDeviation(predicted, tracker.actions().current()) > run.o.replan.state_deviation_threshold)
       ++tracker.result().fallback_replans;
     if (overrun > 0.0)
-      if (auto end = tracker.catchUp(slow, overrun)) return end;
+      if (auto end = tracker.actions().catchUp(slow, overrun)) return end;
     run.plan = std::move(fresh);
     return std::nullopt;
   }

@@ -124,17 +124,6 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
   return false;
 }
 
-ContactCount Pbsto::contactCount() const
-{
-  ContactCount total;
-  for (const auto& world : worlds_)
-  {
-    total.steps += world->contactCount().steps;
-    total.contacts += world->contactCount().contacts;
-  }
-  return total;
-}
-
 bool Pbsto::reachesGoal(const WorldState& final_state, double cost) const
 {
   return cost <= options_.pbsto.cost_threshold && task().graspReady(final_state);

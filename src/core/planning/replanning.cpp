@@ -24,7 +24,7 @@ std::optional<Outcome> backOff(const Pbsto& planner, ActionPredictor& predictor,
                                BackOffReason reason)
 {
   noteBackOff(tracker, reason);
-  return tracker.execute(backOffControl(planner, predictor, tracker.current()),
+  return tracker.actions().execute(backOffControl(planner, predictor, tracker.actions().current()),
                          planner.options().pbsto.control_duration);
 }
 

@@ -93,9 +93,6 @@ public:
   // them once (as mujoco_mpc's agent keeps its planner), not once per goal.
   void setTarget(int target);
 
-  // The contacts of every physics step the workers have run (benchmarks).
-  ContactCount contactCount() const;
-
   const CostModel& cost() const { return cost_; }
   const WorldModel& model() const { return *model_; }
   const std::shared_ptr<const WorldModel>& sharedModel() const { return model_; }

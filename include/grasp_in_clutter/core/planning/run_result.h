@@ -49,7 +49,7 @@ struct RunResult
   int executed_actions = 0;
   // Eq. (2) over the executed (observed) trajectory: the running terms of
   // every action, c_g at x_n, its last state, which is where the gripper
-  // began to close when the run ends in a closing (ExecutionTracker::grasp).
+  // began to close when the run ends in a closing (GraspAttempts).
   double execution_cost = 0;
   double initial_plan_s = 0;  // wall time of the first PBSTO call
   // After the first move: re-planning charged to the budget + robot time
