@@ -27,7 +27,7 @@
   <arg name="seed" default="0" doc="the random paper scene the world holds"/>
   <arg name="objects" default="15" doc="other objects in the random scene besides the target"/>
   <arg name="scene" default="" doc="a scene file instead of the random scene 'seed'"/>
-  <arg name="uncertainty" default="none" doc="none, low, medium or high: how far the world is from the planning scene"/>
+  <arg name="uncertainty" default="none" doc="none, low, medium, high, xM, pMeN or var-LEVEL (sim.launch): how far the world is from the planning scene"/>
   <arg name="mocap" default="optitrack" doc="optitrack (mocap_optitrack) or vrpn (vrpn_client_ros)"/>
   <arg name="mocap_tf" default="true" doc="the mocap driver's own tf, world -> each rigid body's name (vrpn_client_ros's sample.launch broadcast_tf; mocap_optitrack's tf and child_frame_id)"/>
   <arg name="lying_down" default="" doc="fault: a body reported lying on its side"/>

@@ -9,7 +9,7 @@
   <arg name="planner_config" default="$(find grasp_in_clutter)/config/planner.yaml" doc="the planner's settings"/>
   <arg name="world_config" default="$(find grasp_in_clutter)/config/world.yaml" doc="the planning world's physics (the planner's and the estimator's)"/>
   <arg name="execution_world_config" default="" doc="the simulated world's own physics, an overlay on world_config of what differs (config/world_execution_unlike.yaml); empty: the planner's"/>
-  <arg name="uncertainty" default="none" doc="none, low, medium or high"/>
+  <arg name="uncertainty" default="none" doc="none, low, medium, high, or beyond: xM (M times low), pMeN (planning noise M, Eq. 3 noise N times low), var-LEVEL (the figures read as variances; docs/study.md)"/>
   <arg name="rviz" default="false"/>
   <arg name="threads" default="0" doc="planner threads, 0 = one per core"/>
   <arg name="overlap" default="true" doc="OR re-plans while the action runs (issue 10); false: the paper's blocking Alg. 2"/>

@@ -90,7 +90,7 @@ Scene sceneFromParameters(const std::string& scene_file, int seed, int other_obj
   options.other_objects = other_objects;
   const Scene truth = makeRandomScene(static_cast<std::uint64_t>(seed), options);
   if (!planning) return truth;
-  return makePlanningScene(truth, parseUncertaintyLevel(uncertainty), static_cast<std::uint64_t>(seed));
+  return makePlanningScene(truth, parseUncertainty(uncertainty), static_cast<std::uint64_t>(seed));
 }
 
 }  // namespace gic::ros_bridge

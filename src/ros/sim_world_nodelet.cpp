@@ -247,7 +247,7 @@ private:
       const Scene scene = sceneFromParameters(file, seed, other_objects, uncertainty, false);
       auto model = WorldModel::build(scene, world_options_, file.empty() ? "random scene" : file);
       auto world = std::make_unique<World>(model);
-      world->setVelocityNoise(executionVelocityNoise(parseUncertaintyLevel(uncertainty)),
+      world->setVelocityNoise(parseUncertainty(uncertainty).executionVelocityNoise(),
                               static_cast<std::uint64_t>(seed) * 7919 + 1);
       std::lock_guard<std::mutex> lock(mutex_);
       model_ = model;

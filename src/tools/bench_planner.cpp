@@ -195,7 +195,7 @@ Runs orRuns(const gic::StudySetup& setup, const gic::PlannerOptions& options, in
   Runs out;
   for (int s = 0; s < runs; ++s)
   {
-    const gic::RunSpec spec{static_cast<std::uint64_t>(s), gic::UncertaintyLevel::kHigh,
+    const gic::RunSpec spec{static_cast<std::uint64_t>(s), gic::Uncertainty::high(),
                             gic::Strategy::kOnlineReplanning};
     std::vector<gic::Trajectory> plans;
     gic::RunHooks hooks;

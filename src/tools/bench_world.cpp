@@ -161,7 +161,7 @@ int main(int argc, char** argv)
     step_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / steps);
 
     world.reset();
-    world.setVelocityNoise(gic::executionVelocityNoise(gic::UncertaintyLevel::kHigh), r);
+    world.setVelocityNoise(gic::Uncertainty::high().executionVelocityNoise(), r);
     const auto t1 = Clock::now();
     for (const gic::Control& u : controls) world.step(u, 1.0);
     const double wall = std::chrono::duration<double>(Clock::now() - t1).count();

@@ -40,7 +40,7 @@ struct Arguments
 {
   int scenes = 100;
   std::uint64_t seed = 0;
-  std::vector<gic::UncertaintyLevel> levels;
+  std::vector<gic::Uncertainty> levels;
   std::vector<gic::Strategy> planners;
   std::string out;
   int shard = 0, shards = 1;
@@ -63,7 +63,8 @@ constexpr const char* kUsage =
     "                  --out results.csv [--shard i/N] [--threads T] [--time-limit SECONDS]\n"
     "                  [--world-config FILE] [--execution-world-config FILE] [--objects N]\n"
     "                  [--planner-config FILE] [--summary-only] [--trace DIR] [--scene FILE]\n"
-    "                  [--robot-config FILE|none]\n";
+    "                  [--robot-config FILE|none] [--difficult]\n"
+    "levels: none, low, medium, high, xM, pMeN, var-LEVEL (docs/study.md)\n";
 
 [[noreturn]] void usageError(const std::string& why)
 {
@@ -143,7 +144,7 @@ void parseLists(const std::string& levels, const std::string& planners, Argument
   {
     try
     {
-      a.levels.push_back(gic::parseUncertaintyLevel(name));
+      a.levels.push_back(gic::parseUncertainty(name));
     }
     catch (const std::exception& e)
     {

@@ -2,7 +2,7 @@
 // uncertainty level, and OR (or NR) grasping the target in the MuJoCo
 // execution world. Prints the progress and the outcome. No ROS.
 //
-//   grasp_demo [--seed N] [--level none|low|medium|high] [--planner OR|NR]
+//   grasp_demo [--seed N] [--level none|low|medium|high|x<M>|p<M>e<N>|var-<level>] [--planner OR|NR]
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -16,7 +16,7 @@ namespace
 int usage(const std::string& why)
 {
   std::fprintf(stderr,
-               "grasp_demo: %s\nusage: grasp_demo [--seed N] [--level none|low|medium|high] [--planner OR|NR]\n",
+               "grasp_demo: %s\nusage: grasp_demo [--seed N] [--level none|low|medium|high|x<M>|p<M>e<N>|var-<level>] [--planner OR|NR]\n",
                why.c_str());
   return 2;
 }
@@ -39,7 +39,7 @@ bool parseSpec(int argc, char** argv, gic::RunSpec& spec, std::string& why)
     {
       try
       {
-        spec.level = gic::parseUncertaintyLevel(value);
+        spec.level = gic::parseUncertainty(value);
       }
       catch (const std::exception& e)
       {
@@ -63,13 +63,13 @@ int main(int argc, char** argv)
 {
   gic::RunSpec spec;
   spec.scene_seed = static_cast<std::uint64_t>(std::time(nullptr)) % 1000;
-  spec.level = gic::UncertaintyLevel::kHigh;
+  spec.level = gic::Uncertainty::high();
   std::string why;
   if (!parseSpec(argc, argv, spec, why)) return usage(why);
   try
   {
     std::printf("scene %llu, %s uncertainty, %s: planning...\n", static_cast<unsigned long long>(spec.scene_seed),
-                gic::uncertaintyLevelName(spec.level), gic::strategyName(spec.strategy));
+                spec.level.name.c_str(), gic::strategyName(spec.strategy));
     gic::RunHooks hooks;
     hooks.on_progress = [](const gic::Progress& p)
     {

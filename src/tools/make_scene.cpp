@@ -1,7 +1,7 @@
 // Writes a random paper scene (and optionally its planning world for an
 // uncertainty level) as a scene file, to look at, edit or load elsewhere.
 //
-//   make_scene --seed N [--level none|low|medium|high] [--objects N] [--out scene.yaml]
+//   make_scene --seed N [--level none|low|medium|high|x<M>|p<M>e<N>|var-<level>] [--objects N] [--out scene.yaml]
 //
 // --objects: other objects besides the target (the paper's 15); more than
 // the table holds is an error that says how many were placed.
@@ -23,7 +23,7 @@ int main(int argc, char** argv)
     const std::string arg = argv[i];
     if (i + 1 >= argc || (arg != "--seed" && arg != "--level" && arg != "--out" && arg != "--objects"))
     {
-      std::fprintf(stderr, "usage: make_scene --seed N [--level none|low|medium|high] [--objects N] [--out file]\n");
+      std::fprintf(stderr, "usage: make_scene --seed N [--level none|low|medium|high|x<M>|p<M>e<N>|var-<level>] [--objects N] [--out file]\n");
       return 2;
     }
     if (arg == "--objects")
@@ -45,7 +45,7 @@ int main(int argc, char** argv)
     // The planning world of scene `seed` is drawn with seed `seed` too, as
     // the experiment tool does.
     const gic::Scene scene =
-        gic::makePlanningScene(gic::makeRandomScene(seed, options), gic::parseUncertaintyLevel(level), seed);
+        gic::makePlanningScene(gic::makeRandomScene(seed, options), gic::parseUncertainty(level), seed);
     if (out.empty())
       std::fputs(gic::sceneToYaml(scene).c_str(), stdout);
     else

@@ -1,6 +1,8 @@
 #include "grasp_in_clutter/core/scene/uncertainty.h"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "grasp_in_clutter/core/common/rng.h"
@@ -8,45 +10,96 @@
 namespace gic
 {
 
-UncertaintyLevel parseUncertaintyLevel(const std::string& name)
+namespace
 {
-  if (name == "none") return UncertaintyLevel::kNone;
-  if (name == "low") return UncertaintyLevel::kLow;
-  if (name == "medium") return UncertaintyLevel::kMedium;
-  if (name == "high") return UncertaintyLevel::kHigh;
-  throw std::invalid_argument("unknown uncertainty level '" + name + "' (none, low, medium or high)");
+
+std::string text(double x)
+{
+  std::ostringstream s;
+  s << x;
+  return s.str();
 }
 
-const char* uncertaintyLevelName(UncertaintyLevel level)
+// A multiplier of a level's name: a non-negative number up to kMaxMultiplier.
+double multiplier(const std::string& figure, const std::string& level)
 {
-  switch (level)
+  size_t used = 0;
+  double m = std::nan("");
+  try
   {
-    case UncertaintyLevel::kNone: return "none";
-    case UncertaintyLevel::kLow: return "low";
-    case UncertaintyLevel::kMedium: return "medium";
-    case UncertaintyLevel::kHigh: return "high";
+    m = std::stod(figure, &used);
   }
-  return "?";
+  catch (const std::exception&)
+  {
+    used = 0;
+  }
+  if (used == 0 || used != figure.size() || !(m >= 0.0))
+    throw std::invalid_argument("uncertainty level '" + level + "': '" + figure + "' is not a multiplier (a number >= 0)");
+  if (m > kMaxMultiplier)
+    throw std::invalid_argument("uncertainty level '" + level + "': " + figure + " times the low level's noise is more than " +
+                                text(kMaxMultiplier) + " times");
+  return m;
 }
 
-double noiseMultiplier(UncertaintyLevel level)
+}  // namespace
+
+Uncertainty parseUncertainty(const std::string& name)
 {
-  return static_cast<int>(level);
+  const std::string kVar = "var-";
+  const bool variance = name.rfind(kVar, 0) == 0;
+  const std::string rest = variance ? name.substr(kVar.size()) : name;
+  Uncertainty u;
+  if (rest == "none") u = Uncertainty::none();
+  else if (rest == "low") u = Uncertainty::low();
+  else if (rest == "medium") u = Uncertainty::medium();
+  else if (rest == "high") u = Uncertainty::high();
+  else if (rest.size() > 1 && rest[0] == 'x')
+    u.planning = u.execution = multiplier(rest.substr(1), name);
+  else if (rest.size() > 3 && rest[0] == 'p' && rest.find('e') != std::string::npos)
+  {
+    const size_t e = rest.find('e');
+    u.planning = multiplier(rest.substr(1, e - 1), name);
+    u.execution = multiplier(rest.substr(e + 1), name);
+  }
+  else
+    throw std::invalid_argument("unknown uncertainty level '" + name +
+                                "' (none, low, medium, high, x<M>, p<M>e<N>, or var- before any of them)");
+  u.name = name;
+  u.reading = variance ? NoiseReading::kVariance : NoiseReading::kStandardDeviation;
+  return u;
 }
 
-double executionVelocityNoise(UncertaintyLevel level)
+double Uncertainty::deviation(double figure, double m) const
 {
-  return 0.003 * noiseMultiplier(level);
+  return reading == NoiseReading::kVariance ? std::sqrt(m * figure) : m * figure;
 }
 
-Scene makePlanningScene(const Scene& execution_scene, UncertaintyLevel level, std::uint64_t seed,
+double Uncertainty::executionVelocityNoise() const
+{
+  return deviation(0.003, execution);
+}
+
+Scene makePlanningScene(const Scene& execution_scene, const Uncertainty& level, std::uint64_t seed,
                         const PlanningNoise& noise)
 {
-  const double m = noiseMultiplier(level);
+  const double m = level.planning;
   Scene planning = execution_scene;
   if (m == 0.0) return planning;
+  const double position_sd = level.deviation(noise.position, m);
+  const double table_holds = std::min(planning.table.size_x, planning.table.size_y) / 6.0;
+  if (position_sd > table_holds * (1.0 + 1e-9))  // x20 is exactly at the bound
+  {
+    std::ostringstream e;
+    e << "uncertainty level '" << level.name << "': a pose noise of " << text(position_sd)
+      << " m (standard deviation) is more than the " << text(planning.table.size_x) << " m x "
+      << text(planning.table.size_y) << " m table can hold (at most " << text(table_holds)
+      << " m: three standard deviations within half its shorter side)";
+    throw std::invalid_argument(e.str());
+  }
+  const double size_sd = level.deviation(noise.size, m), mass_sd = level.deviation(noise.mass, m),
+               friction_sd = level.deviation(noise.friction, m), yaw_sd = level.deviation(noise.yaw, m);
   Rng rng(seed);
-  auto size = [&](double value) { return std::max(noise.min_size, rng.gaussian(value, m * noise.size)); };
+  auto size = [&](double value) { return std::max(noise.min_size, rng.gaussian(value, size_sd)); };
   for (size_t i = 0; i < planning.objects.size(); ++i)
   {
     const ObjectSpec truth = execution_scene.objects[i];
@@ -65,10 +118,10 @@ Scene makePlanningScene(const Scene& execution_scene, UncertaintyLevel level, st
         o.radius = size(truth.radius);
       }
       o.height = size(truth.height);
-      o.mass = std::max(noise.min_mass, rng.gaussian(truth.mass, m * noise.mass));
-      o.friction = std::max(noise.min_friction, rng.gaussian(truth.friction, m * noise.friction));
-      o.pose = {rng.gaussian(truth.pose.x, m * noise.position), rng.gaussian(truth.pose.y, m * noise.position),
-                rng.gaussian(truth.pose.yaw, m * noise.yaw)};
+      o.mass = std::max(noise.min_mass, rng.gaussian(truth.mass, mass_sd));
+      o.friction = std::max(noise.min_friction, rng.gaussian(truth.friction, friction_sd));
+      o.pose = {rng.gaussian(truth.pose.x, position_sd), rng.gaussian(truth.pose.y, position_sd),
+                rng.gaussian(truth.pose.yaw, yaw_sd)};
       placed = std::abs(o.pose.x) <= 0.5 * planning.table.size_x && std::abs(o.pose.y) <= 0.5 * planning.table.size_y;
       for (size_t j = 0; j < i && placed; ++j) placed = !footprintsOverlap(o, planning.objects[j]);
     }

@@ -18,7 +18,7 @@ namespace gic
 
 std::string RunSpec::key() const
 {
-  return std::to_string(scene_seed) + "," + uncertaintyLevelName(level) + "," + strategyName(strategy);
+  return std::to_string(scene_seed) + "," + level.name + "," + strategyName(strategy);
 }
 
 StudyWorlds buildStudyWorlds(const RunSpec& spec, const StudySetup& setup)
@@ -42,7 +42,7 @@ RunRecord runExperiment(const RunSpec& spec, const StudySetup& setup, const Plan
   const auto& true_model = worlds.execution_model;
   const auto& planning_model = worlds.planning_model;
   Pbsto planner(planning_model, planner_options, planning_model->targetIndex());
-  SimExecutionWorld execution(true_model, planning, executionVelocityNoise(spec.level), spec.scene_seed * 7919 + 1,
+  SimExecutionWorld execution(true_model, planning, spec.level.executionVelocityNoise(), spec.scene_seed * 7919 + 1,
                               setup.base);
 
   RunRecord record;
@@ -64,9 +64,9 @@ RunRecord runExperiment(const RunSpec& spec, const StudySetup& setup, const Plan
   if (trace)
   {
     const std::string header = "\"scene_seed\": " + std::to_string(spec.scene_seed) + ", \"level\": \"" +
-                               uncertaintyLevelName(spec.level) + "\", \"planner\": \"" + strategyName(spec.strategy) +
+                               spec.level.name + "\", \"planner\": \"" + strategyName(spec.strategy) +
                                "\", \"success\": " + (record.success ? "true" : "false");
-    trace->write(trace_dir + "/" + std::to_string(spec.scene_seed) + "_" + uncertaintyLevelName(spec.level) + "_" +
+    trace->write(trace_dir + "/" + std::to_string(spec.scene_seed) + "_" + spec.level.name + "_" +
                      strategyName(spec.strategy) + ".json",
                  header, record.result, execution.trueState());
   }
@@ -166,7 +166,7 @@ std::vector<RunRecord> readCsv(const std::string& path)
     {
       RunRecord r;
       r.spec.scene_seed = std::stoull(f[0]);
-      r.spec.level = parseUncertaintyLevel(f[1]);
+      r.spec.level = parseUncertainty(f[1]);
       if (f[2] != "OR" && f[2] != "NR") throw std::invalid_argument("planner '" + f[2] + "'");
       r.spec.strategy = f[2] == "OR" ? Strategy::kOnlineReplanning : Strategy::kNaiveReplanning;
       r.success = f[3] == "1";
@@ -231,10 +231,10 @@ std::string summaryTable(const std::vector<RunRecord>& records)
     std::vector<double> costs;  // for the median: the edge term makes the mean explode
     double replan_n = 0, replan_sum = 0, replan_sumsq = 0;
   };
-  std::map<std::pair<int, std::string>, Cell> cells;
+  std::map<std::pair<Uncertainty, std::string>, Cell> cells;
   for (const RunRecord& r : records)
   {
-    Cell& c = cells[{static_cast<int>(r.spec.level), strategyName(r.spec.strategy)}];
+    Cell& c = cells[{r.spec.level, strategyName(r.spec.strategy)}];
     ++c.runs;
     c.replans.add(r.result.replans);
     c.initial.add(r.result.initial_plan_s);
@@ -266,7 +266,7 @@ std::string summaryTable(const std::vector<RunRecord>& records)
             : 0.0;
     std::snprintf(line, sizeof line,
                   "| %s | %s | %d | %.0f%% | %.0f%% | %s | %s | %.3g | %s | %.2f ± %.2f | %.3f ± %.3f |\n",
-                  uncertaintyLevelName(static_cast<UncertaintyLevel>(key.first)), key.second.c_str(), c.runs,
+                  key.first.name.c_str(), key.second.c_str(), c.runs,
                   100.0 * c.successes / c.runs, c.successes ? 100.0 * c.grasped / c.successes : 0.0,
                   meanCi(c.replans, "%.1f ± %.1f").c_str(), meanCi(c.cost, "%.3g ± %.2g").c_str(), median_cost,
                   meanCi(c.elapsed, "%.1f ± %.1f").c_str(), c.initial.mean(), c.initial.sd(), rmean, rsd);

@@ -126,7 +126,7 @@ TEST(DenseScenes, AShortOnlineReplanningGoalRunsOnThirtyObjects)
   setup.other_objects = 30;
   PlannerOptions planner = test::shippedOptions(2);
   planner.replan.time_limit = 8.0;
-  const RunRecord r = runExperiment({2, UncertaintyLevel::kMedium, Strategy::kOnlineReplanning}, setup, planner);
+  const RunRecord r = runExperiment({2, Uncertainty::medium(), Strategy::kOnlineReplanning}, setup, planner);
   EXPECT_NE(r.result.outcome, Outcome::kError) << r.result.message;
   EXPECT_EQ(r.result.message.find("warning"), std::string::npos) << r.result.message;
   EXPECT_GT(r.result.executed_actions, 0);

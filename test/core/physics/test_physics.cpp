@@ -28,7 +28,7 @@ TEST(Physics, RandomControlsForSixtySecondsStayStable)
     options.physics.max_object_speed = 0.0;
     const auto model = WorldModel::build(makeRandomScene(seed), options);
     World world(model);
-    world.setVelocityNoise(executionVelocityNoise(UncertaintyLevel::kHigh), seed);
+    world.setVelocityNoise(Uncertainty::high().executionVelocityNoise(), seed);
     int problems = 0;
     randomDrive(world, seed,
                 [&](int command, const StepResult& r)

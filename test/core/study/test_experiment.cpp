@@ -21,7 +21,7 @@ namespace
 TEST(ExperimentCsv, RowsReadBackAsWritten)
 {
   RunRecord r;
-  r.spec = {17, UncertaintyLevel::kMedium, Strategy::kNaiveReplanning};
+  r.spec = {17, Uncertainty::medium(), Strategy::kNaiveReplanning};
   r.success = true;
   r.result.outcome = Outcome::kSucceeded;
   r.result.grasped = true;
@@ -123,7 +123,7 @@ TEST(ExperimentRuns, ADenseRunIsTheSameOnAnyThreadCountAndBesideALoad)
   setup.other_objects = 24;
   RunSpec spec;
   spec.scene_seed = 54003;
-  spec.level = UncertaintyLevel::kHigh;
+  spec.level = Uncertainty::high();
   spec.strategy = Strategy::kOnlineReplanning;
   const auto run = [&](int threads)
   {
@@ -165,7 +165,7 @@ TEST(ExperimentSetup, TheExecutionWorldsPhysicsReachesOnlyTheExecutionWorld)
   setup.execution_world.physics.contact_timeconst = 0.02;
   setup.execution_world.physics.table_friction = 0.2;
   setup.other_objects = 20;
-  const StudyWorlds w = buildStudyWorlds({4, UncertaintyLevel::kLow, Strategy::kOnlineReplanning}, setup);
+  const StudyWorlds w = buildStudyWorlds({4, Uncertainty::low(), Strategy::kOnlineReplanning}, setup);
   EXPECT_DOUBLE_EQ(w.execution_model->model()->opt.timestep, 0.005);
   EXPECT_DOUBLE_EQ(w.planning_model->model()->opt.timestep, test::worldOptions().physics.timestep);
   EXPECT_EQ(w.truth.objects.size(), 21u);
@@ -181,8 +181,8 @@ TEST(ExperimentSetup, ASceneFileIsEveryRunsTruth)
 {
   StudySetup setup(test::worldOptions());
   setup.scene = loadSceneFile(std::string(GIC_SOURCE_DIR) + "/test/data/clutter_before_target.yaml");
-  const StudyWorlds a = buildStudyWorlds({4, UncertaintyLevel::kHigh, Strategy::kOnlineReplanning}, setup);
-  const StudyWorlds b = buildStudyWorlds({5, UncertaintyLevel::kHigh, Strategy::kOnlineReplanning}, setup);
+  const StudyWorlds a = buildStudyWorlds({4, Uncertainty::high(), Strategy::kOnlineReplanning}, setup);
+  const StudyWorlds b = buildStudyWorlds({5, Uncertainty::high(), Strategy::kOnlineReplanning}, setup);
   for (const StudyWorlds* w : {&a, &b})
   {
     ASSERT_EQ(w->truth.objects.size(), setup.scene->objects.size());
@@ -243,7 +243,7 @@ TEST(ExperimentSummary, CountsSuccessesPerLevelAndPlanner)
   std::vector<RunRecord> rows(4);
   for (int i = 0; i < 4; ++i)
   {
-    rows[i].spec = {static_cast<std::uint64_t>(i), UncertaintyLevel::kHigh, Strategy::kOnlineReplanning};
+    rows[i].spec = {static_cast<std::uint64_t>(i), Uncertainty::high(), Strategy::kOnlineReplanning};
     rows[i].success = i < 3;
     rows[i].result.outcome = i < 3 ? Outcome::kSucceeded : Outcome::kObjectDropped;
     rows[i].result.elapsed_s = 10.0 * (i + 1);

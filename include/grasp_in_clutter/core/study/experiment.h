@@ -26,7 +26,7 @@ namespace gic
 struct RunSpec
 {
   std::uint64_t scene_seed = 0;
-  UncertaintyLevel level = UncertaintyLevel::kNone;
+  Uncertainty level;
   Strategy strategy = Strategy::kOnlineReplanning;
   // "scene_seed,level,planner", the key a resumed study skips.
   std::string key() const;
