@@ -193,6 +193,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/scene/test_scene.cpp
     test/core/scene/test_scene_file.cpp
     test/core/scene/test_random_scene.cpp
+    test/core/scene/test_difficult_scene.cpp
     test/core/scene/test_uncertainty.cpp
     test/core/physics/test_dense_scenes.cpp
     test/core/physics/test_frozen_objects.cpp

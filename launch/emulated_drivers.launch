@@ -26,6 +26,7 @@
 <launch>
   <arg name="seed" default="0" doc="the random paper scene the world holds"/>
   <arg name="objects" default="15" doc="other objects in the random scene besides the target"/>
+  <arg name="difficult" default="false" doc="the random scene's target behind a packed wall of the others (sim.launch)"/>
   <arg name="scene" default="" doc="a scene file instead of the random scene 'seed'"/>
   <arg name="uncertainty" default="none" doc="none, low, medium, high, xM, pMeN or var-LEVEL (sim.launch): how far the world is from the planning scene"/>
   <arg name="mocap" default="optitrack" doc="optitrack (mocap_optitrack) or vrpn (vrpn_client_ros)"/>
@@ -46,6 +47,7 @@
     <param name="scene_file" value="$(arg scene)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="objects" value="$(arg objects)"/>
+    <param name="difficult" value="$(arg difficult)"/>
     <param name="uncertainty" value="$(arg uncertainty)"/>
     <param name="mocap_topic" value="mocap_node/{body}/pose" if="$(eval mocap == 'optitrack')"/>
     <param name="mocap_topic" value="vrpn_client_node/{body}/pose" if="$(eval mocap == 'vrpn')"/>

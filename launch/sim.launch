@@ -6,6 +6,7 @@
   <arg name="scene" default="" doc="a scene file; empty: random paper scene 'seed'"/>
   <arg name="seed" default="0"/>
   <arg name="objects" default="15" doc="other objects in the random scene besides the target (the paper's 15)"/>
+  <arg name="difficult" default="false" doc="the random scene's target at the back of the table behind a packed wall of the others"/>
   <arg name="planner_config" default="$(find grasp_in_clutter)/config/planner.yaml" doc="the planner's settings"/>
   <arg name="world_config" default="$(find grasp_in_clutter)/config/world.yaml" doc="the planning world's physics (the planner's and the estimator's)"/>
   <arg name="execution_world_config" default="" doc="the simulated world's own physics, an overlay on world_config of what differs (config/world_execution_unlike.yaml); empty: the planner's"/>
@@ -26,6 +27,7 @@
     <param name="scene_file" value="$(arg scene)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="objects" value="$(arg objects)"/>
+    <param name="difficult" value="$(arg difficult)"/>
     <param name="uncertainty" value="$(arg uncertainty)"/>
 
     <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen" launch-prefix="$(arg manager_prefix)">
@@ -38,6 +40,7 @@
       <param name="uncertainty" value="$(arg uncertainty)"/>
       <param name="speedup" value="$(arg speedup)"/>
       <param name="objects" value="$(arg objects)"/>
+      <param name="difficult" value="$(arg difficult)"/>
       <param name="world_config" value="$(arg world_config)"/>
       <param name="execution_world_config" value="$(arg execution_world_config)"/>
     </node>
@@ -52,6 +55,7 @@
       <param name="seed" value="$(arg seed)"/>
       <param name="uncertainty" value="$(arg uncertainty)"/>
       <param name="objects" value="$(arg objects)"/>
+      <param name="difficult" value="$(arg difficult)"/>
       <param name="world_config" value="$(arg world_config)"/>
     </node>
 
@@ -64,6 +68,7 @@
       <param name="seed" value="$(arg seed)"/>
       <param name="uncertainty" value="$(arg uncertainty)"/>
       <param name="objects" value="$(arg objects)"/>
+      <param name="difficult" value="$(arg difficult)"/>
       <param name="world_config" value="$(arg world_config)"/>
       <param name="planner_config" value="$(arg planner_config)"/>
       <param name="threads" value="$(arg threads)"/>

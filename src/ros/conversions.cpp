@@ -82,15 +82,26 @@ bool fromMessage(const grasp_in_clutter::WorldState& msg, const WorldModel& mode
   return true;
 }
 
-Scene sceneFromParameters(const std::string& scene_file, int seed, int other_objects, const std::string& uncertainty,
-                          bool planning)
+SceneRequest sceneRequestOf(const grasp_in_clutter::LoadScene::Request& req)
 {
-  if (!scene_file.empty()) return loadSceneFile(scene_file);
+  SceneRequest r;
+  r.scene_file = req.scene_file;
+  r.seed = static_cast<int>(req.seed);
+  r.other_objects = req.objects == 0 ? 15 : static_cast<int>(req.objects);
+  r.difficult = req.difficult;
+  r.uncertainty = req.uncertainty.empty() ? "none" : req.uncertainty;
+  return r;
+}
+
+Scene sceneFrom(const SceneRequest& request, bool planning)
+{
+  if (!request.scene_file.empty()) return loadSceneFile(request.scene_file);
   RandomSceneOptions options;
-  options.other_objects = other_objects;
-  const Scene truth = makeRandomScene(static_cast<std::uint64_t>(seed), options);
+  options.other_objects = request.other_objects;
+  options.difficult = request.difficult;
+  const Scene truth = makeRandomScene(static_cast<std::uint64_t>(request.seed), options);
   if (!planning) return truth;
-  return makePlanningScene(truth, parseUncertainty(uncertainty), static_cast<std::uint64_t>(seed));
+  return makePlanningScene(truth, parseUncertainty(request.uncertainty), static_cast<std::uint64_t>(request.seed));
 }
 
 }  // namespace gic::ros_bridge

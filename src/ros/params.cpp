@@ -82,6 +82,17 @@ StackFrames framesParam(const ros::NodeHandle& nh)
   return f;
 }
 
+SceneRequest sceneParams(const ros::NodeHandle& nh)
+{
+  SceneRequest r;
+  r.scene_file = param<std::string>(nh, "scene_file", r.scene_file);
+  r.seed = param(nh, "seed", r.seed);
+  r.other_objects = param(nh, "objects", r.other_objects);
+  r.difficult = param(nh, "difficult", r.difficult);
+  r.uncertainty = param<std::string>(nh, "uncertainty", r.uncertainty);
+  return r;
+}
+
 std::string bodyTopic(const std::string& format, const std::string& body)
 {
   const std::string key = "{body}";

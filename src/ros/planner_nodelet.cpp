@@ -69,14 +69,12 @@ private:
     frame_ = framesParam(pnh).table();
     const std::string world_config = param<std::string>(pnh, "world_config", defaultConfigDir() + "/world.yaml");
     const std::string planner_config = param<std::string>(pnh, "planner_config", defaultConfigDir() + "/planner.yaml");
-    const std::string scene_file = param<std::string>(pnh, "scene_file", "");
+    const SceneRequest scene = sceneParams(pnh);
     loadOptions(pnh, planner_config);
     world_options_ = loadWorldOptions(world_config);
     options_.pbsto.threads = param(pnh, "threads", options_.pbsto.threads);
-    model_ = WorldModel::build(
-        sceneFromParameters(scene_file, param(pnh, "seed", 0), param(pnh, "objects", 15),
-                            param<std::string>(pnh, "uncertainty", "none"), true),
-        world_options_, scene_file.empty() ? "random scene" : scene_file);
+    model_ = WorldModel::build(sceneFrom(scene, true), world_options_,
+                               scene.scene_file.empty() ? "random scene" : scene.scene_file);
     state_wait_ = positiveParam(pnh, "state_wait", 3.0);
     const double coast_limit = positiveParam(pnh, "coast_limit", 2.0);
     world_ = std::make_unique<RosExecutionWorld>(
@@ -170,10 +168,8 @@ private:
     }
     try
     {
-      auto model =
-          WorldModel::build(sceneFromParameters(req.scene_file, static_cast<int>(req.seed),
-                                                otherObjectsOf(req.objects), uncertaintyOf(req), true),
-                            world_options_, req.scene_file.empty() ? "random scene" : req.scene_file);
+      auto model = WorldModel::build(sceneFrom(sceneRequestOf(req), true), world_options_,
+                                     req.scene_file.empty() ? "random scene" : req.scene_file);
       std::lock_guard<std::mutex> lock(model_mutex_);
       model_ = model;
       planner_.reset();  // built for the new scene at the next goal

@@ -100,8 +100,7 @@ private:
     const std::string unlike = param<std::string>(pnh, "execution_world_config", "");
     if (!unlike.empty()) world_options_ = loadWorldOptions(unlike, &world_options_);
     std::string problem;
-    if (!load(param<std::string>(pnh, "scene_file", ""), param(pnh, "seed", 0), param(pnh, "objects", 15),
-              param<std::string>(pnh, "uncertainty", "none"), problem))
+    if (!load(sceneParams(pnh), problem))
       throw std::runtime_error(problem);
     truth_pub_ = nh.advertise<grasp_in_clutter::WorldState>("sim_world/ground_truth", 1);
     opening_pub_ = nh.advertise<std_msgs::Float64>("gripper/opening", 1);
@@ -240,15 +239,15 @@ private:
     speed_pub_.publish(speed);
   }
 
-  bool load(const std::string& file, int seed, int other_objects, const std::string& uncertainty, std::string& problem)
+  bool load(const SceneRequest& request, std::string& problem)
   {
     try
     {
-      const Scene scene = sceneFromParameters(file, seed, other_objects, uncertainty, false);
-      auto model = WorldModel::build(scene, world_options_, file.empty() ? "random scene" : file);
+      const Scene scene = sceneFrom(request, false);
+      auto model = WorldModel::build(scene, world_options_, request.scene_file.empty() ? "random scene" : request.scene_file);
       auto world = std::make_unique<World>(model);
-      world->setVelocityNoise(parseUncertainty(uncertainty).executionVelocityNoise(),
-                              static_cast<std::uint64_t>(seed) * 7919 + 1);
+      world->setVelocityNoise(parseUncertainty(request.uncertainty).executionVelocityNoise(),
+                              static_cast<std::uint64_t>(request.seed) * 7919 + 1);
       std::lock_guard<std::mutex> lock(mutex_);
       model_ = model;
       world_ = std::move(world);
@@ -276,7 +275,7 @@ private:
   {
     std::string problem;
     res.success =
-        load(req.scene_file, static_cast<int>(req.seed), otherObjectsOf(req.objects), uncertaintyOf(req), problem);
+        load(sceneRequestOf(req), problem);
     res.message = res.success ? "scene loaded" : problem;
     return true;
   }

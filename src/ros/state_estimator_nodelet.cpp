@@ -90,8 +90,7 @@ private:
     base_link_in_body_ = planarParam(pnh, "base_link_in_body");
     startTableFrame(pnh);
     world_options_ = loadWorldOptions(param<std::string>(pnh, "world_config", defaultConfigDir() + "/world.yaml"));
-    useScene(sceneFromParameters(param<std::string>(pnh, "scene_file", ""), param(pnh, "seed", 0),
-                                 param(pnh, "objects", 15), param<std::string>(pnh, "uncertainty", "none"), true));
+    useScene(sceneFrom(sceneParams(pnh), true));
     // A new scene between goals: its objects' rigid bodies (the planner and
     // the simulator have the same service).
     load_srv_ = pnh.advertiseService("load_scene", &StateEstimatorNodelet::onLoadScene, this);
@@ -179,8 +178,7 @@ private:
   {
     try
     {
-      const Scene scene = sceneFromParameters(req.scene_file, static_cast<int>(req.seed), otherObjectsOf(req.objects),
-                                              uncertaintyOf(req), true);
+      const Scene scene = sceneFrom(sceneRequestOf(req), true);
       useScene(scene);
       res.success = true;
       res.message = "tracking the robot and " + std::to_string(scene.objects.size()) + " objects";

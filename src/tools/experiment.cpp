@@ -3,7 +3,7 @@
 //   experiment --scenes 100 --seed 0 --levels none,low,medium,high --planners OR,NR
 //              --out results.csv [--shard i/N] [--threads T] [--time-limit S]
 //              [--world-config F] [--execution-world-config F] [--objects N]
-//              [--planner-config F] [--summary-only] [--trace DIR] [--scene F]
+//              [--planner-config F] [--summary-only] [--trace DIR] [--scene F] [--difficult]
 //
 // --objects N: random scenes with N objects besides the target (the paper's
 // 15). --scene F: every run on the scene file F instead (scene_seed then
@@ -55,6 +55,7 @@ struct Arguments
   std::string scene_file;              // empty: random scenes
   std::string planner_config = gic::defaultConfigDir() + "/planner.yaml";
   bool summary_only = false;
+  bool difficult = false;  // the target behind a wall of objects (random_scene.h)
   std::string trace_dir;  // one JSON trace per run (scripts/plot_run.py draws it)
 };
 
@@ -175,6 +176,11 @@ Arguments parse(int argc, char** argv)
       a.summary_only = true;
       continue;
     }
+    if (flag == "--difficult")
+    {
+      a.difficult = true;
+      continue;
+    }
     if (flag == "--help" || flag == "-h")
     {
       std::fputs(kUsage, stdout);
@@ -208,6 +214,7 @@ int main(int argc, char** argv)
     if (!args.execution_world_config.empty())
       setup.execution_world = gic::loadWorldOptions(args.execution_world_config, &setup.planning_world);
     setup.other_objects = args.objects;
+    setup.difficult = args.difficult;
     setup.base = args.robot_config == "none" ? std::nullopt : std::optional(gic::loadBaseConfig(args.robot_config));
     if (!args.scene_file.empty()) setup.scene = gic::loadSceneFile(args.scene_file);
     gic::PlannerOptions planner = gic::loadPlannerOptions(args.planner_config);

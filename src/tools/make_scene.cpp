@@ -1,8 +1,11 @@
 // Writes a random paper scene (and optionally its planning world for an
 // uncertainty level) as a scene file, to look at, edit or load elsewhere.
 //
-//   make_scene --seed N [--level none|low|medium|high|x<M>|p<M>e<N>|var-<level>] [--objects N] [--out scene.yaml]
+//   make_scene --seed N [--level none|low|medium|high|x<M>|p<M>e<N>|var-<level>] [--objects N]
+//              [--difficult] [--out scene.yaml]
 //
+// --difficult: the target at the back of the table behind a packed wall of
+// the other objects (random_scene.h).
 // --objects: other objects besides the target (the paper's 15); more than
 // the table holds is an error that says how many were placed.
 #include <cstdio>
@@ -21,9 +24,17 @@ int main(int argc, char** argv)
   for (int i = 1; i < argc; i += 2)
   {
     const std::string arg = argv[i];
+    if (arg == "--difficult")
+    {
+      options.difficult = true;
+      --i;  // no value
+      continue;
+    }
     if (i + 1 >= argc || (arg != "--seed" && arg != "--level" && arg != "--out" && arg != "--objects"))
     {
-      std::fprintf(stderr, "usage: make_scene --seed N [--level none|low|medium|high|x<M>|p<M>e<N>|var-<level>] [--objects N] [--out file]\n");
+      std::fprintf(stderr,
+                   "usage: make_scene --seed N [--level none|low|medium|high|x<M>|p<M>e<N>|var-<level>] [--objects N]\n"
+                   "                  [--difficult] [--out file]\n");
       return 2;
     }
     if (arg == "--objects")

@@ -8,6 +8,8 @@
 #include <grasp_in_clutter/GraspInClutterAction.h>
 
 #include "grasp_in_clutter/core/scene/random_scene.h"
+#include "grasp_in_clutter/core/scene/scene_file.h"
+#include "grasp_in_clutter/core/scene/uncertainty.h"
 #include "grasp_in_clutter/ros/conversions.h"
 
 namespace gic::ros_bridge
@@ -39,6 +41,30 @@ TEST(Conversions, RoundTrip)
   ASSERT_TRUE(fromMessage(toMessage(x, *m, "table"), *m, back, problem)) << problem;
   EXPECT_TRUE(back.robot.isApprox(x.robot));
   EXPECT_TRUE(back.objects[5].position.isApprox(x.objects[5].position));
+}
+
+// A LoadScene request reaches every scene the study has: the paper's count
+// for 0 objects, the difficult scene, and any level's planning world.
+TEST(SceneRequests, ARequestGivesTheStudysScene)
+{
+  grasp_in_clutter::LoadScene::Request req;
+  req.seed = 80003;
+  const SceneRequest plain = sceneRequestOf(req);
+  EXPECT_EQ(plain.other_objects, 15);
+  EXPECT_EQ(plain.uncertainty, "none");
+  EXPECT_EQ(sceneToYaml(sceneFrom(plain, true)), sceneToYaml(makeRandomScene(80003)));
+
+  req.difficult = true;
+  req.uncertainty = "x4";
+  RandomSceneOptions difficult;
+  difficult.difficult = true;
+  const Scene truth = makeRandomScene(80003, difficult);
+  EXPECT_EQ(sceneToYaml(sceneFrom(sceneRequestOf(req), false)), sceneToYaml(truth));
+  EXPECT_EQ(sceneToYaml(sceneFrom(sceneRequestOf(req), true)),
+            sceneToYaml(makePlanningScene(truth, parseUncertainty("x4"), 80003)));
+
+  req.uncertainty = "x30";  // past what the table holds
+  EXPECT_THROW(sceneFrom(sceneRequestOf(req), true), std::invalid_argument);
 }
 
 TEST(Conversions, AMissingObjectIsNamed)

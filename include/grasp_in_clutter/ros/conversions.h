@@ -26,13 +26,20 @@ grasp_in_clutter::WorldState toMessage(const WorldState& state, const WorldModel
 bool fromMessage(const grasp_in_clutter::WorldState& msg, const WorldModel& model, WorldState& out,
                  std::string& problem);
 
-// The scene that nodes agree on: a scene file if given, else random paper
-// scene `seed` with `other_objects` besides the target (the planning world at
-// `uncertainty` when `planning`).
-Scene sceneFromParameters(const std::string& scene_file, int seed, int other_objects, const std::string& uncertainty,
-                          bool planning);
-// A LoadScene request's other objects: 0 means the paper's 15.
-inline int otherObjectsOf(unsigned objects) { return objects == 0 ? 15 : static_cast<int>(objects); }
+// The scene that nodes agree on, as parameters (~scene_file, ~seed,
+// ~objects, ~difficult, ~uncertainty) or a LoadScene request give it.
+struct SceneRequest
+{
+  std::string scene_file;  // a scene file; empty: a random scene
+  int seed = 0;
+  int other_objects = 15;   // besides the target; a request's 0 is the paper's 15
+  bool difficult = false;   // the target behind a wall (random_scene.h)
+  std::string uncertainty = "none";
+};
+SceneRequest sceneRequestOf(const grasp_in_clutter::LoadScene::Request& req);
+// The scene file if given, else the random scene; the planning world at the
+// request's uncertainty when `planning`.
+Scene sceneFrom(const SceneRequest& request, bool planning);
 
 // A name from outside (a goal, a topic) as it goes into a log line or a
 // message: whole up to 64 characters, else its start and its length.
@@ -44,9 +51,5 @@ inline std::string forLog(const std::string& name)
 }
 
 // A load_scene request's uncertainty level; empty means "none".
-inline std::string uncertaintyOf(const grasp_in_clutter::LoadScene::Request& req)
-{
-  return req.uncertainty.empty() ? "none" : req.uncertainty;
-}
 
 }  // namespace gic::ros_bridge

@@ -10,6 +10,7 @@
 #include "grasp_in_clutter/core/base/base_transform.h"
 #include "grasp_in_clutter/core/base/mocap_frames.h"
 #include "grasp_in_clutter/core/base/robotiq_registers.h"
+#include "grasp_in_clutter/ros/conversions.h"
 
 namespace gic::ros_bridge
 {
@@ -76,6 +77,8 @@ struct StackFrames
 // ~frame_prefix, validated: not empty (the frames would be the rigid bodies'
 // names), no leading '/' (tf2 rejects it).
 StackFrames framesParam(const ros::NodeHandle& nh);
+// The scene parameters: ~scene_file, ~seed, ~objects, ~difficult, ~uncertainty.
+SceneRequest sceneParams(const ros::NodeHandle& nh);
 
 // A rigid body's pose topic: `format` with {body} replaced
 // (mocap_node/{body}/pose for mocap_optitrack, vrpn_client_node/{body}/pose

@@ -57,6 +57,48 @@ bool clearOfRobot(const ObjectSpec& o, const Scene& scene, double clearance)
   return std::hypot(dx, dy) > kGripperReach + o.boundingRadius() + clearance;
 }
 
+bool freeOf(const ObjectSpec& object, const Scene& scene, double clearance)
+{
+  for (const ObjectSpec& placed : scene.objects)
+    if (footprintsOverlap(object, placed, clearance)) return false;
+  return true;
+}
+
+// Half the width of an object's footprint across x.
+double halfWidthAlongX(const ObjectSpec& o)
+{
+  if (o.shape == Shape::kCylinder) return o.radius;
+  return 0.5 * (std::abs(o.extent_x * std::cos(o.pose.yaw)) + std::abs(o.extent_y * std::sin(o.pose.yaw)));
+}
+
+// The difficult scene's wall: rows across the robot's way to the target,
+// each filled from one end with objects side by side, `clearance` apart, their
+// yaw jittered a little so that the wall is not a grid. Returns the number placed.
+int buildWall(Rng& rng, const RandomSceneOptions& o, Scene& scene)
+{
+  const double target_x = scene.objects.front().pose.x;
+  int placed = 0;
+  for (int row = 0; row < o.wall_rows && placed < o.other_objects; ++row)
+  {
+    const double y = o.wall_front_y + row * o.wall_row_pitch;
+    double x = target_x - o.wall_half_width;
+    // Until the row reaches past the wall's far end.
+    while (placed < o.other_objects && x < target_x + o.wall_half_width)
+    {
+      ObjectSpec object = randomObject(rng, o, "object_" + std::to_string(placed + 1));
+      object.pose = {0.0, y + rng.uniform(-0.005, 0.005), rng.uniform(-0.2, 0.2)};
+      object.pose.x = x + o.clearance + halfWidthAlongX(object);
+      // Slide it along the row until it is clear of its neighbour.
+      while (!freeOf(object, scene, o.clearance)) object.pose.x += 0.001;
+      if (!insideTable(object, scene.table, o.edge_margin)) break;
+      scene.objects.push_back(object);
+      ++placed;
+      x = object.pose.x + halfWidthAlongX(object);
+    }
+  }
+  return placed;
+}
+
 }  // namespace
 
 Scene makeRandomScene(std::uint64_t seed, const RandomSceneOptions& options)
@@ -72,13 +114,15 @@ Scene makeRandomScene(std::uint64_t seed, const RandomSceneOptions& options)
   for (int tries = 0;; ++tries)
   {
     if (tries == kMaxTries) throw std::runtime_error("cannot place the target");
-    target.pose = {rng.gaussian(0.0, options.target_position_stddev), rng.gaussian(0.0, options.target_position_stddev),
-                   rng.uniform(-M_PI, M_PI)};
+    const double mean_y = options.difficult ? options.difficult_target_y : 0.0;
+    target.pose = {rng.gaussian(0.0, options.target_position_stddev),
+                   rng.gaussian(mean_y, options.target_position_stddev), rng.uniform(-M_PI, M_PI)};
     if (insideTable(target, scene.table, options.edge_margin)) break;
   }
   scene.objects.push_back(target);
 
-  for (int i = 1; i <= options.other_objects; ++i)
+  const int in_wall = options.difficult ? buildWall(rng, options, scene) : 0;
+  for (int i = in_wall + 1; i <= options.other_objects; ++i)
   {
     ObjectSpec object = randomObject(rng, options, "object_" + std::to_string(i));
     for (int tries = 0;; ++tries)
@@ -92,14 +136,7 @@ Scene makeRandomScene(std::uint64_t seed, const RandomSceneOptions& options)
       object.pose = {rng.uniform(-half_x, half_x), rng.uniform(-half_y, half_y), rng.uniform(-M_PI, M_PI)};
       if (!insideTable(object, scene.table, options.edge_margin)) continue;
       if (!clearOfRobot(object, scene, options.robot_clearance)) continue;
-      bool free = true;
-      for (const ObjectSpec& placed : scene.objects)
-        if (footprintsOverlap(object, placed, options.clearance))
-        {
-          free = false;
-          break;
-        }
-      if (free) break;
+      if (freeOf(object, scene, options.clearance)) break;
     }
     scene.objects.push_back(object);
   }

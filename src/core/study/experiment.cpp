@@ -25,6 +25,7 @@ StudyWorlds buildStudyWorlds(const RunSpec& spec, const StudySetup& setup)
 {
   RandomSceneOptions scene_options;
   scene_options.other_objects = setup.other_objects;
+  scene_options.difficult = setup.difficult;
   StudyWorlds w;
   w.truth = setup.scene ? *setup.scene : makeRandomScene(spec.scene_seed, scene_options);
   w.planning = makePlanningScene(w.truth, spec.level, spec.scene_seed);

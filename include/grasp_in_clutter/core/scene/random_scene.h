@@ -31,9 +31,21 @@ struct RandomSceneOptions
   // Keep this distance (footprint to the robot's fingertips' start line) clear
   // so that the first action does not start inside an object.
   double robot_clearance = 0.03;
+  // Ours, after the paper's real-robot "difficult" scenes (the target behind
+  // many closely packed objects): the target at the back of the table, and a
+  // packed wall of `wall_rows` rows of the other objects across the robot's
+  // way to it, `clearance` apart; the objects the wall does not take are
+  // placed at random (make_scene --difficult, experiment --difficult).
+  bool difficult = false;
+  double difficult_target_y = 0.19;    // m, the target's mean y (the robot is at -y)
+  double wall_front_y = -0.02;         // m, the wall's first row, nearest the robot
+  double wall_row_pitch = 0.09;        // m, between the rows' centre lines
+  int wall_rows = 2;
+  double wall_half_width = 0.18;       // m: the wall spans |x - target x| <= this
 };
 
 // The target is objects[0], named "target"; the others object_1..object_N.
+// With options.difficult, the wall's objects come first after the target.
 // Throws std::runtime_error, saying how many it placed, if the objects do not
 // fit (each gets 10000 tries at a free spot; about 40 fit on the paper's
 // table).

@@ -49,6 +49,7 @@ struct StudySetup
   StudySetup(const WorldOptions& world) : planning_world(world), execution_world(world) {}  // NOLINT
 
   int other_objects = 15;       // experiment --objects
+  bool difficult = false;       // experiment --difficult: the target behind a wall (random_scene.h)
   // experiment --scene: every run on this scene instead of a random one; its
   // scene_seed then seeds only the planning scene's errors and the noise.
   std::optional<Scene> scene;

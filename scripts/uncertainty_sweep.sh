@@ -1,0 +1,37 @@
+#!/bin/bash
+# The uncertainty sweep (docs/study.md, "Uncertainty levels"): OR and NR,
+# with our planner and with the paper's (config/planner_paper.yaml), on
+# SCENES random 16-object scenes from SEED, at the levels below, in the order
+# that answers the most first. Each block appends to its own CSV and resumes
+# where it stopped, so the same command again goes on.
+#
+#   scripts/uncertainty_sweep.sh OUT_DIR [SCENES=30] [SEED=70000]
+#
+# EXPERIMENT (default build/devel/lib/grasp_in_clutter/experiment) and
+# CONFIG_DIR (default config) choose the build, e.g. a snapshot of the
+# commit the study is run on.
+set -euo pipefail
+out=${1:?usage: uncertainty_sweep.sh OUT_DIR [SCENES] [SEED]}
+scenes=${2:-30}
+seed=${3:-70000}
+experiment=${EXPERIMENT:-build/devel/lib/grasp_in_clutter/experiment}
+config=${CONFIG_DIR:-config}
+mkdir -p "$out"
+
+run() {  # name planner_config levels
+  "$experiment" --scenes "$scenes" --seed "$seed" --levels "$3" --planners OR,NR --time-limit 120 --threads 1 \
+    --planner-config "$2" --out "$out/$1.csv" > "$out/$1.log" 2>&1
+}
+
+# Both noises together, beyond high, and the figures as variances.
+run ours_both "$config/planner.yaml" high,x4,x8,x12
+run paper_both "$config/planner_paper.yaml" high,x4,x8,x12
+# The planning world's noise apart from Eq. (3)'s.
+run ours_apart "$config/planner.yaml" p8e3,p3e8,p12e3,p3e12
+run paper_apart "$config/planner_paper.yaml" p8e3,p3e8,p12e3,p3e12
+run ours_variance "$config/planner.yaml" var-low,var-medium
+run paper_variance "$config/planner_paper.yaml" var-low,var-medium
+# Between, once the ends are known.
+run ours_between "$config/planner.yaml" low,x6
+run paper_between "$config/planner_paper.yaml" low,x6
+echo "sweep done" >> "$out/errors.log"
