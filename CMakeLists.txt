@@ -208,6 +208,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/planning/test_fresh_start.cpp
     test/core/planning/test_pbsto.cpp
     test/core/planning/test_executors.cpp
+    test/core/planning/test_run_budget.cpp
     test/core/planning/test_recovery.cpp
     test/core/planning/test_overlap.cpp
     test/core/study/test_experiment.cpp

@@ -5,7 +5,6 @@
 # config/planner_paper.yaml is the paper's algorithm (Agboh & Dogar, Humanoids 2018).
 pbsto:                   # Alg. 1
   samples: 8             # K, rolled out in parallel
-  threads: 0             # 0 = one per core; results do not depend on it
   freeze_margin: 0.03    # m: a rollout freezes the objects farther than this from every moving body (0 = simulate all)
 replan:                  # Alg. 2 and 3
   many_iterations: 50    # ManyIter: the initial plan

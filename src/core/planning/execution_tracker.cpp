@@ -9,7 +9,7 @@ ExecutionTracker::ExecutionTracker(ExecutionWorld& world, const Pbsto& planner, 
                                    double time_limit)
   : world_(world),
     planner_(planner),
-    budget_(time_limit, planner.options().replan.charge_per_rollout_action),
+    budget_(time_limit, planner.options().replan),
     hooks_(hooks),
     actions_(world, planner.model(), planner.cost(), budget_, hooks_, result_),
     planning_(planner.options(), budget_, recorder_, result_),
@@ -39,7 +39,10 @@ RunResult ExecutionTracker::finish(Outcome outcome, std::string message)
   result_.execution_cost += closing ? *closing : planner_.cost().terminal(actions_.current());
   // The paper's elapsed time: from the first move, so without the initial plan.
   result_.planning_charged_s = budget_.planning();
+  result_.planning_waited_s = budget_.planning() - result_.initial_plan_charged_s;
+  result_.planning_overlapped_s = budget_.overlapped();
   result_.elapsed_s = budget_.elapsed() - result_.initial_plan_charged_s;
+  result_.elapsed_papers_s = budget_.papersElapsedAfterInitialPlan();
   return result_;
 }
 

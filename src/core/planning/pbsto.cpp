@@ -281,6 +281,7 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
                             const Enough& enough)
 {
   PbstoResult result;
+  result.iteration_limit = max_iterations;
   World& first = *worlds_.front();
   first.setState(x0);
   if (options_.pbsto.freeze_margin > 0.0) first.freezeOutOfReach();

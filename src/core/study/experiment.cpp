@@ -79,22 +79,29 @@ RunRecord runExperiment(const RunSpec& spec, const StudySetup& setup, const Plan
   return record;
 }
 
+namespace
+{
+// The header before the accountings' columns (up to 48351bc).
+const std::string kHeaderBeforeAccountings =
+    "scene_seed,level,planner,success,outcome,grasped,replans,execution_cost,elapsed_s,"
+    "initial_plan_s,mean_replan_s,dropped,executed_actions,replan_s_sum,replan_s_sumsq,"
+    "unstable_rollouts,planning_charged_s,rollout_actions,late_replans,fallback_replans";
+}  // namespace
+
 std::string csvHeader()
 {
-  return "scene_seed,level,planner,success,outcome,grasped,replans,execution_cost,elapsed_s,"
-         "initial_plan_s,mean_replan_s,dropped,executed_actions,replan_s_sum,replan_s_sumsq,"
-         "unstable_rollouts,planning_charged_s,rollout_actions,late_replans,fallback_replans";
+  return kHeaderBeforeAccountings + ",initial_plan_charged_s,planning_waited_s,planning_overlapped_s,elapsed_papers_s";
 }
 
 namespace
 {
 // Older headers read too: the missing columns as 0 (the header cut before
-// fallback_replans, late_replans or planning_charged_s), and the column of a
-// removed lever (closing_turns, up to 9d9770b) ignored.
+// the accountings, fallback_replans, late_replans or planning_charged_s), and
+// the column of a removed lever (closing_turns, up to 9d9770b) ignored.
 bool legacyCsvHeader(const std::string& line)
 {
-  const std::string h = csvHeader();
-  if (line == h + ",closing_turns") return true;
+  const std::string& h = kHeaderBeforeAccountings;
+  if (line == h || line == h + ",closing_turns") return true;
   for (const char* first_missing : {",fallback_replans", ",late_replans", ",planning_charged_s"})
     if (line == h.substr(0, h.find(first_missing))) return true;
   return false;
@@ -113,7 +120,8 @@ std::string csvRow(const RunRecord& r)
       << formatExact(x.initial_plan_s) << "," << formatExact(mean_replan) << "," << dropped << "," << x.executed_actions
       << "," << formatExact(r.replan_s_sum) << "," << formatExact(r.replan_s_sumsq) << "," << x.unstable_rollouts << ","
       << formatExact(x.planning_charged_s) << "," << x.rollout_actions << "," << x.late_replans << ","
-      << x.fallback_replans;
+      << x.fallback_replans << "," << formatExact(x.initial_plan_charged_s) << "," << formatExact(x.planning_waited_s)
+      << "," << formatExact(x.planning_overlapped_s) << "," << formatExact(x.elapsed_papers_s);
   return out.str();
 }
 
@@ -190,6 +198,14 @@ std::vector<RunRecord> readCsv(const std::string& path)
       }
       if (f.size() > 18) r.result.late_replans = std::stoi(f[18]);
       if (f.size() > 19) r.result.fallback_replans = std::stoi(f[19]);
+      r.result.elapsed_papers_s = std::nan("");  // not in a study from before the accountings
+      if (f.size() == split(csvHeader()).size())
+      {
+        r.result.initial_plan_charged_s = std::stod(f[20]);
+        r.result.planning_waited_s = std::stod(f[21]);
+        r.result.planning_overlapped_s = std::stod(f[22]);
+        r.result.elapsed_papers_s = std::stod(f[23]);
+      }
       records.push_back(r);
     }
     catch (const std::exception& e)
@@ -228,7 +244,7 @@ std::string summaryTable(const std::vector<RunRecord>& records)
   struct Cell
   {
     int runs = 0, successes = 0, grasped = 0;
-    Stats replans, cost, elapsed, initial;
+    Stats replans, cost, elapsed, elapsed_papers, initial;
     std::vector<double> costs;  // for the median: the edge term makes the mean explode
     double replan_n = 0, replan_sum = 0, replan_sumsq = 0;
   };
@@ -249,12 +265,14 @@ std::string summaryTable(const std::vector<RunRecord>& records)
       c.cost.add(r.result.execution_cost);
       c.costs.push_back(r.result.execution_cost);
       c.elapsed.add(r.result.elapsed_s);
+      if (std::isfinite(r.result.elapsed_papers_s)) c.elapsed_papers.add(r.result.elapsed_papers_s);
     }
   }
   std::ostringstream out;
   out << "| level | planner | runs | success | grasped | re-plans | execution cost (successes) | "
-         "median cost | elapsed s (successes) | initial plan s (mean ± sd) | re-plan s (mean ± sd) |\n"
-      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+         "median cost | elapsed s (successes) | elapsed s, the paper's times | initial plan s (mean ± sd) | "
+         "re-plan s (mean ± sd) |\n"
+      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (auto& [key, c] : cells)
   {
     char line[512];
@@ -266,11 +284,12 @@ std::string summaryTable(const std::vector<RunRecord>& records)
             ? std::sqrt(std::max(0.0, (c.replan_sumsq - c.replan_sum * c.replan_sum / c.replan_n) / (c.replan_n - 1)))
             : 0.0;
     std::snprintf(line, sizeof line,
-                  "| %s | %s | %d | %.0f%% | %.0f%% | %s | %s | %.3g | %s | %.2f ± %.2f | %.3f ± %.3f |\n",
+                  "| %s | %s | %d | %.0f%% | %.0f%% | %s | %s | %.3g | %s | %s | %.2f ± %.2f | %.3f ± %.3f |\n",
                   key.first.name.c_str(), key.second.c_str(), c.runs,
                   100.0 * c.successes / c.runs, c.successes ? 100.0 * c.grasped / c.successes : 0.0,
                   meanCi(c.replans, "%.1f ± %.1f").c_str(), meanCi(c.cost, "%.3g ± %.2g").c_str(), median_cost,
-                  meanCi(c.elapsed, "%.1f ± %.1f").c_str(), c.initial.mean(), c.initial.sd(), rmean, rsd);
+                  meanCi(c.elapsed, "%.1f ± %.1f").c_str(), meanCi(c.elapsed_papers, "%.1f ± %.1f").c_str(),
+                  c.initial.mean(), c.initial.sd(), rmean, rsd);
     out << line;
   }
   return out.str();

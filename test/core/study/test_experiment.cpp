@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -35,6 +37,10 @@ TEST(ExperimentCsv, RowsReadBackAsWritten)
   r.result.rollout_actions = 420;
   r.result.late_replans = 2;
   r.result.fallback_replans = 1;
+  r.result.initial_plan_charged_s = 2.25;
+  r.result.planning_waited_s = 4.5;
+  r.result.planning_overlapped_s = 0.75;
+  r.result.elapsed_papers_s = 96.5;
   const std::string path = ::testing::TempDir() + "/rows.csv";
   std::ofstream(path) << csvHeader() << "\n"
                       << csvRow(r) << "\n"
@@ -46,31 +52,39 @@ TEST(ExperimentCsv, RowsReadBackAsWritten)
   EXPECT_EQ(csvRow(rows[0]), csvRow(r));
   EXPECT_EQ(rows[0].result.late_replans, 2);
   EXPECT_EQ(rows[0].result.fallback_replans, 1);
+  EXPECT_EQ(rows[0].result.planning_overlapped_s, 0.75);
+  EXPECT_EQ(rows[0].result.elapsed_papers_s, 96.5);
 
-  // A study from before late_replans reads with it and fallback_replans as
-  // 0; one from before fallback_replans with that as 0; one from 9d9770b,
-  // with the closing_turns of a removed lever, reads as if it had none.
+  // Older studies read with their missing columns as 0: one from before
+  // the accountings' four columns, before late_replans (and
+  // fallback_replans), before fallback_replans; one from 9d9770b, with the
+  // closing_turns of a removed lever, reads as if it had none.
   const std::string header = csvHeader(), row = csvRow(r);
   const auto cut = [](std::string line, int columns)
   {
     for (int c = 0; c < columns; ++c) line = line.substr(0, line.rfind(','));
     return line;
   };
-  std::ofstream(path) << cut(header, 2) << "\n" << cut(row, 2) << "\n";
+  std::ofstream(path) << cut(header, 4) << "\n" << cut(row, 4) << "\n";
+  const auto before_accountings = readCsv(path);
+  ASSERT_EQ(before_accountings.size(), 1u);
+  EXPECT_EQ(before_accountings[0].result.fallback_replans, 1);
+  EXPECT_TRUE(std::isnan(before_accountings[0].result.elapsed_papers_s));  // not known, not 0
+  std::ofstream(path) << cut(header, 6) << "\n" << cut(row, 6) << "\n";
   const auto old_rows = readCsv(path);
   ASSERT_EQ(old_rows.size(), 1u);
   EXPECT_EQ(old_rows[0].result.rollout_actions, 420);
   EXPECT_EQ(old_rows[0].result.late_replans, 0);
   EXPECT_EQ(old_rows[0].result.fallback_replans, 0);
-  std::ofstream(path) << cut(header, 1) << "\n" << cut(row, 1) << "\n";
+  std::ofstream(path) << cut(header, 5) << "\n" << cut(row, 5) << "\n";
   const auto overlap_rows = readCsv(path);
   ASSERT_EQ(overlap_rows.size(), 1u);
   EXPECT_EQ(overlap_rows[0].result.late_replans, 2);
   EXPECT_EQ(overlap_rows[0].result.fallback_replans, 0);
-  std::ofstream(path) << header << ",closing_turns\n" << row << ",0\n";
+  std::ofstream(path) << cut(header, 4) << ",closing_turns\n" << cut(row, 4) << ",0\n";
   const auto lever_rows = readCsv(path);
   ASSERT_EQ(lever_rows.size(), 1u);
-  EXPECT_EQ(csvRow(lever_rows[0]), row);
+  EXPECT_EQ(csvRow(lever_rows[0]), csvRow(before_accountings[0]));
   std::remove(path.c_str());
 }
 
@@ -247,10 +261,13 @@ TEST(ExperimentSummary, CountsSuccessesPerLevelAndPlanner)
     rows[i].success = i < 3;
     rows[i].result.outcome = i < 3 ? Outcome::kSucceeded : Outcome::kObjectDropped;
     rows[i].result.elapsed_s = 10.0 * (i + 1);
+    rows[i].result.elapsed_papers_s = 100.0 * (i + 1);
   }
   const std::string table = summaryTable(rows);
   EXPECT_NE(table.find("| high | OR | 4 | 75% |"), std::string::npos) << table;
-  EXPECT_NE(table.find("20.0 ± 11.3"), std::string::npos) << table;  // 10, 20, 30: mean 20, 1.96 * 10 / sqrt(3)
+  EXPECT_NE(table.find("20.0 ± 11.3 | 200.0 ± 113.2 |"), std::string::npos) << table;  // 10, 20, 30: mean 20, 1.96 * 10 / sqrt(3)
+  rows[0].result.elapsed_papers_s = std::nan("");  // a study from before the accountings
+  EXPECT_NE(summaryTable(rows).find("20.0 ± 11.3 | 250.0 ± 98.0 |"), std::string::npos) << summaryTable(rows);
 }
 
 }  // namespace

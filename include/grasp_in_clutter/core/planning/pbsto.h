@@ -42,6 +42,7 @@ struct PbstoResult
 {
   Trajectory plan;
   int iterations = 0;            // iterations run (the while loop of lines 2-13)
+  int iteration_limit = 0;       // the most it was asked for (ManyIter, FewIter, ...)
   bool below_threshold = false;  // the plan reaches the goal (reachesGoal)
   bool safe = true;              // the plan is stable and safe (no candidate was, if false)
   bool cut_short = false;        // returned by lines 8-9

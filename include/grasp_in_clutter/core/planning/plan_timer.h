@@ -42,7 +42,7 @@ public:
     PbstoResult result = plan();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double charged = budget_.charge(wall, result);
-    budget_.addPlanning(charged);
+    budget_.addPlanning(charged, result);
     recorder_.planned(wall, charged, result, fresh);
     recorder_.taken(result);
     return result;
@@ -101,6 +101,7 @@ private:
     const double seconds = wall();
     recorder_.plannedOverlapped(seconds, result, fresh);  // the robot did not wait: the budget is not charged
     const double charged_s = budget_.charge(seconds, result);
+    budget_.addOverlapped(charged_s);
     return {std::move(result), charged_s};
   }
 

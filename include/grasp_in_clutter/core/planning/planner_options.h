@@ -110,7 +110,6 @@ inline SettingRange turnedDegrees() { return {-90.0, 90.0, true, true, false}; }
   X(pbsto, kNumber, double, cost_threshold, 500.0, nonNegative(), "C_thresh: a plan below it reaches the goal")   \
   X(pbsto, kInteger, int, min_steps, 2, atLeast(1), "n_min: the fewest actions of a plan")                        \
   X(pbsto, kNumber, double, control_duration, 1.0, positive(), "Delta_t: one action [s]")                          \
-  X(pbsto, kInteger, int, threads, 0, atLeast(0), "rollout threads; 0: one per core (results do not depend on it)") \
   X(pbsto, kNumber, double, freeze_margin, 0.03, nonNegative(),                                                   \
     "ours (lever): a rollout freezes objects farther than this from every moving body [m]; 0: none")
 
@@ -127,6 +126,8 @@ inline SettingRange turnedDegrees() { return {-90.0, 90.0, true, true, false}; }
     "ours (lever): closings before NOT_HELD, re-opening and backing off between; 1: the paper")                  \
   X(replan, kNumber, double, charge_per_rollout_action, 0.0015, nonNegative(),                                    \
     "ours: a PBSTO call costs the budget this per rollout action [s]; 0: its wall time (the robot)")             \
+  X(replan, kFlag, bool, charge_papers_times, false, anyValue(),                                                  \
+    "a PBSTO call costs the paper's mean instead: 28 s a plan, 0.4 s an update of few_iterations (Sec. V)")      \
   X(replan, kFlag, bool, overlap, false, anyValue(),                                                              \
     "ours, OR: re-plan while the action runs, from its predicted end; false: the paper's blocking Alg. 2")       \
   X(replan, kNumber, double, overlap_lead, 0.3, positive(),                                                        \
@@ -180,6 +181,10 @@ struct FeasibilityOptions
 struct PbstoOptions
 {
   GIC_PBSTO_SETTINGS(GIC_DECLARE_SETTING)
+  // Not a setting: how many rollout threads this machine gives the planner
+  // (experiment --threads, the planner nodelet's ~threads); 0: one per core.
+  // Results do not depend on it.
+  int threads = 0;
 };
 
 struct ReplanOptions

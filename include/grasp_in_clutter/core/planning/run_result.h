@@ -56,7 +56,12 @@ struct RunResult
   // (ReplanOptions::charge_per_rollout_action says how planning is charged).
   double elapsed_s = 0;
   double initial_plan_charged_s = 0;  // the first PBSTO call as the budget counts it
-  double planning_charged_s = 0;      // all PBSTO calls as the budget counts them
+  double planning_charged_s = 0;      // all PBSTO calls the robot waited for, as the budget counts them
+  double planning_waited_s = 0;       // the same after the initial plan
+  double planning_overlapped_s = 0;   // the calls made while the robot moved (replan.overlap), as charged
+  // elapsed_s had every call after the initial plan that the robot waited
+  // for taken the paper's mean time (RunBudget, PapersPlanningTimes).
+  double elapsed_papers_s = 0;
   int rollout_actions = 0;            // actions simulated by all PBSTO calls
   std::vector<double> replan_s;       // wall time of each re-plan
   std::vector<int> replan_rollouts;   // trajectories rolled out by each re-plan
