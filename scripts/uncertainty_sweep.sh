@@ -18,20 +18,22 @@ experiment=${EXPERIMENT:-build/devel/lib/grasp_in_clutter/experiment}
 config=${CONFIG_DIR:-config}
 mkdir -p "$out"
 
-run() {  # name planner_config levels
+run() {  # name planner_config levels [more experiment flags]
   "$experiment" --scenes "$scenes" --seed "$seed" --levels "$3" --planners OR,NR --time-limit 120 --threads 1 \
-    --planner-config "$2" --out "$out/$1.csv" > "$out/$1.log" 2>&1
+    --planner-config "$2" --out "$out/$1.csv" "${@:4}" > "$out/$1.log" 2>&1
 }
 
-# Both noises together, beyond high, and the figures as variances.
-run ours_both "$config/planner.yaml" high,x4,x8,x12
-run paper_both "$config/planner_paper.yaml" high,x4,x8,x12
-# The planning world's noise apart from Eq. (3)'s.
-run ours_apart "$config/planner.yaml" p8e3,p3e8,p12e3,p3e12
-run paper_apart "$config/planner_paper.yaml" p8e3,p3e8,p12e3,p3e12
+# Both noises together, up to where both planners fail (x8 drops most runs
+# of both), with traces to look at the failures.
+run ours_both "$config/planner.yaml" high,x4,x6,x8 --trace "$out/traces"
+run paper_both "$config/planner_paper.yaml" high,x4,x6,x8 --trace "$out/traces_paper"
+# The planning world's noise apart from Eq. (3)'s: which one drops objects.
+run ours_apart "$config/planner.yaml" p8e3,p3e8
+run paper_apart "$config/planner_paper.yaml" p8e3,p3e8
+# The footnotes' figures read as variances.
 run ours_variance "$config/planner.yaml" var-low,var-medium
 run paper_variance "$config/planner_paper.yaml" var-low,var-medium
-# Between, once the ends are known.
-run ours_between "$config/planner.yaml" low,x6
-run paper_between "$config/planner_paper.yaml" low,x6
+# The ends, once the middle is known.
+run ours_ends "$config/planner.yaml" low,x12,p12e3,p3e12
+run paper_ends "$config/planner_paper.yaml" low,x12,p12e3,p3e12
 echo "sweep done" >> "$out/errors.log"
