@@ -18,7 +18,7 @@ DEBIAN_PACKAGES := \
   librostest-dev python3-rostest python3-roslaunch python3-rosmaster python3-rosnode python3-rostopic \
   libdiagnostic-updater-dev libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libgtest-dev \
   python3-matplotlib catkin-lint catkin-tools cmake g++ make clang libclang-rt-14-dev rosbash \
-  rviz xvfb imagemagick
+  rviz xvfb imagemagick slurm-wlm munge
 
 .PHONY: demo demo-core rviz test deps build tests bench fuzz catkin-ws lint clean
 

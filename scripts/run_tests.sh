@@ -14,6 +14,8 @@
 #   mocap_optitrack_config  the driver config script: every body, frames apart from the names
 #   stop_mid_goal      robot.launch stopped mid-goal four ways: every node exits, none spins,
 #                      one thread real-time (scripts/stop_mid_goal_check.py)
+#   slurm_study        a tiny study on a one-node Slurm the check starts: 2 array tasks and
+#                      the merge give the same runs as one process (scripts/slurm/)
 set -uo pipefail
 export PATH=/usr/bin:$PATH
 build=${1:-build}
@@ -58,6 +60,7 @@ check catkin_lint catkin_lint -W0 .
 check catkin_workspace bash scripts/build_in_catkin_ws.sh
 check fuzz bash scripts/fuzz.sh 5
 check mocap_optitrack_config /usr/bin/python3 test/scripts/test_mocap_optitrack_config.py
+check slurm_study bash test/scripts/test_slurm_study.sh "$build"
 check stop_mid_goal bash -c "source '$build/devel/setup.bash' && /usr/bin/python3 scripts/stop_mid_goal_check.py"
 
 /usr/bin/python3 scripts/summarize_test_results.py "$results"
