@@ -30,9 +30,10 @@ run paper_both "$config/planner_paper.yaml" high,x4,x6,x8 --trace "$out/traces_p
 # The planning world's noise apart from Eq. (3)'s: which one drops objects.
 run ours_apart "$config/planner.yaml" p8e3,p3e8
 run paper_apart "$config/planner_paper.yaml" p8e3,p3e8
-# The footnotes' figures read as variances.
-run ours_variance "$config/planner.yaml" var-low,var-medium
-run paper_variance "$config/planner_paper.yaml" var-low,var-medium
+# The planning world's figures read as variances (Eq. 3's as variances is
+# more than a table holds: uncertainty.h).
+run ours_variance "$config/planner.yaml" var-p1e0,var-p2e0
+run paper_variance "$config/planner_paper.yaml" var-p1e0,var-p2e0
 # The ends, once the middle is known.
 run ours_ends "$config/planner.yaml" low,x12,p12e3,p3e12
 run paper_ends "$config/planner_paper.yaml" low,x12,p12e3,p3e12

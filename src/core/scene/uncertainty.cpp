@@ -66,6 +66,12 @@ Uncertainty parseUncertainty(const std::string& name)
                                 "' (none, low, medium, high, x<M>, p<M>e<N>, or var- before any of them)");
   u.name = name;
   u.reading = variance ? NoiseReading::kVariance : NoiseReading::kStandardDeviation;
+  const double beta = u.executionVelocityNoise();
+  if (beta > kMaxExecutionVelocityNoise * (1.0 + 1e-9))  // x12 is exactly at the bound
+    throw std::invalid_argument("uncertainty level '" + name + "': Eq. (3)'s velocity noise of " + text(beta) +
+                                " m/s per physics step is more than a table can hold (at most " +
+                                text(kMaxExecutionVelocityNoise) +
+                                " m/s, x12's: above it objects standing still slide off the table)");
   return u;
 }
 

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "grasp_in_clutter/core/physics/world.h"
+#include "grasp_in_clutter/core/physics/world_options.h"
 #include "grasp_in_clutter/core/scene/random_scene.h"
 #include "grasp_in_clutter/core/scene/scene_file.h"
 #include "grasp_in_clutter/core/scene/uncertainty.h"
@@ -28,15 +30,16 @@ TEST(Uncertainty, LevelsParseAndScale)
   EXPECT_DOUBLE_EQ(parseUncertainty("p8e3").executionVelocityNoise(), 0.009);
   EXPECT_DOUBLE_EQ(parseUncertainty("p0e1.5").executionVelocityNoise(), 0.0045);
   // The footnotes' figures read as variances.
-  EXPECT_DOUBLE_EQ(parseUncertainty("var-low").executionVelocityNoise(), std::sqrt(0.003));
-  EXPECT_DOUBLE_EQ(parseUncertainty("var-high").executionVelocityNoise(), std::sqrt(0.009));
+  EXPECT_DOUBLE_EQ(parseUncertainty("var-p2e0.1").executionVelocityNoise(), std::sqrt(0.0003));
+  EXPECT_EQ(parseUncertainty("var-p2e0.1").reading, NoiseReading::kVariance);
   EXPECT_LT(parseUncertainty("high"), parseUncertainty("x4"));
 }
 
 // A bad level names itself and says what was wrong.
 TEST(Uncertainty, ABadLevelIsRefusedNamingIt)
 {
-  for (const std::string bad : {"extreme", "x", "x-1", "xabc", "x4.5.1", "p4", "p4e", "pe3", "var-", "x1000", "var-x1e9"})
+  for (const std::string bad : {"extreme", "x", "x-1", "xabc", "x4.5.1", "p4", "p4e", "pe3", "var-", "x1000", "var-x1e9",
+                                 "x13", "p0e12.5", "var-low"})  // more Eq. (3) noise than a table holds
   {
     try
     {
@@ -55,9 +58,10 @@ TEST(Uncertainty, ABadLevelIsRefusedNamingIt)
 TEST(Uncertainty, ALevelPastWhatTheTableHoldsIsRefused)
 {
   const Scene s = makeRandomScene(9);
-  EXPECT_NO_THROW(makePlanningScene(s, parseUncertainty("x20"), 1));  // 0.1 m: 3 sd within 0.3 m
-  EXPECT_NO_THROW(makePlanningScene(s, parseUncertainty("p0e50"), 1));  // no planning noise at all
-  for (const std::string past : {"x21", "var-high", "p40e1"})
+  EXPECT_NO_THROW(makePlanningScene(s, parseUncertainty("p20e3"), 1));     // 0.1 m: 3 sd within 0.3 m
+  EXPECT_NO_THROW(makePlanningScene(s, parseUncertainty("var-p2e0"), 1));  // sqrt(0.01) m, the same
+  EXPECT_NO_THROW(makePlanningScene(s, parseUncertainty("p0e12"), 1));     // no planning noise at all
+  for (const std::string past : {"p21e3", "var-p3e0", "p40e1"})
   {
     try
     {
@@ -78,6 +82,7 @@ TEST(Uncertainty, NoUncertaintyPlansInTheExecutionWorld)
   const Scene s = makeRandomScene(9);
   EXPECT_EQ(sceneToYaml(makePlanningScene(s, Uncertainty::none(), 1)), sceneToYaml(s));
   EXPECT_EQ(sceneToYaml(makePlanningScene(s, parseUncertainty("p0e12"), 1)), sceneToYaml(s));
+  EXPECT_DOUBLE_EQ(parseUncertainty("p0e12").executionVelocityNoise(), kMaxExecutionVelocityNoise);
 }
 
 TEST(Uncertainty, PlanningWorldIsDeterministic)
@@ -130,8 +135,8 @@ TEST(Uncertainty, LevelsBeyondHighHaveTheSpreadTheyClaim)
   const std::vector<Claim> claims = {{"x4", 0.02, 0.04, 0.02},
                                      {"x12", 0.06, 0.12, 0.06},
                                      {"p8e1", 0.04, 0.08, 0.04},
-                                     {"var-low", std::sqrt(0.005), std::sqrt(0.01), std::sqrt(0.005)},
-                                     {"var-medium", std::sqrt(0.01), std::sqrt(0.02), std::sqrt(0.01)}};
+                                     {"var-p1e0", std::sqrt(0.005), std::sqrt(0.01), std::sqrt(0.005)},
+                                     {"var-p2e0", std::sqrt(0.01), std::sqrt(0.02), std::sqrt(0.01)}};
   RandomSceneOptions alone;
   alone.other_objects = 0;
   for (const Claim& claim : claims)
@@ -156,6 +161,29 @@ TEST(Uncertainty, LevelsBeyondHighHaveTheSpreadTheyClaim)
     EXPECT_NEAR(std::sqrt(dmass / kSamples), claim.mass, 0.1 * claim.mass) << claim.level;
     EXPECT_NEAR(std::sqrt(dheight / kSamples), claim.height, 0.1 * claim.height) << claim.level;
   }
+}
+
+// kMaxExecutionVelocityNoise is what a table holds: with the robot standing
+// still, Eq. (3) at the most leaves every object on the table for 30 s,
+// while a quarter more slides some off it.
+TEST(Uncertainty, ObjectsStandStillUpToTheMostEq3Noise)
+{
+  const WorldOptions physics = loadWorldOptions(defaultConfigDir() + "/world.yaml");
+  const auto offTable = [&](double beta)
+  {
+    int off = 0;
+    for (std::uint64_t seed = 70000; seed < 70003; ++seed)
+    {
+      const auto model = WorldModel::build(makeRandomScene(seed), physics);
+      World world(model);
+      world.setVelocityNoise(beta, seed);
+      for (int second = 0; second < 30; ++second) world.step(Control::Zero(), 1.0);
+      off += static_cast<int>(model->objectsOffTable(world.state()).size());
+    }
+    return off;
+  };
+  EXPECT_EQ(offTable(kMaxExecutionVelocityNoise), 0);
+  EXPECT_GT(offTable(1.25 * kMaxExecutionVelocityNoise), 0);
 }
 
 TEST(Uncertainty, PlanningObjectsStayValid)

@@ -61,9 +61,15 @@ struct Uncertainty
 };
 
 // Throws std::invalid_argument naming the level when `name` is none of the
-// above, or a multiplier is negative, not a number or above kMaxMultiplier.
+// above, a multiplier is negative, not a number or above kMaxMultiplier, or
+// Eq. (3)'s noise is above kMaxExecutionVelocityNoise.
 Uncertainty parseUncertainty(const std::string& name);
 constexpr double kMaxMultiplier = 100.0;
+// Eq. (3)'s beta [m/s] a table can hold: up to x12's 0.036, objects left
+// standing on the table for 30 s drift a few cm at most; from 0.039 on they
+// slide off it with no robot near (docs/study.md, "Uncertainty levels";
+// test Uncertainty.ObjectsStandStillUpToTheMostEq3Noise).
+constexpr double kMaxExecutionVelocityNoise = 0.036;
 
 // Standard deviations at the low level (second footnote).
 struct PlanningNoise
