@@ -26,10 +26,10 @@ run() {  # name planner_config levels [more experiment flags]
 # Both noises together, up to where both planners fail (x8 drops most runs
 # of both), with traces to look at the failures.
 run ours_both "$config/planner.yaml" high,x4,x6,x8 --trace "$out/traces"
-run paper_both "$config/planner_paper.yaml" high,x4,x6,x8 --trace "$out/traces_paper"
 # The planning world's noise apart from Eq. (3)'s: which one drops objects.
-run ours_apart "$config/planner.yaml" p8e3,p3e8
-run paper_apart "$config/planner_paper.yaml" p8e3,p3e8
+run ours_apart "$config/planner.yaml" p8e3,p3e8 --trace "$out/traces"
+run paper_both "$config/planner_paper.yaml" high,x4,x6,x8 --trace "$out/traces_paper"
+run paper_apart "$config/planner_paper.yaml" p8e3,p3e8 --trace "$out/traces_paper"
 # The planning world's figures read as variances (Eq. 3's as variances is
 # more than a table holds: uncertainty.h).
 run ours_variance "$config/planner.yaml" var-p1e0,var-p2e0
