@@ -119,6 +119,8 @@ add_executable(bench_world src/tools/bench_world.cpp)
 target_link_libraries(bench_world grasp_in_clutter_core)
 add_executable(count_throws src/tools/count_throws.cpp)
 target_link_libraries(count_throws grasp_in_clutter_core)
+add_executable(table_holds src/tools/table_holds.cpp)
+target_link_libraries(table_holds grasp_in_clutter_core)
 add_executable(make_scene src/tools/make_scene.cpp)
 target_link_libraries(make_scene grasp_in_clutter_core)
 add_executable(experiment src/tools/experiment.cpp)
@@ -179,7 +181,7 @@ install(TARGETS grasp_in_clutter_core grasp_in_clutter_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS grasp_demo bench_world count_throws make_scene experiment bench_planner
+install(TARGETS grasp_demo bench_world count_throws table_holds make_scene experiment bench_planner
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
