@@ -242,6 +242,7 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(${name} grasp_in_clutter_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS})
   endfunction()
   add_nodelet_rostest(test_stack test/ros/stack.test test/ros/test_stack.cpp)
+  target_link_libraries(test_stack grasp_in_clutter_core)  # the difficult scene to compare with
   add_rostest(test/ros/hz.test DEPENDENCIES grasp_in_clutter_nodelets)
   add_rostest(test/ros/late.test DEPENDENCIES test_stack grasp_in_clutter_nodelets)
   add_rostest(test/ros/coast.test DEPENDENCIES test_stack grasp_in_clutter_nodelets)

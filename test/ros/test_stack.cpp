@@ -25,6 +25,7 @@
 #include <thread>
 #include <vector>
 
+#include "grasp_in_clutter/core/scene/random_scene.h"
 #include "rostest_main.h"
 #include "test_support.h"
 
@@ -107,6 +108,24 @@ TEST_F(Stack, UnknownTargetIsInvalid)
   EXPECT_EQ(r->outcome, GraspInClutterResult::INVALID_GOAL);
   EXPECT_NE(r->message.find("teapot"), std::string::npos) << r->message;
   EXPECT_EQ(rig().client.getState(), actionlib::SimpleClientGoalState::ABORTED);
+}
+
+// A difficult scene (the LoadScene service's `difficult`) reaches the
+// simulator, the estimator and the planner alike: the simulator's target
+// stands where the core's difficult scene puts it, behind the wall, and
+// the estimator tracks every object.
+TEST_F(Stack, LoadsADifficultSceneIntoEveryNode)
+{
+  ASSERT_EQ(rig().scene.load(80003, "high", true), "");
+  gic::RandomSceneOptions difficult;
+  difficult.difficult = true;
+  const gic::Scene expected = gic::makeRandomScene(80003, difficult);
+  const auto truth = rig().groundTruth();
+  ASSERT_EQ(truth.objects.size(), expected.objects.size());
+  EXPECT_NEAR(truth.objects[0].pose.position.x, expected.objects[0].pose.x, 0.01);
+  EXPECT_NEAR(truth.objects[0].pose.position.y, expected.objects[0].pose.y, 0.01);
+  EXPECT_GT(truth.objects[0].pose.position.y, 0.1) << "the target is at the back of the table";
+  ASSERT_NO_FATAL_FAILURE(rig().reload());
 }
 
 // A gripper velocity sent to the base controller moves the simulated gripper

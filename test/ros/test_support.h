@@ -86,13 +86,14 @@ public:
   }
   // Loads one scene into the simulator, the estimator and the planner (each
   // has load_scene) and waits until the estimator tracks it. Empty: all well.
-  std::string load(int seed, const std::string& uncertainty)
+  std::string load(int seed, const std::string& uncertainty, bool difficult = false)
   {
     for (const std::string service : {"sim_world/load_scene", "state_estimator/load_scene", "planner/load_scene"})
     {
       grasp_in_clutter::LoadScene srv;
       srv.request.seed = seed;
       srv.request.uncertainty = uncertainty;
+      srv.request.difficult = difficult;
       // Waited for: on a loaded machine a node may still be starting.
       if (!ros::service::waitForService(service, ros::Duration(30.0))) return service + ": not advertised in 30 s";
       if (!ros::service::call(service, srv)) return service + ": the call failed";
