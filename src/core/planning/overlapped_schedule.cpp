@@ -69,18 +69,17 @@ public:
       return tracker.targetInPregrasp() ? std::nullopt : run.planAfresh(tracker.actions().current());
     }
     tracker.report(Phase::kReplanning, run.plan.plan.cost, 0.0);
-    double overrun = 0.0;
-    PbstoResult fresh = tracker.planning().overlappedFresh(
-        [&](const Pbsto::Enough& too_late) { return run.freshPlan(predicted, too_late); }, lead, overrun);
+    PlanTimer::LatePlan fresh = tracker.planning().overlappedFresh(
+        [&](const Pbsto::Enough& too_late) { return run.freshPlan(predicted, too_late); }, lead);
     if (auto end = tracker.actions().executeRest()) return end;
     // A prediction that did not hold is counted; the plan is taken all the
     // same, and the next action's overlapped re-plan starts from its own
     // prediction, rather than the robot stopping for a plan from the state observed.
     if (stateDeviation(predicted, tracker.actions().current()) > run.o.replan.state_deviation_threshold)
       ++tracker.result().fallback_replans;
-    if (overrun > 0.0)
-      if (auto end = tracker.actions().catchUp(slow, overrun)) return end;
-    run.plan = std::move(fresh);
+    if (fresh.overrun > 0.0)
+      if (auto end = tracker.actions().catchUp(slow, fresh.overrun)) return end;
+    run.plan = std::move(fresh.plan);
     return std::nullopt;
   }
 };

@@ -154,7 +154,8 @@ std::vector<RunRecord> readCsv(const std::string& path)
   std::ifstream in(path);
   if (!in) return records;
   std::string line;
-  size_t columns = split(csvHeader()).size();
+  const size_t all_columns = split(csvHeader()).size();
+  size_t columns = all_columns;
   for (int number = 1; std::getline(in, line); ++number)
   {
     if (number == 1)
@@ -199,7 +200,7 @@ std::vector<RunRecord> readCsv(const std::string& path)
       if (f.size() > 18) r.result.late_replans = std::stoi(f[18]);
       if (f.size() > 19) r.result.fallback_replans = std::stoi(f[19]);
       r.result.elapsed_papers_s = std::nan("");  // not in a study from before the accountings
-      if (f.size() == split(csvHeader()).size())
+      if (f.size() == all_columns)
       {
         r.result.initial_plan_charged_s = std::stod(f[20]);
         r.result.planning_waited_s = std::stod(f[21]);

@@ -70,11 +70,17 @@ public:
   // A fresh plan made while a back-off runs, counted as a fresh re-plan.
   // `plan(enough)` makes it, polling `enough` between PBSTO's iterations
   // (Pbsto::Enough): true once it is more than
-  // feasibility.backoff_plan_overrun_max late. `overrun` [s]: how late it is
-  // for the back-off's end, its charged (or wall) time over `lead`, 0 when
-  // on time; the caller then catches up (ActionRunner::catchUp) and uses it.
+  // feasibility.backoff_plan_overrun_max late.
+  struct LatePlan
+  {
+    PbstoResult plan;
+    // How late it is for the back-off's end [s]: its charged (or wall) time
+    // over `lead`, 0 when on time; the caller then catches up
+    // (ActionRunner::catchUp) and uses it.
+    double overrun = 0.0;
+  };
   template <typename F>
-  PbstoResult overlappedFresh(F&& plan, double lead, double& overrun)
+  LatePlan overlappedFresh(F&& plan, double lead)
   {
     auto [result, seconds] = runOverlapped(
         [&](const auto& wall)
@@ -83,10 +89,10 @@ public:
                                     { return overrun_max_ > 0.0 && budget_.charge(wall(), so_far) > lead + overrun_max_; }));
         },
         true);
-    overrun = std::max(0.0, seconds - lead);
+    const double overrun = std::max(0.0, seconds - lead);
     result_.late_replans += overrun > 0.0;
     recorder_.taken(result);
-    return std::move(result);
+    return {std::move(result), overrun};
   }
 
 private:
