@@ -69,6 +69,7 @@ add_library(grasp_in_clutter_core
   src/core/physics/world_options.cpp
   # planning/: Eq. (2), PBSTO, OR and NR
   src/core/planning/cost.cpp
+  src/core/planning/clutter_field.cpp
   src/core/planning/execution_tracker.cpp
   src/core/planning/action_runner.cpp
   src/core/planning/grasp_attempts.cpp
@@ -205,6 +206,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/physics/test_base_limited_commands.cpp
     test/core/planning/test_adaptive_lead.cpp
     test/core/planning/test_cost.cpp
+    test/core/planning/test_clutter_field.cpp
     test/core/planning/test_approach_paths.cpp
     test/core/planning/test_back_off.cpp
     test/core/planning/test_fresh_start.cpp

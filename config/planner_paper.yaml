@@ -6,10 +6,10 @@
 cost:
   w_clear: 0             # clutter between the fingers at x_n
   w_target: 0            # the target pushed over a rollout
+  w_detour: 0            # c_g's distance round the clutter
 approach:
   angles_deg: []         # approach paths beside the straight line
   avoid_failed_deg: 0    # a plan afresh avoids the sides that met clutter
-  prefer_clear: false    # and prefers the sides that are clear
 feasibility:
   reject_unsafe: false   # a rollout predicting a drop or a toppled target is never chosen
   backoff_clear_distance: 0  # a back-off goes on until the fingers are clear

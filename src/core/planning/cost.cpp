@@ -19,13 +19,16 @@ CostModel::CostModel(const WorldModel& model, const CostWeights& weights, int ta
 {
 }
 
-double CostModel::goalDistance(const WorldState& x) const
+Eigen::Vector2d CostModel::graspPoint(const WorldState& x) const
 {
   const double theta = x.robot[kRobotRotation];
   const double reach = model_.gripper().grasp_point;
-  const Eigen::Vector2d grasp_point(x.robot[kRobotX] + reach * std::cos(theta),
-                                    x.robot[kRobotY] + reach * std::sin(theta));
-  return (x.objects[target_].position.head<2>() - grasp_point).norm();
+  return {x.robot[kRobotX] + reach * std::cos(theta), x.robot[kRobotY] + reach * std::sin(theta)};
+}
+
+double CostModel::goalDistance(const WorldState& x) const
+{
+  return (x.objects[target_].position.head<2>() - graspPoint(x)).norm();
 }
 
 double CostModel::goalAngle(const WorldState& x) const
@@ -73,9 +76,19 @@ double CostModel::acceleration(const Control& u_previous, const Control& u)
   return (u - u_previous).squaredNorm();
 }
 
+void CostModel::observeClutter(const WorldState& x_0)
+{
+  if (weights_.w_detour > 0.0) field_.build(model_, x_0, target_, weights_.w_detour);
+}
+
 double CostModel::planningTerminal(const WorldState& x_0, const WorldState& x_final) const
 {
   double cost = terminal(x_final);
+  if (field_.built())
+  {
+    const double d = goalDistance(x_final), detour = field_.detour(graspPoint(x_final));
+    cost += weights_.w_g * detour * (2.0 * d + detour);  // w_g ((d + detour)^2 - d^2)
+  }
   if (weights_.w_clear > 0.0) cost += weights_.w_clear * model_.clutterBetweenFingers(x_final, target_);
   if (weights_.w_target > 0.0)
     cost += weights_.w_target *

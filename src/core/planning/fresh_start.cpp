@@ -54,16 +54,6 @@ void FailedApproaches::exhaust()
   exhausted_ = true;
 }
 
-bool sideIsClear(const WorldModel& model, const WorldState& x, int target, double heading)
-{
-  WorldState arrived = x;  // the gripper at the goal pose, nothing else moved
-  const Eigen::Vector2d palm = palmAtGrasp(model, x.objects[target].position.head<2>(), heading);
-  arrived.robot[kRobotX] = palm.x();
-  arrived.robot[kRobotY] = palm.y();
-  arrived.robot[kRobotRotation] = heading;
-  return !model.clutterBeforeObject(arrived, target, PlannerConstants::kClearReach);
-}
-
 bool backOffFromClutter(const WorldModel& model, const PlannerOptions& o, const WorldState& now, int target,
                         const FailedApproaches& failed)
 {
@@ -84,13 +74,6 @@ FreshStart freshStart(const WorldModel& model, const WorldState& x, int target, 
   bool exhausted = false;
   std::vector<double> open = offeredAngles(o, bearing, skip_straight, failed, exhausted);
   if (exhausted) failed.exhaust();
-  if (o.approach.prefer_clear && !failed.headings().empty())
-  {
-    std::vector<double> clear;
-    for (double angle : open)
-      if (sideIsClear(model, x, target, bearing + angle)) clear.push_back(angle);
-    if (!clear.empty()) open = std::move(clear);
-  }
   FreshStart start;
   for (double angle : open)
   {

@@ -282,6 +282,7 @@ PbstoResult Pbsto::optimize(const WorldState& x0, const std::vector<Control>& in
 {
   PbstoResult result;
   result.iteration_limit = max_iterations;
+  cost_.observeClutter(x0);
   World& first = *worlds_.front();
   first.setState(x0);
   if (options_.pbsto.freeze_margin > 0.0) first.freezeOutOfReach();

@@ -224,7 +224,7 @@ TEST(PlannerOptionsFile, BadValuesAndUnknownKeysAreNamed)
   for (const char* window : {"-5", "90"})
     expectRefused(std::string("approach: {avoid_failed_deg: ") + window + "}",
                   {bad, "approach.avoid_failed_deg", "[0, 90)"});
-  expectRefused("approach: {prefer_clear: often}", {bad, "approach.prefer_clear", "true or false"});
+  expectRefused("replan: {fresh_line: often}", {bad, "replan.fresh_line", "true or false"});
   expectRefused("feasibility: {backoff_distance: -0.1}", {bad, "feasibility.backoff_distance", "negative"});
   expectRefused("pbsto: {update: sometimes}", {bad, "pbsto.update", "best or weighted"});
   expectRefused("replan: {initial_speed: 0}", {bad, "replan.initial_speed", "positive"});
@@ -233,6 +233,7 @@ TEST(PlannerOptionsFile, BadValuesAndUnknownKeysAreNamed)
   expectRefused("replan: {overlap_lead_max: 0.97}", {bad, "replan.overlap_lead_max", "control_duration"});
   // A lever that was removed is an unknown key now, as is a typo.
   expectRefused("pbsto: {settle_time: 0.2}", {bad, "pbsto.settle_time", "unknown field"});
+  expectRefused("approach: {prefer_clear: true}", {bad, "approach.prefer_clear", "unknown field"});
   expectRefused("pbsto: {noise_scale: [1, 1, 1, 0]}", {bad, "pbsto.noise_scale", "unknown field"});
   expectRefused("replan: {many_iteration: 50}", {bad, "replan.many_iteration", "unknown field"});
   expectRefused("robust: {worlds: 3}", {bad, "robust", "unknown field"});
@@ -267,9 +268,9 @@ TEST(PlannerOptionsFile, PaperConfigSwitchesOffEveryLeverAndNothingElse)
   PlannerOptions levers_off;  // the shipped options, each lever switched off by hand
   levers_off.cost.w_clear = 0.0;
   levers_off.cost.w_target = 0.0;
+  levers_off.cost.w_detour = 0.0;
   levers_off.approach.angles.clear();
   levers_off.approach.avoid_failed = 0.0;
-  levers_off.approach.prefer_clear = false;
   levers_off.feasibility.reject_unsafe = false;
   levers_off.feasibility.backoff_clear_distance = 0.0;
   levers_off.feasibility.stuck_replans = 0;

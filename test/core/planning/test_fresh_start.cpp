@@ -113,52 +113,6 @@ TEST(FreshStart, APushLeavesOutTheStraightLine)
   EXPECT_TRUE(only.others.empty());
 }
 
-// approach.prefer_clear, both positions. The neighbour touches the target
-// beside the straight line's side (60 degrees round from it, 6 cm centre to
-// centre): at the goal poses of the straight line and of the paths turned by
-// -30, 30 and 60 degrees it is in line before the target; only the path
-// turned by -60 (arriving at 30 degrees) is clear of it.
-TEST(FreshStart, LeavesOutTheSidesWithClutterBeforeTheTargetOnceTheRunMetClutter)
-{
-  Fixture f;
-  const double dt = f.o.pbsto.control_duration;
-  auto neighbourAt = [&](double side_deg, double distance)
-  {
-    WorldState x = f.x;
-    x.objects[1].position.x() = distance * std::cos(side_deg * kDeg);
-    x.objects[1].position.y() = distance * std::sin(side_deg * kDeg);
-    return x;
-  };
-  const WorldState beside = neighbourAt(-60.0, 0.06);
-  for (bool on : {false, true})
-  {
-    f.o.approach.prefer_clear = on;
-    FailedApproaches failed(f.o.approach.avoid_failed);
-    const FreshStart untouched = freshStart(*f.model, beside, 0, f.o, false, failed);
-    EXPECT_EQ(untouched.first, initialLine(*f.model, beside, 0, f.o)) << "nothing remembered: as without";
-    EXPECT_EQ(untouched.others.size(), 4u);
-    failed.remember(-M_PI / 2);  // a side far from every one on offer
-    const FreshStart start = freshStart(*f.model, beside, 0, f.o, false, failed);
-    if (!on)
-    {
-      EXPECT_EQ(start.first, initialLine(*f.model, beside, 0, f.o));
-      EXPECT_EQ(start.others.size(), 4u);
-      continue;
-    }
-    EXPECT_NEAR(arrival(beside, start.first, dt), 30 * kDeg, 1e-9);
-    EXPECT_TRUE(start.others.empty());
-    EXPECT_FALSE(failed.exhausted());
-  }
-  // Touching it on the straight line's side, the neighbour is before the
-  // target at every goal pose on offer: all are offered, as without.
-  const WorldState before = neighbourAt(-90.0, 0.06);
-  FailedApproaches failed(f.o.approach.avoid_failed);
-  failed.remember(-M_PI / 2);
-  const FreshStart all = freshStart(*f.model, before, 0, f.o, false, failed);
-  EXPECT_EQ(all.first, initialLine(*f.model, before, 0, f.o));
-  EXPECT_EQ(all.others.size(), 4u);
-}
-
 // backOffFromClutter: a 3 cm box between the fingers before the target.
 // The run backs off while a side is left to try, whatever sides failed
 // before; once every side has failed it goes through; and never with the

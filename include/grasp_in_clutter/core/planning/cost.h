@@ -4,6 +4,7 @@
 
 #include "grasp_in_clutter/core/physics/world_model.h"
 #include "grasp_in_clutter/core/physics/world_state.h"
+#include "grasp_in_clutter/core/planning/clutter_field.h"
 #include "grasp_in_clutter/core/planning/planner_options.h"
 
 namespace gic
@@ -44,8 +45,13 @@ public:
   // execution cost a study reports):
   //   w_clear * how far other objects reach between the fingers at x_n
   //     (WorldModel::clutterBetweenFingers): closing should squeeze only the target;
-  //   w_target * |p_T(x_n) - p_T(x_0)|^2: the target pushed away from where it was.
+  //   w_target * |p_T(x_n) - p_T(x_0)|^2: the target pushed away from where it was;
+  //   w_g ((d_T + detour)^2 - d_T^2): c_g's distance lengthened by the way
+  //     round the clutter of x_0 (ClutterField, w_detour), 0 in the open.
   double planningTerminal(const WorldState& x_0, const WorldState& x_final) const;
+  // The clutter of x_0 that planningTerminal's detour sees (none when
+  // w_detour is 0); PBSTO calls it once per call, before its rollouts.
+  void observeClutter(const WorldState& x_0);
   bool inSafeZone(const Eigen::Vector3d& position) const;
   const CostWeights& weights() const { return weights_; }
   int target() const { return target_; }
@@ -53,10 +59,13 @@ public:
   void setTarget(int target) { target_ = target; }
 
 private:
+  Eigen::Vector2d graspPoint(const WorldState& x) const;  // the grasp_point site, in the table's plane
+
   const WorldModel& model_;
   CostWeights weights_;
   int target_;
   double safe_half_x_, safe_half_y_;
+  ClutterField field_;
 };
 
 }  // namespace gic

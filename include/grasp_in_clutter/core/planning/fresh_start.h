@@ -8,12 +8,9 @@
 // each side once; when every side has been tried, the clutter cannot be
 // gone round and the run goes through it.
 //
-// Ours (approach.prefer_clear): once the run has met clutter, a side is also
-// left out when its goal pose, with nothing moved, already has another
-// object in line before the target: a remembered heading is where the
-// gripper met the clutter, not the side it arrives from, so the memory alone
-// lets the gripper walk round the target a few degrees at a time
-// (docs/notebook/levers.md, "Sides that are clear").
+// Which side is clear of clutter is the cost's to say, not this file's: the
+// planning terminal's detour (cost.w_detour, ClutterField) charges every
+// plan, fresh or not, for the clutter between its end and the target.
 #pragma once
 
 #include <vector>
@@ -55,18 +52,12 @@ private:
 bool backOffFromClutter(const WorldModel& model, const PlannerOptions& o, const WorldState& now, int target,
                         const FailedApproaches& failed);
 
-// An approach arriving at `heading` (the target at the grasp point) meets no
-// other object in line before the target at its goal pose, nothing moved.
-bool sideIsClear(const WorldModel& model, const WorldState& x, int target, double heading);
-
 // The initial sequences of a plan made afresh, the first one and the others
 // rolled out beside it (Pbsto::optimize): the straight line and the approach
 // paths (approach.angles_deg) arriving at bearing + angle, less the straight
 // line when `skip_straight` (it is the push that failed) and less every one
 // that `failed` blocks. When that leaves none, failed.exhaust() and all are
-// offered again (less the straight line when `skip_straight`). With
-// approach.prefer_clear and a heading remembered, of those the ones that are
-// not clear (sideIsClear) are left out, unless none is.
+// offered again (less the straight line when `skip_straight`).
 struct FreshStart
 {
   std::vector<Control> first;

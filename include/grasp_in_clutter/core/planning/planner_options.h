@@ -74,7 +74,9 @@ inline SettingRange turnedDegrees() { return {-90.0, 90.0, true, true, false}; }
   X(cost, kNumber, double, w_clear, 100000.0, nonNegative(),                                                      \
     "ours (lever): other objects between the fingers at x_n [1/m^2]; 0: the paper's cost")                       \
   X(cost, kNumber, double, w_target, 10000.0, nonNegative(),                                                      \
-    "ours (lever): the target's squared displacement over a rollout [1/m^2]; 0: the paper's cost")
+    "ours (lever): the target's squared displacement over a rollout [1/m^2]; 0: the paper's cost")              \
+  X(cost, kNumber, double, w_detour, 3.0, nonNegative(),                                                          \
+    "ours (lever): c_g's distance goes round clutter, each metre crossed costing this many more; 0: the paper's")
 
 #define GIC_APPROACH_SETTINGS(X)                                                                                   \
   X(approach, kDegreesList, std::vector<double>, angles,                                                          \
@@ -82,16 +84,14 @@ inline SettingRange turnedDegrees() { return {-90.0, 90.0, true, true, false}; }
     "ours (lever): approaches arriving turned by these from the straight line, rolled out beside it; "           \
     "[]: the paper's one line")                                                                                   \
   X(approach, kDegrees, double, avoid_failed, radians(20), degreesIn(0, 90),                                      \
-    "ours (lever): a plan afresh leaves out approaches this close to a side that met clutter; 0: off")           \
-  X(approach, kFlag, bool, prefer_clear, true, anyValue(),                                                        \
-    "ours (lever): after clutter, a plan afresh prefers sides whose goal pose has none before the target")
+    "ours (lever): a plan afresh leaves out approaches this close to a side that met clutter; 0: off")
 
 #define GIC_FEASIBILITY_SETTINGS(X)                                                                                \
   X(feasibility, kFlag, bool, reject_unsafe, true, anyValue(),                                                    \
     "ours (lever): a rollout predicting a drop or a toppled target costs +infinity; none safe: back off")        \
   X(feasibility, kNumber, double, backoff_distance, 0.05, nonNegative(),                                          \
     "ours: a back-off moves back along the heading this far over one action [m]")                                \
-  X(feasibility, kInteger, int, backoff_iterations, 10, atLeast(0), "ours: PBSTO iterations of a plan afresh")    \
+  X(feasibility, kInteger, int, backoff_iterations, 5, atLeast(0), "ours: PBSTO iterations of a plan afresh")     \
   X(feasibility, kNumber, double, backoff_plan_overrun_max, 1.0, nonNegative(),                                   \
     "ours, overlapped: a fresh plan this late for its back-off's end [s] stops iterating; 0: no limit")          \
   X(feasibility, kNumber, double, backoff_clear_distance, 0.15, nonNegative(),                                    \
