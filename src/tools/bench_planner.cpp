@@ -16,6 +16,9 @@
 //   line12_rollouts_p50, fresh_plan_rollouts_p50
 //                       trajectories rolled out by one of each: more of
 //                       them, or dearer ones, is what moves their time
+//   line12_rollout_actions_p50, line12_seconds_per_action_p50
+//                       the actions a line-12 re-plan simulates, and its
+//                       wall time per action: longer rollouts or dearer steps
 //   mean_contacts       contacts per physics step of the planner's rollouts
 //                       (fewer with pbsto.freeze_margin), against
 //   full_model_mean_contacts  the same steps with every object simulated
@@ -165,7 +168,8 @@ Micro microBenchmarks(const gic::StudySetup& setup, gic::PlannerOptions options,
 // Planning times over whole OR runs at high uncertainty, as the paper reports them.
 struct Runs
 {
-  std::vector<double> replans, initial, replan_rollouts, line12, fresh, line12_rollouts, fresh_rollouts;
+  std::vector<double> replans, initial, replan_rollouts, line12, fresh, line12_rollouts, fresh_rollouts, line12_actions,
+      line12_per_action;
   // Per plan taken: how far its predicted end is from the full model's
   // replay of its controls (the largest of the gripper's and every object's
   // position gap) [m]: what pbsto.freeze_margin changes in a prediction.
@@ -225,6 +229,9 @@ Runs orRuns(const gic::StudySetup& setup, const gic::PlannerOptions& options, in
     {
       (r.replan_fresh[i] ? out.fresh : out.line12).push_back(r.replan_s[i]);
       (r.replan_fresh[i] ? out.fresh_rollouts : out.line12_rollouts).push_back(r.replan_rollouts[i]);
+      if (r.replan_fresh[i] || r.replan_rollout_actions[i] == 0) continue;
+      out.line12_actions.push_back(r.replan_rollout_actions[i]);
+      out.line12_per_action.push_back(r.replan_s[i] / r.replan_rollout_actions[i]);
     }
   }
   return out;
@@ -255,7 +262,8 @@ int main(int argc, char** argv)
       "\"rollouts_per_replan\": %.0f, \"seconds_per_rollout_action\": %.6f, "
       "\"line12_replans\": %zu, \"line12_replan_p50_s\": %.4f, \"line12_replan_p95_s\": %.4f, "
       "\"fresh_plans\": %zu, \"fresh_plan_p50_s\": %.4f, \"line12_rollouts_p50\": %.0f, "
-      "\"fresh_plan_rollouts_p50\": %.0f, \"mean_contacts\": %.1f, "
+      "\"fresh_plan_rollouts_p50\": %.0f, \"line12_rollout_actions_p50\": %.0f, "
+      "\"line12_seconds_per_action_p50\": %.6f, \"mean_contacts\": %.1f, "
       "\"full_model_mean_contacts\": %.1f, \"plans_replayed\": %zu, \"prediction_gap_p50_m\": %.2e, "
       "\"prediction_gap_p95_m\": %.2e, \"prediction_gap_max_m\": %.2e, \"chaos_gap_p50_m\": %.2e, "
       "\"chaos_gap_p95_m\": %.2e, \"chaos_gap_max_m\": %.2e}\n",
@@ -264,7 +272,8 @@ int main(int argc, char** argv)
       quantile(r.replans, 0.95), quantile(r.initial, 0.5), args.runs, quantile(r.replan_rollouts, 0.5),
       m.iteration_ms / 1000.0 / (K * static_cast<double>(m.actions)), r.line12.size(), quantile(r.line12, 0.5),
       quantile(r.line12, 0.95), r.fresh.size(), quantile(r.fresh, 0.5), quantile(r.line12_rollouts, 0.5),
-      quantile(r.fresh_rollouts, 0.5), m.rollout_contacts, m.full_contacts,
+      quantile(r.fresh_rollouts, 0.5), quantile(r.line12_actions, 0.5), quantile(r.line12_per_action, 0.5),
+      m.rollout_contacts, m.full_contacts,
       r.prediction_gap.size(), quantile(r.prediction_gap, 0.5), quantile(r.prediction_gap, 0.95),
       quantile(r.prediction_gap, 1.0), quantile(r.chaos_gap, 0.5), quantile(r.chaos_gap, 0.95),
       quantile(r.chaos_gap, 1.0));

@@ -24,6 +24,7 @@ void RunRecorder::replanned(double wall_seconds, const PbstoResult& plan, bool f
   result_.rollout_actions += plan.rollout_actions;
   result_.replan_s.push_back(wall_seconds);
   result_.replan_rollouts.push_back(plan.rollouts);
+  result_.replan_rollout_actions.push_back(plan.rollout_actions);
   result_.replan_fresh.push_back(fresh);
   ++result_.replans;
 }

@@ -65,6 +65,7 @@ struct RunResult
   int rollout_actions = 0;            // actions simulated by all PBSTO calls
   std::vector<double> replan_s;       // wall time of each re-plan
   std::vector<int> replan_rollouts;   // trajectories rolled out by each re-plan
+  std::vector<int> replan_rollout_actions;  // actions those trajectories simulated
   // Of each re-plan: true for a fresh plan after a back-off (from the approach
   // paths, feasibility.backoff_iterations), false for Alg. 2 line 12's.
   std::vector<bool> replan_fresh;
