@@ -5,9 +5,9 @@
 // the re-plans wander (docs/notebook/or_optimiser.md). The field is the
 // cost-to-go that c_g leaves out: a grid over the table, each cell's cost
 // per metre 1 plus `crossing` (cost.w_detour) for each object other than
-// the target whose footprint, grown by kClearance, covers it; Dijkstra from the target; the
-// detour at a point is that distance less the same grid's distance without
-// objects, so it is 0 in the open and c_g is the paper's there.
+// the target whose footprint, grown by kClearance, covers it; Dijkstra from
+// the target. The detour at a point is that distance less the same grid's
+// distance without objects, so it is 0 in the open and c_g is the paper's there.
 #pragma once
 
 #include <vector>
@@ -25,7 +25,7 @@ class ClutterField
 public:
   static constexpr double kCell = 0.02;       // grid spacing [m]
   static constexpr double kClearance = 0.03;  // footprints grown by this [m]: the fingers' reach past the grasp point
-  static constexpr double kBeyondTable = 0.05; // the grid reaches this far past the table's edges [m]
+  static constexpr double kBeyondTable = 0.05;  // the grid reaches this far past the table's edges [m]
 
   // The field of `target` among the objects of x, in model's table; a metre
   // through an object's grown footprint costs 1 + `crossing`.
