@@ -72,6 +72,7 @@
   <!-- Standalone, so that it can run on the planning workstation. -->
   <node pkg="nodelet" type="nodelet" name="planner" args="standalone grasp_in_clutter/planner" output="screen"
         machine="$(arg planner_machine)" if="$(eval planner_machine != 'localhost')">
+    <rosparam command="load" file="$(arg robot_config)"/>
     <param name="scene_file" value="$(arg scene)"/>
     <param name="planner_config" value="$(arg planner_config)"/>
     <param name="world_config" value="$(arg world_config)"/>
@@ -83,6 +84,7 @@
   </node>
   <node pkg="nodelet" type="nodelet" name="planner" args="standalone grasp_in_clutter/planner" output="screen"
         if="$(eval planner_machine == 'localhost')">
+    <rosparam command="load" file="$(arg robot_config)"/>
     <param name="scene_file" value="$(arg scene)"/>
     <param name="planner_config" value="$(arg planner_config)"/>
     <param name="world_config" value="$(arg world_config)"/>

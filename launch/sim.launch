@@ -64,6 +64,7 @@
     </node>
 
     <node pkg="nodelet" type="nodelet" name="planner" args="load grasp_in_clutter/planner $(arg manager)" output="screen">
+      <rosparam command="load" file="$(find grasp_in_clutter)/config/robot.yaml"/>
       <param name="scene_file" value="$(arg scene)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="uncertainty" value="$(arg uncertainty)"/>

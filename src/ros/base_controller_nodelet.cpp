@@ -41,15 +41,9 @@ private:
   {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    mount_ = mountParam(pnh);
-    limits_.max_linear = positiveParam(pnh, "limits/max_linear", 1.1);
-    limits_.max_linear_accel = positiveParam(pnh, "limits/max_linear_accel", 2.5);
-    limits_.max_angular = positiveParam(pnh, "limits/max_angular", 2.0);
-    limits_.max_angular_accel = positiveParam(pnh, "limits/max_angular_accel", 1.0);
-    // The task's caps (config/robot.yaml task_limits) below the hardware's.
-    limits_.max_linear = std::min(limits_.max_linear, positiveParam(pnh, "task_limits/max_linear", limits_.max_linear));
-    limits_.max_angular =
-        std::min(limits_.max_angular, positiveParam(pnh, "task_limits/max_angular", limits_.max_angular));
+    const BaseConfig base = baseParams(pnh);
+    mount_ = base.mount;
+    limits_ = base.limits;
     cmd_timeout_ = positiveParam(pnh, "cmd_timeout", 0.25);
     max_opening_ = positiveParam(pnh, "max_opening", 0.14);
     opening_lookahead_ = positiveParam(pnh, "opening_lookahead", 0.25);

@@ -1,5 +1,7 @@
 #include "grasp_in_clutter/ros/params.h"
 
+#include <algorithm>
+
 #include <xmlrpcpp/XmlRpcValue.h>
 
 namespace gic::ros_bridge
@@ -16,6 +18,21 @@ double number(XmlRpc::XmlRpcValue& v)
 }
 
 }  // namespace
+
+BaseConfig baseParams(const ros::NodeHandle& nh)
+{
+  BaseConfig c;
+  c.mount = mountParam(nh);
+  VelocityLimits& l = c.limits;
+  l.max_linear = positiveParam(nh, "limits/max_linear", 1.1);
+  l.max_linear_accel = positiveParam(nh, "limits/max_linear_accel", 2.5);
+  l.max_angular = positiveParam(nh, "limits/max_angular", 2.0);
+  l.max_angular_accel = positiveParam(nh, "limits/max_angular_accel", 1.0);
+  // The task's caps below the hardware's.
+  l.max_linear = std::min(l.max_linear, positiveParam(nh, "task_limits/max_linear", l.max_linear));
+  l.max_angular = std::min(l.max_angular, positiveParam(nh, "task_limits/max_angular", l.max_angular));
+  return c;
+}
 
 PivotOffsets pivotParams(const ros::NodeHandle& nh)
 {

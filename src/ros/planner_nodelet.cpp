@@ -73,6 +73,9 @@ private:
     loadOptions(pnh, planner_config);
     world_options_ = loadWorldOptions(world_config);
     options_.pbsto.threads = param(pnh, "threads", options_.pbsto.threads);
+    // config/robot.yaml, loaded into ~: the base controller's limits, which
+    // every rollout applies as the base will.
+    base_ = baseParams(pnh);
     model_ = WorldModel::build(sceneFrom(scene, true), world_options_,
                                scene.scene_file.empty() ? "random scene" : scene.scene_file);
     state_wait_ = positiveParam(pnh, "state_wait", 3.0);
@@ -224,7 +227,7 @@ private:
     {
       // One planner per planning scene, kept across goals: its threads and
       // per-worker mjData are allocated when the scene changes, not per goal.
-      if (!planner_) planner_ = std::make_unique<Pbsto>(model_, options_, target);
+      if (!planner_) planner_ = std::make_unique<Pbsto>(model_, options_, target, base_);
       planner_->setTarget(target);
       const Strategy strategy = goal->strategy == grasp_in_clutter::GraspInClutterGoal::NAIVE_REPLANNING
                                     ? Strategy::kNaiveReplanning
@@ -371,6 +374,7 @@ private:
   std::string frame_;
   PlannerOptions options_;
   std::shared_ptr<const WorldModel> model_;
+  BaseConfig base_;
   std::unique_ptr<Pbsto> planner_;  // for model_; rebuilt when the scene changes
   WorldOptions world_options_;
   std::mutex model_mutex_;  // held by a goal, so the scene changes only between goals

@@ -107,7 +107,7 @@ Micro microBenchmarks(const gic::StudySetup& setup, gic::PlannerOptions options,
   gic::RandomSceneOptions scene;
   scene.other_objects = setup.other_objects;
   const auto model = gic::WorldModel::build(gic::makeRandomScene(0, scene), setup.planning_world);
-  gic::Pbsto planner(model, options, model->targetIndex());
+  gic::Pbsto planner(model, options, model->targetIndex(), setup.base);
   gic::World scratch(model);
   const gic::WorldState x0 = scratch.state();
   gic::World planning(model);  // a planner worker's world: frozen as the planner freezes
@@ -116,6 +116,7 @@ Micro microBenchmarks(const gic::StudySetup& setup, gic::PlannerOptions options,
     planning.enableFreezing(options.pbsto.freeze_margin);
     planning.freezeOutOfReach();
   }
+  if (setup.base) planning.limitCommandsAsTheBase(setup.base->limits, setup.base->mount);
   const gic::Snapshot planning_start = planning.snapshot();
   long long full_steps = 0, full_contacts = 0;
   const auto controls = gic::straightLineControls(*model, x0, model->targetIndex(), options.replan.initial_actions,

@@ -9,6 +9,7 @@
 
 #include "grasp_in_clutter/core/base/base_transform.h"
 #include "grasp_in_clutter/core/base/mocap_frames.h"
+#include "grasp_in_clutter/core/base/robot_config.h"
 #include "grasp_in_clutter/core/base/robotiq_registers.h"
 #include "grasp_in_clutter/ros/conversions.h"
 
@@ -40,6 +41,11 @@ inline GripperInBase mountParam(const ros::NodeHandle& nh)
   m.yaw = param(nh, "gripper_in_base/yaw", 0.0);
   return m;
 }
+
+// gripper_in_base, limits and task_limits (config/robot.yaml): the mount and
+// the Ridgeback's limits under the task's caps, as loadBaseConfig reads the
+// file. The base controller applies them; the planner's rollouts predict them.
+BaseConfig baseParams(const ros::NodeHandle& nh);
 
 // A planar pose {x, y, yaw} under `name`; zero where absent.
 inline PlanarPose2 planarParam(const ros::NodeHandle& nh, const std::string& name)

@@ -97,7 +97,7 @@ void World::setState(const WorldState& state)
   for (int a = std::max(first_act, 3); a < model()->nu; ++a)
     data_->act[a - first_act] = 0.5 * state.robot[kGripperOpening];
   if (frozen_) frozen_->startRollout(data_);
-  if (base_) base_->output = BaseTwist{};
+  followRobotVelocity();
   mj_forward(model(), data_);
 }
 
@@ -123,6 +123,7 @@ void World::setVelocitiesFrom(const WorldState& earlier, const WorldState& now, 
       d[3 + k] = std::isfinite(angular[k]) ? angular[k] : 0.0;
     }
   }
+  followRobotVelocity();
   mj_forward(model(), data_);
 }
 
@@ -161,12 +162,12 @@ void World::restore(const Snapshot& s)
   // mj_step starts exactly where the original did.
   std::copy(s.qpos.begin(), s.qpos.end(), data_->qpos);
   std::copy(s.qacc_warmstart.begin(), s.qacc_warmstart.end(), data_->qacc_warmstart);
+  followRobotVelocity();
 }
 
 void World::enableFreezing(double margin)
 {
   if (noise_beta_ > 0.0) throw std::logic_error("World::enableFreezing: an execution world (noise) does not freeze");
-  if (base_) throw std::logic_error("World::enableFreezing: an execution world (base limits) does not freeze");
   frozen_ = std::make_unique<FrozenObjects>(*model_, margin);
   setState(state());
 }
@@ -186,8 +187,17 @@ void World::setVelocityNoise(double beta, std::uint64_t seed)
 
 void World::limitCommandsAsTheBase(const VelocityLimits& limits, const GripperInBase& mount)
 {
-  if (frozen_) throw std::logic_error("World::limitCommandsAsTheBase: a world that freezes takes commands as they are");
   base_ = BaseLimiter{limits, mount, BaseTwist{}};
+  followRobotVelocity();
+}
+
+void World::followRobotVelocity()
+{
+  if (!base_) return;
+  const mjtNum* v = data_->qvel;
+  const Eigen::Vector3d gripper(v[model_->robotDof(0)], v[model_->robotDof(1)], v[model_->robotDof(2)]);
+  base_->output = gripperToBaseTwist(gripper, data_->qpos[model_->robotQpos(kRobotRotation)] - base_->mount.yaw,
+                                     base_->mount);
 }
 
 Control World::baseLimited(const Control& u)

@@ -30,9 +30,11 @@ void countRollout(const Trajectory& t, PbstoResult& result)
 
 }  // namespace
 
-Pbsto::Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOptions& options, int target)
+Pbsto::Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOptions& options, int target,
+             std::optional<BaseConfig> base)
   : model_(std::move(planning_model)),
     options_(options),
+    base_(std::move(base)),
     cost_(*model_, options.cost, target),
     pool_(options.pbsto.threads),
     samples_(options.pbsto.samples),
@@ -42,6 +44,7 @@ Pbsto::Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOpti
   {
     worlds_.push_back(std::make_unique<World>(model_));
     if (options.pbsto.freeze_margin > 0.0) worlds_.back()->enableFreezing(options.pbsto.freeze_margin);
+    if (base_) worlds_.back()->limitCommandsAsTheBase(base_->limits, base_->mount);
   }
   // The robot's velocity limits (actuator ctrlrange); the opening rate is
   // split over two fingers.

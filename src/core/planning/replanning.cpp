@@ -46,7 +46,7 @@ RunResult guarded(Pbsto& planner, ExecutionWorld& world, const RunHooks& hooks, 
   ExecutionTracker tracker(world, planner, hooks, time_limit > 0.0 ? time_limit : planner.options().replan.time_limit);
   try
   {
-    ActionPredictor predictor(planner.sharedModel(), planner.options().pbsto.freeze_margin);
+    ActionPredictor predictor(planner.sharedModel(), planner.options().pbsto.freeze_margin, planner.base());
     return body(predictor, tracker);
   }
   catch (const std::exception& e)

@@ -42,7 +42,7 @@ RunRecord runExperiment(const RunSpec& spec, const StudySetup& setup, const Plan
   const Scene& planning = worlds.planning;
   const auto& true_model = worlds.execution_model;
   const auto& planning_model = worlds.planning_model;
-  Pbsto planner(planning_model, planner_options, planning_model->targetIndex());
+  Pbsto planner(planning_model, planner_options, planning_model->targetIndex(), setup.base);
   SimExecutionWorld execution(true_model, planning, spec.level.executionVelocityNoise(), spec.scene_seed * 7919 + 1,
                               setup.base);
 

@@ -1,6 +1,7 @@
-// World::limitCommandsAsTheBase: the study's execution world takes the
-// plan's gripper velocities through the base controller's limits
-// (config/robot.yaml), as the robot and the simulated stack do.
+// World::limitCommandsAsTheBase: the study's execution world, and the
+// planner's worlds, take the plan's gripper velocities through the base
+// controller's limits (config/robot.yaml), as the robot and the simulated
+// stack do.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -134,12 +135,39 @@ TEST(BaseLimitedCommands, TheStudysExecutionWorldLimitsWithABase)
   }
 }
 
-// A world that freezes is a planning world: it takes the plan's commands.
-TEST(BaseLimitedCommands, NotInAWorldThatFreezes)
+// The planner's worlds freeze and limit alike (Pbsto's base): a rollout
+// that freezes what it cannot reach moves the robot as the execution world
+// does.
+TEST(BaseLimitedCommands, AWorldThatFreezesLimitsAlike)
 {
-  World world(emptyTable());
-  world.enableFreezing(0.05);
-  EXPECT_THROW(world.limitCommandsAsTheBase(shippedBase().limits, shippedBase().mount), std::logic_error);
+  const auto model = emptyTable();
+  World execution(model), planning(model);
+  planning.enableFreezing(0.03);
+  for (World* w : {&execution, &planning}) w->limitCommandsAsTheBase(shippedBase().limits, shippedBase().mount);
+  planning.freezeOutOfReach();
+  const Control fast_turn(0.4, 0.3, 0.8, 0.0);
+  ASSERT_TRUE(execution.step(fast_turn, 1.0).ok);
+  ASSERT_TRUE(planning.step(fast_turn, 1.0).ok);
+  EXPECT_LT((execution.state().robot - planning.state().robot).norm(), 1e-9);
+  // The base's speed (the gripper's 0.5 m/s and the swing of its 0.8 m
+  // mount) is over 0.5 m/s: the whole twist is slowed.
+  EXPECT_LT(gripperVelocity(planning).z(), 0.5);
+}
+
+// A restored snapshot carries the robot's velocity, and the base goes on from
+// it: a rollout of the action under way does not start it again from rest.
+TEST(BaseLimitedCommands, RestoreGoesOnFromTheRobotsVelocity)
+{
+  const auto model = emptyTable();
+  World world(model);
+  world.limitCommandsAsTheBase(shippedBase().limits, shippedBase().mount);
+  const Control u(0.2, 0.0, 0.0, 0.0);
+  ASSERT_TRUE(world.step(u, 0.5).ok);
+  const Snapshot moving = world.snapshot();
+  ASSERT_TRUE(world.step(Control::Zero(), 0.5).ok);
+  world.restore(moving);
+  ASSERT_TRUE(world.stepPhysics(u, 1).ok);
+  EXPECT_NEAR(world.data()->qvel[model->robotDof(kRobotX)], 0.2, 0.005);
 }
 
 }  // namespace

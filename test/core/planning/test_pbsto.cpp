@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grasp_in_clutter/core/base/robot_config.h"
 #include "grasp_in_clutter/core/planning/pbsto.h"
 #include "grasp_in_clutter/core/planning/straight_line.h"
 #include "grasp_in_clutter/core/scene/random_scene.h"
@@ -194,6 +195,33 @@ TEST(Pbsto, ABrokenRolloutIsDiscarded)
   EXPECT_EQ(b.plan.controls.size(), 2u);
   for (const Control& u : b.plan.controls) EXPECT_TRUE(u.allFinite());
   EXPECT_GT(b.unstable_rollouts, 0);
+}
+
+// Given the robot's base, every rollout moves the robot as the base
+// controller lets it (Pbsto's base, config/robot.yaml): a fast turning
+// plan, which the base slows to 1 rad/s^2 and its speed cap, is predicted
+// where the study's execution world takes it; the planning world without
+// the base predicts it far off.
+TEST(Pbsto, RollsOutThroughTheBase)
+{
+  OffsetScene scene;
+  const BaseConfig base = loadBaseConfig(std::string(GIC_SOURCE_DIR) + "/config/robot.yaml");
+  const std::vector<Control> fast_turn(3, Control(-0.3, -0.4, 0.8, 0.0));
+  World execution(scene.model);
+  execution.limitCommandsAsTheBase(base.limits, base.mount);
+  for (const Control& u : fast_turn) ASSERT_TRUE(execution.step(u, 1.0).ok);
+  const Eigen::Vector3d executed = execution.state().robot.head<3>();
+  for (const bool with_base : {true, false})
+  {
+    Pbsto planner(scene.model, plannerOptions(1), 0, with_base ? std::optional(base) : std::nullopt);
+    const PbstoResult r = planner.optimize(scene.x0, fast_turn, 0, 1);
+    ASSERT_EQ(r.plan.states.size(), 4u);
+    const double off = (r.plan.states.back().robot.head<3>() - executed).norm();
+    if (with_base)
+      EXPECT_LT(off, 1e-3);
+    else
+      EXPECT_GT(off, 0.1);
+  }
 }
 
 // The gripper faces the near (-y) edge with a box between its fingers 5 cm

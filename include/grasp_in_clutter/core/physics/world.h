@@ -84,14 +84,15 @@ public:
   // step. beta = 0 switches the noise off. Not in a world that freezes.
   void setVelocityNoise(double beta, std::uint64_t seed);
 
-  // Ours, the study's execution world: from now on the robot's x, y and
-  // rotation commands go through the base controller's limiter, as on the
-  // robot and in the simulated stack (base_controller): before each physics
-  // step the gripper velocity becomes the base's twist through the mount,
-  // limited in speed and in its change since the last step (limitTwist), and
-  // back. A plan's action then starts with the base's acceleration, not with
-  // a one-step jump. Not in a world that freezes (planning worlds take the
-  // plan's commands as they are).
+  // Ours: from now on the robot's x, y and rotation commands go through the
+  // base controller's limiter, as on the robot and in the simulated stack
+  // (base_controller): before each physics step the gripper velocity becomes
+  // the base's twist through the mount, limited in speed and in its change
+  // since the last step (limitTwist), and back. A plan's action then starts
+  // with the base's acceleration, not with a one-step jump. The study's
+  // execution world and the planner's worlds alike, so that a rollout
+  // predicts the motion the robot makes. The limiter starts from the robot's
+  // velocity whenever a state is set or restored.
   void limitCommandsAsTheBase(const VelocityLimits& limits, const GripperInBase& mount);
 
   // Applies u for `duration` seconds (the paper's Delta_t). Stops early and
@@ -112,6 +113,8 @@ private:
   void setControl(const Control& u);
   // limitCommandsAsTheBase: u with its x, y and rotation limited from the last step's.
   Control baseLimited(const Control& u);
+  // The limiter's last output: the robot's velocity as the base's twist.
+  void followRobotVelocity();
   // physics.servo_force_limit / servo_torque_limit: before each physics step,
   // the x, y and rotation ctrl such that the servo pushes with at most the limit.
   void limitServoEffort(const Control& u);
@@ -128,7 +131,7 @@ private:
   {
     VelocityLimits limits;
     GripperInBase mount;
-    BaseTwist output;  // the last step's, at rest after setState
+    BaseTwist output;  // the last step's; the robot's velocity after setState and restore
   };
   std::optional<BaseLimiter> base_;
 };

@@ -6,7 +6,9 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
+#include "grasp_in_clutter/core/base/robot_config.h"
 #include "grasp_in_clutter/core/physics/world.h"
 
 namespace gic
@@ -15,12 +17,14 @@ namespace gic
 class ActionPredictor
 {
 public:
-  // freeze_margin: pbsto.freeze_margin, so that a prediction is made as
-  // PBSTO's rollouts are (frozen_objects.h).
-  ActionPredictor(std::shared_ptr<const WorldModel> planning_model, double freeze_margin)
+  // freeze_margin and base: pbsto.freeze_margin and the planner's base, so
+  // that a prediction is made as PBSTO's rollouts are (frozen_objects.h).
+  ActionPredictor(std::shared_ptr<const WorldModel> planning_model, double freeze_margin,
+                  const std::optional<BaseConfig>& base = std::nullopt)
     : world_(std::move(planning_model))
   {
     if (freeze_margin > 0.0) world_.enableFreezing(freeze_margin);
+    if (base) world_.limitCommandsAsTheBase(base->limits, base->mount);
   }
 
   // `rest` seconds of u from x, observed at the lead point, with the

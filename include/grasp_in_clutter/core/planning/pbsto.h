@@ -14,9 +14,11 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "grasp_in_clutter/core/base/robot_config.h"
 #include "grasp_in_clutter/core/physics/world.h"
 #include "grasp_in_clutter/core/planning/cost.h"
 #include "grasp_in_clutter/core/planning/grasp_task.h"
@@ -56,7 +58,12 @@ struct PbstoResult
 class Pbsto
 {
 public:
-  Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOptions& options, int target);
+  // base (ours): the base controller's limits the plans will be executed
+  // through (config/robot.yaml), applied in every rollout as the robot
+  // applies them (World::limitCommandsAsTheBase); nullopt: the commands as
+  // they are, the paper's planning world.
+  Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOptions& options, int target,
+        std::optional<BaseConfig> base = std::nullopt);
 
   // Alg. 1. x0: the state to plan from (velocities zero); initial: u_{0:n-1}.
   // alternatives (ours, may be empty): more initial sequences rolled out
@@ -101,6 +108,7 @@ public:
   GraspTask task() const { return {*model_, cost_.target()}; }
   int threads() const { return pool_.size(); }
   const PlannerOptions& options() const { return options_; }
+  const std::optional<BaseConfig>& base() const { return base_; }
 
 private:
   // What one iteration rolls out in its parallel batch.
@@ -130,6 +138,7 @@ private:
 
   std::shared_ptr<const WorldModel> model_;
   PlannerOptions options_;
+  std::optional<BaseConfig> base_;
   CostModel cost_;
   ThreadPool pool_;
   std::vector<std::unique_ptr<World>> worlds_;  // one per worker
