@@ -207,6 +207,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/planning/test_adaptive_lead.cpp
     test/core/planning/test_cost.cpp
     test/core/planning/test_clutter_field.cpp
+    test/core/planning/test_control_walk.cpp
     test/core/planning/test_approach_paths.cpp
     test/core/planning/test_back_off.cpp
     test/core/planning/test_fresh_start.cpp

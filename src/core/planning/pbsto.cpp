@@ -22,6 +22,19 @@ std::uint64_t mix(std::uint64_t x)
   return x ^ (x >> 31);
 }
 
+// The control as the base's speed caps leave it (limitTwist): a command over
+// them is scaled as a whole, as the base controller scales it. The plan then
+// holds what the robot will do, and noise beyond the caps, which no rollout
+// could see, does not stay in a warm start to walk on.
+Control withinBaseSpeed(const Control& u, const WorldState& x, const BaseConfig& base)
+{
+  const double theta = x.robot[kRobotRotation] - base.mount.yaw;
+  const BaseTwist twist = limitTwist(gripperToBaseTwist(u.head<3>(), theta, base.mount), {}, 0.0, base.limits);
+  Control out = u;
+  out.head<3>() = baseTwistToGripper(twist, theta, base.mount);
+  return out;
+}
+
 void countRollout(const Trajectory& t, PbstoResult& result)
 {
   ++result.rollouts;
@@ -96,7 +109,8 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
   };
   for (int t = 0; t < n; ++t)
   {
-    const Control& u = trajectory.controls[t];
+    Control& u = trajectory.controls[t];
+    if (base_) u = withinBaseSpeed(u, trajectory.states[t], *base_);
     const StepResult step = world.step(u, options_.pbsto.control_duration);
     if (!step.ok)  // never chosen
     {

@@ -199,28 +199,33 @@ TEST(Pbsto, ABrokenRolloutIsDiscarded)
 
 // Given the robot's base, every rollout moves the robot as the base
 // controller lets it (Pbsto's base, config/robot.yaml): a fast turning
-// plan, which the base slows to 1 rad/s^2 and its speed cap, is predicted
+// plan, which the base slows to its speed cap and 1 rad/s^2, is predicted
 // where the study's execution world takes it; the planning world without
-// the base predicts it far off.
+// the base predicts it far off. The plan keeps its controls as the cap
+// leaves them, so the robot is sent what the rollout ran.
 TEST(Pbsto, RollsOutThroughTheBase)
 {
   OffsetScene scene;
   const BaseConfig base = loadBaseConfig(std::string(GIC_SOURCE_DIR) + "/config/robot.yaml");
   const std::vector<Control> fast_turn(3, Control(-0.3, -0.4, 0.8, 0.0));
-  World execution(scene.model);
-  execution.limitCommandsAsTheBase(base.limits, base.mount);
-  for (const Control& u : fast_turn) ASSERT_TRUE(execution.step(u, 1.0).ok);
-  const Eigen::Vector3d executed = execution.state().robot.head<3>();
   for (const bool with_base : {true, false})
   {
     Pbsto planner(scene.model, plannerOptions(1), 0, with_base ? std::optional(base) : std::nullopt);
     const PbstoResult r = planner.optimize(scene.x0, fast_turn, 0, 1);
     ASSERT_EQ(r.plan.states.size(), 4u);
-    const double off = (r.plan.states.back().robot.head<3>() - executed).norm();
+    World execution(scene.model);
+    execution.limitCommandsAsTheBase(base.limits, base.mount);
+    for (const Control& u : r.plan.controls) ASSERT_TRUE(execution.step(u, 1.0).ok);
+    const double off = (r.plan.states.back().robot.head<3>() - execution.state().robot.head<3>()).norm();
     if (with_base)
+    {
       EXPECT_LT(off, 1e-3);
+      EXPECT_LT(r.plan.controls[0][kRobotRotation], 0.8);  // slowed as a whole
+    }
     else
+    {
       EXPECT_GT(off, 0.1);
+    }
   }
 }
 
