@@ -15,9 +15,10 @@ gripper_in_base: {x: 0.8, y: 0.0, yaw: 0.0}
 base_link_in_body: {x: -0.25, y: 0.05, yaw: 0.0}
 # The Ridgeback's own limits (ridgeback_control/config/control.yaml).
 limits: {max_linear: 1.1, max_linear_accel: 2.5, max_angular: 2.0, max_angular_accel: 1.0}
-# The task's caps, below the hardware's: reaching into clutter needs no more
-# (the planner's controls stay under 0.3 m/s and 0.5 rad/s). When either
-# bites, the whole twist is scaled, so the gripper keeps its path.
+# The task's caps, below the hardware's: reaching into clutter needs no more.
+# When either bites, the whole twist is scaled, so the gripper keeps its path.
+# The planner's rollouts apply these limits as the base does, so its plans
+# stay within them.
 task_limits: {max_linear: 0.5, max_angular: 1.0}
 cmd_timeout: 0.25   # s: zero twist when no command came for this long (as the Ridgeback's controller)
 # The pose the UR5 holds the gripper in (arm_monitor): /joint_states must stay

@@ -41,6 +41,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -182,10 +183,11 @@ struct Runs
 
 // nudge [m]: every object's start moved by this along x first, for the
 // chaos of the pushes themselves: how far a micrometre grows by a plan's end.
-double predictionGap(const std::shared_ptr<const gic::WorldModel>& model, const gic::Trajectory& plan,
-                     double nudge = 0.0)
+double predictionGap(const std::shared_ptr<const gic::WorldModel>& model, const std::optional<gic::BaseConfig>& base,
+                     const gic::Trajectory& plan, double nudge = 0.0)
 {
   gic::World full(model);
+  if (base) full.limitCommandsAsTheBase(base->limits, base->mount);  // as the rollouts did
   gic::WorldState start = plan.states.front();
   for (gic::ObjectPose& o : start.objects) o.position.x() += nudge;
   full.setState(start);
@@ -216,7 +218,8 @@ Runs orRuns(const gic::StudySetup& setup, const gic::PlannerOptions& options, in
     const auto planning_model = gic::buildStudyWorlds(spec, setup).planning_model;
     for (const gic::Trajectory& t : plans)
     {
-      const double gap = predictionGap(planning_model, t), chaos = predictionGap(planning_model, t, 1e-6);
+      const double gap = predictionGap(planning_model, setup.base, t),
+                   chaos = predictionGap(planning_model, setup.base, t, 1e-6);
       if (gap >= 0.0 && chaos >= 0.0)
       {
         out.prediction_gap.push_back(gap);
