@@ -74,19 +74,27 @@ void Pbsto::setTarget(int target)
   cost_.setTarget(target);
 }
 
-// Lines 4-5: u_k = u + noise, noise ~ N(0, nu) per component, within the
-// actuators' limits.
+// Lines 4-5: u_k ~ N(u, nu), within the actuators' limits. The paper leaves
+// the noise's correlation over time open. Ours: the translation's noise is
+// drawn for every action, the turn's once per sample and added to every
+// action. A turn rate that jumps from one action to the next makes the base
+// ramp at 1 rad/s^2 each time (Pbsto's base), and such plans end off the pose
+// they aimed for; one offset per sample still explores turning one way or
+// the other (docs/notebook/rollouts_through_the_base.md).
 void Pbsto::addNoise(const std::vector<Control>& mean, std::uint64_t seed, int iteration, int sample,
                      std::vector<Control>& out) const
 {
   Rng rng(mix(seed ^ mix(static_cast<std::uint64_t>(iteration) << 20 ^ sample)));
   const Control stddev = options_.pbsto.sampling_stddev * Control(PlannerConstants::kNoiseScale[0], PlannerConstants::kNoiseScale[1],
                                                                   PlannerConstants::kNoiseScale[2], PlannerConstants::kNoiseScale[3]);
+  const double turn = stddev[kRobotRotation] > 0.0 ? rng.gaussian(0.0, stddev[kRobotRotation]) : 0.0;
   out.resize(mean.size());
   for (size_t t = 0; t < mean.size(); ++t)
     for (int j = 0; j < 4; ++j)
-      out[t][j] = std::clamp(mean[t][j] + (stddev[j] > 0.0 ? rng.gaussian(0.0, stddev[j]) : 0.0), control_min_[j],
-                             control_max_[j]);
+    {
+      const double noise = j == kRobotRotation ? turn : stddev[j] > 0.0 ? rng.gaussian(0.0, stddev[j]) : 0.0;
+      out[t][j] = std::clamp(mean[t][j] + noise, control_min_[j], control_max_[j]);
+    }
 }
 
 bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory, bool cut_at_threshold) const

@@ -197,6 +197,36 @@ TEST(Pbsto, ABrokenRolloutIsDiscarded)
   EXPECT_GT(b.unstable_rollouts, 0);
 }
 
+// Line 5's noise (ours, Pbsto::addNoise): each sample turns by one offset
+// over its whole sequence, while its translation is perturbed action by
+// action, so that a sample's turn rate never jumps between its actions.
+TEST(Pbsto, ASampleTurnsByOneOffsetAndTranslatesByActionNoise)
+{
+  OffsetScene scene;
+  PlannerOptions o = plannerOptions(1);
+  o.pbsto.cost_threshold = -1.0;  // nothing is cut short
+  Pbsto planner(scene.model, o, 0);
+  int changed = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed)
+  {
+    const PbstoResult r = planner.optimize(scene.x0, scene.controls, 1, seed);
+    ASSERT_EQ(r.plan.controls.size(), scene.controls.size());
+    const Control first = r.plan.controls[0] - scene.controls[0];
+    if (first.head<3>().norm() == 0.0) continue;  // line 1's sequence stayed
+    ++changed;
+    double turn_spread = 0.0, translation_spread = 0.0;
+    for (size_t t = 1; t < r.plan.controls.size(); ++t)
+    {
+      const Control d = r.plan.controls[t] - scene.controls[t];
+      turn_spread = std::max(turn_spread, std::abs(d[kRobotRotation] - first[kRobotRotation]));
+      translation_spread = std::max(translation_spread, (d.head<2>() - first.head<2>()).norm());
+    }
+    EXPECT_LT(turn_spread, 1e-12) << seed;
+    EXPECT_GT(translation_spread, 1e-3) << seed;
+  }
+  EXPECT_GT(changed, 0);
+}
+
 // Given the robot's base, every rollout moves the robot as the base
 // controller lets it (Pbsto's base, config/robot.yaml): a fast turning
 // plan, which the base slows to its speed cap and 1 rad/s^2, is predicted
