@@ -40,4 +40,11 @@ BaseTwist limitTwist(const BaseTwist& command, const BaseTwist& previous, double
   return out;
 }
 
+Eigen::Vector3d limitGripperVelocity(const Eigen::Vector3d& wanted, double base_theta, const GripperInBase& mount,
+                                     const VelocityLimits& limits, BaseTwist& twist, double dt)
+{
+  twist = limitTwist(gripperToBaseTwist(wanted, base_theta, mount), twist, dt, limits);
+  return baseTwistToGripper(twist, base_theta, mount);
+}
+
 }  // namespace gic

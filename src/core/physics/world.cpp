@@ -203,10 +203,9 @@ void World::followRobotVelocity()
 Control World::baseLimited(const Control& u)
 {
   const double base_theta = data_->qpos[model_->robotQpos(kRobotRotation)] - base_->mount.yaw;
-  const BaseTwist wanted = gripperToBaseTwist(u.head<3>(), base_theta, base_->mount);
-  base_->output = limitTwist(wanted, base_->output, model()->opt.timestep, base_->limits);
   Control limited = u;
-  limited.head<3>() = baseTwistToGripper(base_->output, base_theta, base_->mount);
+  limited.head<3>() = limitGripperVelocity(u.head<3>(), base_theta, base_->mount, base_->limits, base_->output,
+                                           model()->opt.timestep);
   return limited;
 }
 

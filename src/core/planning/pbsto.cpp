@@ -28,10 +28,10 @@ std::uint64_t mix(std::uint64_t x)
 // could see, does not stay in a warm start to walk on.
 Control withinBaseSpeed(const Control& u, const WorldState& x, const BaseConfig& base)
 {
-  const double theta = x.robot[kRobotRotation] - base.mount.yaw;
-  const BaseTwist twist = limitTwist(gripperToBaseTwist(u.head<3>(), theta, base.mount), {}, 0.0, base.limits);
+  BaseTwist twist;
   Control out = u;
-  out.head<3>() = baseTwistToGripper(twist, theta, base.mount);
+  out.head<3>() =
+      limitGripperVelocity(u.head<3>(), x.robot[kRobotRotation] - base.mount.yaw, base.mount, base.limits, twist, 0.0);
   return out;
 }
 

@@ -105,5 +105,24 @@ TEST(VelocityLimiter, ClampsAcceleration)
   EXPECT_NEAR(flip.vx, 1.0 - 0.05, 1e-12);
 }
 
+// The gripper velocity the base makes: a turn in place swings the base at
+// 0.8 m/s per rad/s, so 1 rad/s asks 0.81 m/s of a base capped at 0.5 and
+// the gripper gets the turn scaled by 0.5 / 0.81, not a shifted path.
+TEST(VelocityLimiter, TheGripperGetsTheLimitedTwistThroughTheMount)
+{
+  VelocityLimits limits;
+  limits.max_linear = 0.5;
+  BaseTwist twist;
+  const Eigen::Vector3d turn(0.0, 0.0, 1.0);
+  const Eigen::Vector3d got = limitGripperVelocity(turn, 0.4, kMount, limits, twist, 0.0);
+  const double s = 0.5 / std::hypot(0.8, 0.1);
+  EXPECT_TRUE(got.isApprox(s * turn, 1e-12)) << got.transpose();
+  EXPECT_NEAR(std::hypot(twist.vx, twist.vy), 0.5, 1e-12);
+  // With dt the change from `twist` is limited too, and `twist` moves on.
+  const Eigen::Vector3d back = limitGripperVelocity(-turn, 0.4, kMount, limits, twist, 0.02);
+  EXPECT_NEAR(back.z(), s - 1.0 * 0.02, 1e-12);
+  EXPECT_NEAR(twist.wz, back.z(), 1e-12);
+}
+
 }  // namespace
 }  // namespace gic

@@ -21,4 +21,11 @@ struct VelocityLimits
 // The limited command, given the previous output and the time since it.
 BaseTwist limitTwist(const BaseTwist& command, const BaseTwist& previous, double dt, const VelocityLimits& limits);
 
+// What the base makes of a wanted gripper velocity (table frame) while it
+// heads base_theta: the twist it needs through the mount, limited from
+// `twist` over dt (dt 0: the speed caps only), and the gripper velocity that
+// limited twist gives. `twist` becomes the limited twist.
+Eigen::Vector3d limitGripperVelocity(const Eigen::Vector3d& wanted, double base_theta, const GripperInBase& mount,
+                                     const VelocityLimits& limits, BaseTwist& twist, double dt);
+
 }  // namespace gic
