@@ -5,7 +5,7 @@
 # (scripts/run_ablation.py; docs/notebook/levers.md says what each buys).
 cost:
   w_clear: 0             # clutter between the fingers at x_n
-  w_target: 0            # the target pushed over a rollout
+  w_target: 0            # the target pushed toward the edge over a rollout
   w_detour: 0            # c_g's distance round the clutter
 approach:
   angles_deg: []         # approach paths beside the straight line

@@ -1,5 +1,6 @@
 #include "grasp_in_clutter/core/planning/cost.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gic
@@ -15,7 +16,9 @@ CostModel::CostModel(const WorldModel& model, const CostWeights& weights, int ta
     weights_(weights),
     target_(target),
     safe_half_x_(0.5 * model.scene().table.size_x - weights.safe_zone_margin),
-    safe_half_y_(0.5 * model.scene().table.size_y - weights.safe_zone_margin)
+    safe_half_y_(0.5 * model.scene().table.size_y - weights.safe_zone_margin),
+    half_x_(0.5 * model.scene().table.size_x),
+    half_y_(0.5 * model.scene().table.size_y)
 {
 }
 
@@ -50,6 +53,11 @@ double CostModel::disturbance(const WorldState& x_t, const WorldState& x_next) c
   for (size_t i = 0; i < x_t.objects.size(); ++i)
     if (static_cast<int>(i) != target_) sum += (x_next.objects[i].position - x_t.objects[i].position).squaredNorm();
   return sum;
+}
+
+double CostModel::edgeDistance(const Eigen::Vector3d& p) const
+{
+  return std::min(half_x_ - std::abs(p.x()), half_y_ - std::abs(p.y()));
 }
 
 bool CostModel::inSafeZone(const Eigen::Vector3d& p) const
@@ -91,8 +99,11 @@ double CostModel::planningTerminal(const WorldState& x_0, const WorldState& x_fi
   }
   if (weights_.w_clear > 0.0) cost += weights_.w_clear * model_.clutterBetweenFingers(x_final, target_);
   if (weights_.w_target > 0.0)
-    cost += weights_.w_target *
-            (x_final.objects[target_].position.head<2>() - x_0.objects[target_].position.head<2>()).squaredNorm();
+  {
+    const double toward_edge =
+        edgeDistance(x_0.objects[target_].position) - edgeDistance(x_final.objects[target_].position);
+    if (toward_edge > 0.0) cost += weights_.w_target * toward_edge * toward_edge;
+  }
   return cost;
 }
 

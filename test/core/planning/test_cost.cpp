@@ -260,6 +260,48 @@ TEST(PlannerSettings, AtMostFortyAndTheDocsTableIsTheTable)
   }
 }
 
+// w_target charges only the part of a push that brings the target nearer
+// the table's nearest edge: along the edge, or away from it, is free.
+TEST_F(CostTest, TheTargetTermChargesOnlyAPushTowardTheEdge)
+{
+  CostWeights w = weights_;
+  w.w_clear = 0.0;
+  w.w_detour = 0.0;
+  const CostModel cost(*model_, w, 0);
+  WorldState start = x_;
+  start.objects[0].position.head<2>() << 0.0, 0.2;  // 10 cm from the +y edge
+  const auto charged = [&](double x, double y)
+  {
+    WorldState end = start;
+    end.objects[0].position.head<2>() << x, y;
+    return cost.planningTerminal(start, end) - cost.terminal(end);
+  };
+  EXPECT_NEAR(charged(0.05, 0.2), 0.0, 1e-9);  // along the edge
+  EXPECT_NEAR(charged(0.0, 0.15), 0.0, 1e-9);  // away from it
+  EXPECT_NEAR(charged(0.0, 0.23), w.w_target * 0.03 * 0.03, 1e-6);
+  EXPECT_NEAR(charged(0.04, 0.23), w.w_target * 0.03 * 0.03, 1e-6);  // only the part toward it
+}
+
+// As shipped, a plan that ends at the goal but has pushed the target 3 cm
+// toward the edge does not count as reaching it; 1 cm (the fingers
+// centring it) does.
+TEST_F(CostTest, AsShippedAPlanPushingTheTargetThreeCentimetresTowardTheEdgeMissesTheGoal)
+{
+  const PlannerOptions shipped;
+  CostWeights w = shipped.cost;
+  w.w_detour = 0.0;
+  const CostModel cost(*model_, w, 0);
+  const auto pushed = [&](double d)
+  {
+    WorldState end = x_;
+    end.objects[0].position.y() += d;
+    end.robot[kRobotY] += d;  // the grasp point still on the target
+    return cost.planningTerminal(x_, end);
+  };
+  EXPECT_GT(pushed(0.03), shipped.pbsto.cost_threshold);
+  EXPECT_LT(pushed(0.01), shipped.pbsto.cost_threshold);
+}
+
 // config/planner_paper.yaml switches off every lever of ours and nothing
 // else: each lever's setting is off, and every other setting is the shipped one.
 TEST(PlannerOptionsFile, PaperConfigSwitchesOffEveryLeverAndNothingElse)

@@ -73,8 +73,9 @@ inline SettingRange turnedDegrees() { return {-90.0, 90.0, true, true, false}; }
     "ours: the safe zone is the table shrunk by this on every side [m]")                                         \
   X(cost, kNumber, double, w_clear, 100000.0, nonNegative(),                                                      \
     "ours (lever): other objects between the fingers at x_n [1/m^2]; 0: the paper's cost")                       \
-  X(cost, kNumber, double, w_target, 10000.0, nonNegative(),                                                      \
-    "ours (lever): the target's squared displacement over a rollout [1/m^2]; 0: the paper's cost")              \
+  X(cost, kNumber, double, w_target, 1000000.0, nonNegative(),                                                    \
+    "ours (lever): the target pushed toward the table's nearest edge over a rollout, squared [1/m^2]; "         \
+    "0: the paper's cost")                                                                                        \
   X(cost, kNumber, double, w_detour, 3.0, nonNegative(),                                                          \
     "ours (lever): c_g's distance goes round clutter, each metre crossed costing this many more; 0: the paper's")
 
