@@ -18,6 +18,9 @@ fill() {  # a workspace's src/: this package and the driver's, as siblings
 }
 
 ws="$base/catkin_make"
+# In full each time: a workspace another tree built could be newer than this
+# tree's CMakeLists.txt, and catkin_make would then not configure again.
+rm -rf "$ws/build" "$ws/devel"
 fill "$ws"
 (cd "$ws" && catkin_make -j2 -DCMAKE_BUILD_TYPE=Release > "$ws/catkin_make.log" 2>&1) ||
   { tail -40 "$ws/catkin_make.log"; exit 1; }
@@ -41,6 +44,7 @@ grep -q "the Robotiq adapter is built" "$ws/catkin_make.log" ||
 )
 
 ws="$base/catkin_build"
+rm -rf "$ws/build" "$ws/devel" "$ws/logs"
 fill "$ws"
 (cd "$ws" && catkin init > /dev/null && catkin config --cmake-args -DCMAKE_BUILD_TYPE=Release > /dev/null &&
   catkin build --no-status --no-notify -p 1 --make-args cmake_check_build_system > "$ws/build.log" 2>&1) ||
