@@ -74,6 +74,7 @@ add_library(grasp_in_clutter_core
   src/core/planning/action_runner.cpp
   src/core/planning/grasp_attempts.cpp
   src/core/planning/pbsto.cpp
+  src/core/planning/size_growth.cpp
   src/core/planning/planner_options.cpp
   src/core/planning/replanning.cpp
   src/core/planning/online_replanning.cpp
@@ -208,6 +209,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/planning/test_cost.cpp
     test/core/planning/test_clutter_field.cpp
     test/core/planning/test_control_walk.cpp
+    test/core/planning/test_size_growth.cpp
     test/core/planning/test_approach_paths.cpp
     test/core/planning/test_back_off.cpp
     test/core/planning/test_fresh_start.cpp

@@ -5,7 +5,6 @@
 # (scripts/run_ablation.py; docs/notebook/levers.md says what each buys).
 cost:
   w_clear: 0             # clutter between the fingers at x_n
-  w_target: 0            # the target pushed toward the edge over a rollout
   w_detour: 0            # c_g's distance round the clutter
 approach:
   angles_deg: []         # approach paths beside the straight line
@@ -21,3 +20,4 @@ pbsto:
 replan:
   fresh_line: false      # a fresh straight line beside line 11's warm start
   grasp_attempts: 1      # closings before NOT_HELD
+  size_growth: 0         # the planning world's sizes learnt from the actions

@@ -33,7 +33,7 @@ VARIANTS = [
      {"feasibility.reject_unsafe": True}),
     ("weighted", "cost-weighted mean update", {"pbsto.update": "weighted"}),
     ("w_clear", "planning term: clutter between the fingers", {"cost.w_clear": 1.0e5}),
-    ("w_target", "planning term: target displacement", {"cost.w_target": 1.0e4}),
+    ("sizes", "planning sizes grown from the actions", {"replan.size_growth": 0.02}),
     ("attempts", "2 grasp attempts", {"replan.grasp_attempts": 2}),
     ("approach", "approach paths from 4 other sides beside the straight line",
      {"approach.angles_deg": [-30, 30, -60, 60]}),

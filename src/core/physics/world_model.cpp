@@ -80,6 +80,49 @@ std::shared_ptr<const WorldModel> WorldModel::build(const Scene& scene, const Wo
   return world;
 }
 
+std::shared_ptr<const WorldModel> WorldModel::resized(int object, const ObjectSpec& spec) const
+{
+  std::shared_ptr<WorldModel> world(new WorldModel());
+  world->scene_ = scene_;
+  ObjectSpec& o = world->scene_.objects[object];
+  o.extent_x = spec.extent_x, o.extent_y = spec.extent_y, o.radius = spec.radius;
+  world->options_ = options_;
+  world->gripper_ = gripper_;
+  world->target_index_ = target_index_;
+  world->objects_ = objects_;
+  std::copy(std::begin(robot_qpos_), std::end(robot_qpos_), world->robot_qpos_);
+  std::copy(std::begin(robot_dof_), std::end(robot_dof_), world->robot_dof_);
+  std::copy(std::begin(finger_geoms_), std::end(finger_geoms_), world->finger_geoms_);
+  world->model_ = mj_copyModel(nullptr, model_);
+  mjModel* m = world->model_;
+  const ObjectAddress& a = objects_[object];
+  mjtNum* size = m->geom_size + 3 * a.geom;
+  mjtNum* inertia = m->body_inertia + 3 * a.body;
+  const double mass = m->body_mass[a.body];
+  if (o.shape == Shape::kBox)
+  {
+    size[0] = 0.5 * o.extent_x, size[1] = 0.5 * o.extent_y;
+    const double x = o.extent_x, y = o.extent_y, z = o.height;
+    inertia[0] = mass * (y * y + z * z) / 12.0, inertia[1] = mass * (x * x + z * z) / 12.0;
+    inertia[2] = mass * (x * x + y * y) / 12.0;
+  }
+  else
+  {
+    size[0] = o.radius;
+    const double r = o.radius, h = o.height;
+    inertia[0] = inertia[1] = mass * (3.0 * r * r + h * h) / 12.0;
+    inertia[2] = 0.5 * mass * r * r;
+  }
+  m->geom_rbound[a.geom] = o.shape == Shape::kBox ? std::sqrt(size[0] * size[0] + size[1] * size[1] + size[2] * size[2])
+                                                  : std::sqrt(size[0] * size[0] + size[1] * size[1]);
+  // The constants the compiler derives from the inertias (dof_invweight0 and
+  // the like, which scale the contacts' softness).
+  mjData* d = mj_makeData(m);
+  mj_setConst(m, d);
+  mj_deleteData(d);
+  return world;
+}
+
 WorldModel::~WorldModel()
 {
   mj_deleteModel(model_);

@@ -9,13 +9,10 @@ namespace gic
 namespace
 {
 constexpr double kMaxEdgeExponent = 100.0;  // e^100 ~ 1e43
-// w_target sees the target's distance from the edge only up to this many
-// safe-zone margins: a push that leaves it farther from every edge is free.
-constexpr double kTargetEdgeBandMargins = 2.0;
 }  // namespace
 
 CostModel::CostModel(const WorldModel& model, const CostWeights& weights, int target)
-  : model_(model),
+  : model_(&model),
     weights_(weights),
     target_(target),
     half_x_(0.5 * model.scene().table.size_x),
@@ -26,7 +23,7 @@ CostModel::CostModel(const WorldModel& model, const CostWeights& weights, int ta
 Eigen::Vector2d CostModel::graspPoint(const WorldState& x) const
 {
   const double theta = x.robot[kRobotRotation];
-  const double reach = model_.gripper().grasp_point;
+  const double reach = model_->gripper().grasp_point;
   return {x.robot[kRobotX] + reach * std::cos(theta), x.robot[kRobotY] + reach * std::sin(theta)};
 }
 
@@ -87,10 +84,10 @@ double CostModel::acceleration(const Control& u_previous, const Control& u)
 
 void CostModel::observeClutter(const WorldState& x_0)
 {
-  if (weights_.w_detour > 0.0) field_.build(model_, x_0, target_, weights_.w_detour);
+  if (weights_.w_detour > 0.0) field_.build(*model_, x_0, target_, weights_.w_detour);
 }
 
-double CostModel::planningTerminal(const WorldState& x_0, const WorldState& x_final) const
+double CostModel::planningTerminal(const WorldState& x_final) const
 {
   double cost = terminal(x_final);
   if (field_.built())
@@ -98,14 +95,7 @@ double CostModel::planningTerminal(const WorldState& x_0, const WorldState& x_fi
     const double d = goalDistance(x_final), detour = field_.detour(graspPoint(x_final));
     cost += weights_.w_g * detour * (2.0 * d + detour);  // w_g ((d + detour)^2 - d^2)
   }
-  if (weights_.w_clear > 0.0) cost += weights_.w_clear * model_.clutterBetweenFingers(x_final, target_);
-  if (weights_.w_target > 0.0)
-  {
-    const double band = kTargetEdgeBandMargins * weights_.safe_zone_margin;
-    const double toward_edge = std::min(edgeDistance(x_0.objects[target_].position), band) -
-                               std::min(edgeDistance(x_final.objects[target_].position), band);
-    if (toward_edge > 0.0) cost += weights_.w_target * toward_edge * toward_edge;
-  }
+  if (weights_.w_clear > 0.0) cost += weights_.w_clear * model_->clutterBetweenFingers(x_final, target_);
   return cost;
 }
 

@@ -8,6 +8,7 @@
 #include "grasp_in_clutter/core/planning/executors.h"
 #include "grasp_in_clutter/core/planning/or_run.h"
 #include "grasp_in_clutter/core/planning/schedule.h"
+#include "grasp_in_clutter/core/planning/size_growth.h"
 #include "grasp_in_clutter/core/planning/state_deviation.h"
 
 namespace gic
@@ -24,6 +25,9 @@ public:
       tracker_(tracker),
       schedule_(planner.options().replan.overlap ? overlappedSchedule() : blockingSchedule())
   {
+    const ReplanOptions& r = planner.options().replan;
+    if (r.size_growth > 0.0 && !r.overlap)
+      growth_.emplace(planner.sharedModel(), planner.options().pbsto.freeze_margin, planner.base(), r.size_growth);
   }
 
   RunResult run()
@@ -45,6 +49,7 @@ public:
       }
       ScheduledAction action;
       if (auto end = executeNextAction(action)) return tracker_.finish(*end, "");  // lines 4-7
+      learnSizes();                                                                // ours
       if (tracker_.targetInPregrasp()) continue;                                   // grasped at the top of the loop
       if (auto end = replanIfNeeded(action)) return tracker_.finish(*end, "");     // lines 8-14
     }
@@ -78,7 +83,21 @@ private:
       p.controls.front() = run_.straightStep(tracker_.actions().current());
     }
     tracker_.report(Phase::kExecuting, p.cost, 0.0);
+    if (growth_) started_ = {tracker_.actions().current(), p.controls.front()};
     return schedule_->executeNextAction(run_, action);
+  }
+
+  // Ours (replan.size_growth): the planning world learns from the action
+  // just run, and plans on what it learnt from the next re-plan on.
+  void learnSizes()
+  {
+    if (!growth_) return;
+    const WorldState& after = tracker_.actions().current();
+    const SizeGrowth::Update grown = tracker_.planning().modelUpdate(
+        [&] { return growth_->observe(started_.before, started_.u, run_.o.pbsto.control_duration, after); });
+    if (!grown.model) return;
+    run_.planner.setModel(grown.model);
+    run_.predictor.setModel(grown.model);
   }
 
   // Lines 8-14 on the state just observed (line 7).
@@ -131,6 +150,12 @@ private:
 
   OrRun run_;
   ExecutionTracker& tracker_;
+  std::optional<SizeGrowth> growth_;  // replan.size_growth, blocking only
+  struct Started
+  {
+    WorldState before;
+    Control u = Control::Zero();
+  } started_;  // the action under way: where it began, its control
   std::unique_ptr<Schedule> schedule_;
   int missed_in_a_row_ = 0;  // overlapped predictions in a row that did not hold
 };

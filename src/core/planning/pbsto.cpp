@@ -53,18 +53,33 @@ Pbsto::Pbsto(std::shared_ptr<const WorldModel> planning_model, const PlannerOpti
     samples_(options.pbsto.samples),
     cut_(options.pbsto.samples, 0)
 {
-  for (int w = 0; w < pool_.size(); ++w)
-  {
-    worlds_.push_back(std::make_unique<World>(model_));
-    if (options.pbsto.freeze_margin > 0.0) worlds_.back()->enableFreezing(options.pbsto.freeze_margin);
-    if (base_) worlds_.back()->limitCommandsAsTheBase(base_->limits, base_->mount);
-  }
+  makeWorlds();
   // The robot's velocity limits (actuator ctrlrange); the opening rate is
   // split over two fingers.
   const mjtNum* range = model_->model()->actuator_ctrlrange;
   for (int j = 0; j < 3; ++j) control_min_[j] = range[2 * j], control_max_[j] = range[2 * j + 1];
   control_min_[3] = 2.0 * range[6];
   control_max_[3] = 2.0 * range[7];
+}
+
+void Pbsto::makeWorlds()
+{
+  worlds_.clear();
+  for (int w = 0; w < pool_.size(); ++w)
+  {
+    worlds_.push_back(std::make_unique<World>(model_));
+    if (options_.pbsto.freeze_margin > 0.0) worlds_.back()->enableFreezing(options_.pbsto.freeze_margin);
+    if (base_) worlds_.back()->limitCommandsAsTheBase(base_->limits, base_->mount);
+  }
+}
+
+void Pbsto::setModel(std::shared_ptr<const WorldModel> model)
+{
+  if (!model || model->objectCount() != model_->objectCount())
+    throw std::invalid_argument("a new planning world must have the same objects");
+  model_ = std::move(model);
+  cost_.setModel(*model_);
+  makeWorlds();
 }
 
 void Pbsto::setTarget(int target)
@@ -136,7 +151,7 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
     }
     running += cost_.step(previous, u, trajectory.states[t], trajectory.states[t + 1]);
     previous = u;
-    const double total = running + cost_.planningTerminal(trajectory.states[0], trajectory.states[t + 1]);
+    const double total = running + cost_.planningTerminal(trajectory.states[t + 1]);
     if (cut_at_threshold && t + 1 >= options_.pbsto.min_steps && t + 1 < n &&
         reachesGoal(trajectory.states[t + 1], total))
     {
@@ -145,7 +160,7 @@ bool Pbsto::rollout(World& world, const Snapshot& start, Trajectory& trajectory,
     }
     if (t == n - 1) trajectory.cost = total;
   }
-  if (n == 0) trajectory.cost = cost_.planningTerminal(trajectory.states[0], trajectory.states[0]);
+  if (n == 0) trajectory.cost = cost_.planningTerminal(trajectory.states[0]);
   return false;
 }
 

@@ -221,5 +221,40 @@ TEST(World, NonFiniteControlIsRefused)
   EXPECT_EQ(world.time(), 0.0);
 }
 
+// A resized copy is the model the compiler makes of the resized scene: the
+// geom's size, its bounding sphere and the body's inertia, box and cylinder.
+TEST(WorldModelResized, IsTheCompiledModelOfTheResizedScene)
+{
+  Scene s;
+  ObjectSpec tall = test::box("object_1", 0.1, 0.1, 0.3, 0.04);
+  tall.extent_y = 0.06;
+  tall.height = 0.09;
+  s.objects = {test::cylinder("target", 0.0, 0.0), tall};
+  const auto model = WorldModel::build(s, test::worldOptions());
+  Scene bigger = s;
+  bigger.objects[0].radius = 0.045;
+  bigger.objects[1].extent_x = 0.055;
+  bigger.objects[1].extent_y = 0.035;
+  const auto compiled = WorldModel::build(bigger, test::worldOptions());
+  const auto resized = model->resized(0, bigger.objects[0])->resized(1, bigger.objects[1]);
+  const mjModel* a = compiled->model();
+  const mjModel* b = resized->model();
+  for (int i = 0; i < 2; ++i)
+  {
+    const auto& o = resized->objectAddress(i);
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(b->geom_size[3 * o.geom + k], a->geom_size[3 * o.geom + k], 1e-12) << i << " size " << k;
+      EXPECT_NEAR(b->body_inertia[3 * o.body + k], a->body_inertia[3 * o.body + k], 1e-9) << i << " inertia " << k;
+    }
+    EXPECT_NEAR(b->geom_rbound[o.geom], a->geom_rbound[o.geom], 1e-12) << i;
+    for (int k = 0; k < 2; ++k) EXPECT_NEAR(b->body_invweight0[2 * o.body + k], a->body_invweight0[2 * o.body + k], 1e-9) << i;
+    for (int k = 0; k < 6; ++k) EXPECT_NEAR(b->dof_invweight0[o.dof + k], a->dof_invweight0[o.dof + k], 1e-9) << i;
+    EXPECT_EQ(resized->scene().objects[i].radius, bigger.objects[i].radius);
+    EXPECT_EQ(resized->scene().objects[i].extent_x, bigger.objects[i].extent_x);
+  }
+  EXPECT_EQ(model->scene().objects[0].radius, s.objects[0].radius);  // the original is unchanged
+}
+
 }  // namespace
 }  // namespace gic

@@ -52,7 +52,7 @@ TEST(ClutterField, PlanningTerminalChargesTheDetour)
 {
   const auto model = WorldModel::build(wallBeforeTheTarget(), test::worldOptions());
   CostWeights w;
-  w.w_clear = w.w_target = 0.0;
+  w.w_clear = 0.0;
   CostModel cost(*model, w, 0);
   const WorldState x0 = model->initialState();
   const double reach = model->gripper().grasp_point;
@@ -61,15 +61,15 @@ TEST(ClutterField, PlanningTerminalChargesTheDetour)
   beside.robot << 0.3 + reach, 0.15, M_PI, 0.12;       // 0.3 m to its side, facing it, nothing between
   EXPECT_NEAR(cost.terminal(behind), cost.terminal(beside), 1e-6);
 
-  EXPECT_EQ(cost.planningTerminal(x0, behind), cost.terminal(behind));  // no field observed yet
+  EXPECT_EQ(cost.planningTerminal(behind), cost.terminal(behind));  // no field observed yet
   CostWeights paper = w;
   paper.w_detour = 0.0;  // the paper's c_g: no field
   CostModel straight(*model, paper, 0);
   straight.observeClutter(x0);
-  EXPECT_EQ(straight.planningTerminal(x0, behind), straight.terminal(behind));
+  EXPECT_EQ(straight.planningTerminal(behind), straight.terminal(behind));
   cost.observeClutter(x0);
-  EXPECT_NEAR(cost.planningTerminal(x0, beside), cost.terminal(beside), 1e-6);
-  EXPECT_GT(cost.planningTerminal(x0, behind), cost.terminal(behind) + w.w_g * 0.1 * 0.1);
+  EXPECT_NEAR(cost.planningTerminal(beside), cost.terminal(beside), 1e-6);
+  EXPECT_GT(cost.planningTerminal(behind), cost.terminal(behind) + w.w_g * 0.1 * 0.1);
 }
 
 }  // namespace

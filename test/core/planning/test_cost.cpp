@@ -38,32 +38,23 @@ TEST_F(CostTest, GoalIsZeroWithTheTargetAtTheGraspPoint)
   EXPECT_NEAR(cost.terminal(x_), 0.0, 1e-16);
 }
 
-// Our two planning terms, each off at weight 0 (the paper's cost) and
-// counted as documented when on.
-TEST_F(CostTest, PlanningTerminalAddsClutterAndTargetDrift)
+// Our planning term for the fingers, off at weight 0 (the paper's cost)
+// and counted as documented when on.
+TEST_F(CostTest, PlanningTerminalAddsTheClutterBetweenTheFingers)
 {
-  WorldState moved = x_;
-  moved.objects[0].position.x() += 0.25;  // the target pushed from the middle to 5 cm from the edge
-  CostWeights w = weights_;
-  w.w_clear = w.w_target = 0.0;
-  const CostModel paper(*model_, w, 0);
-  EXPECT_EQ(paper.planningTerminal(x_, moved), paper.terminal(moved));
-
-  w.w_target = 10000.0;
-  const CostModel drift(*model_, w, 0);
-  // Charged from 2 margins (10 cm) from the edge on: 5 cm of it.
-  EXPECT_NEAR(drift.planningTerminal(x_, moved) - drift.terminal(moved), 10000.0 * 0.05 * 0.05, 1e-9);
-  EXPECT_EQ(drift.planningTerminal(x_, x_), drift.terminal(x_));
-
-  w.w_target = 0.0;
-  w.w_clear = 100000.0;
-  const CostModel clear(*model_, w, 0);
-  EXPECT_EQ(clear.planningTerminal(x_, x_), clear.terminal(x_));  // object_1 is outside the fingers
   WorldState crowded = x_;
   crowded.objects[1].position.head<2>() << 0.045, 0.0;  // a 4 cm box inside the left finger's sweep
   // It reaches 0.02 + 0.06 - 0.045 = 0.035 m across, less than along: 0.035^2.
   EXPECT_NEAR(model_->clutterBetweenFingers(crowded, 0), 0.035 * 0.035, 1e-12);
-  EXPECT_NEAR(clear.planningTerminal(crowded, crowded) - clear.terminal(crowded), 100000.0 * 0.035 * 0.035, 1e-9);
+  CostWeights w = weights_;
+  w.w_detour = 0.0;
+  w.w_clear = 0.0;
+  const CostModel paper(*model_, w, 0);
+  EXPECT_EQ(paper.planningTerminal(crowded), paper.terminal(crowded));
+  w.w_clear = 100000.0;
+  const CostModel clear(*model_, w, 0);
+  EXPECT_EQ(clear.planningTerminal(x_), clear.terminal(x_));  // object_1 is outside the fingers
+  EXPECT_NEAR(clear.planningTerminal(crowded) - clear.terminal(crowded), 100000.0 * 0.035 * 0.035, 1e-9);
 }
 
 // How far the gripper must back off until no other object is between the
@@ -261,73 +252,6 @@ TEST(PlannerSettings, AtMostFortyAndTheDocsTableIsTheTable)
   }
 }
 
-// w_target charges only the part of a push that brings the target nearer
-// the table's nearest edge: along the edge, or away from it, is free.
-TEST_F(CostTest, TheTargetTermChargesOnlyAPushTowardTheEdge)
-{
-  CostWeights w = weights_;
-  w.w_clear = 0.0;
-  w.w_detour = 0.0;
-  const CostModel cost(*model_, w, 0);
-  WorldState start = x_;
-  start.objects[0].position.head<2>() << 0.0, 0.2;  // 10 cm from the +y edge
-  const auto charged = [&](double x, double y)
-  {
-    WorldState end = start;
-    end.objects[0].position.head<2>() << x, y;
-    return cost.planningTerminal(start, end) - cost.terminal(end);
-  };
-  EXPECT_NEAR(charged(0.05, 0.2), 0.0, 1e-9);  // along the edge
-  EXPECT_NEAR(charged(0.0, 0.15), 0.0, 1e-9);  // away from it
-  EXPECT_NEAR(charged(0.0, 0.23), w.w_target * 0.03 * 0.03, 1e-6);
-  EXPECT_NEAR(charged(0.04, 0.23), w.w_target * 0.03 * 0.03, 1e-6);  // only the part toward it
-}
-
-// The target's distance from the edge counts only up to 2 safe-zone margins
-// (10 cm): far from every edge, where any push brings it nearer one, the
-// fingers may move it freely; only the part of a push within 10 cm costs.
-TEST_F(CostTest, TheTargetTermChargesOnlyThePushWithinTwoMarginsOfTheEdge)
-{
-  CostWeights w = weights_;
-  w.w_clear = 0.0;
-  w.w_detour = 0.0;
-  const CostModel cost(*model_, w, 0);
-  const auto charged = [&](double y_start, double y_end)
-  {
-    WorldState start = x_, end = x_;
-    start.objects[0].position.head<2>() << 0.0, y_start;
-    end.objects[0].position.head<2>() << 0.0, y_end;
-    return cost.planningTerminal(start, end) - cost.terminal(end);
-  };
-  EXPECT_NEAR(charged(0.0, 0.05), 0.0, 1e-9);    // 30 cm to 25 cm from the edge
-  EXPECT_NEAR(charged(0.15, 0.19), 0.0, 1e-9);   // 15 cm to 11 cm
-  EXPECT_NEAR(charged(0.18, 0.22), w.w_target * 0.02 * 0.02, 1e-6);  // 12 cm to 8 cm: the 2 cm past 10
-  EXPECT_NEAR(charged(0.21, 0.24), w.w_target * 0.03 * 0.03, 1e-6);  // 9 cm to 6 cm: all of it
-}
-
-// As shipped, a plan that ends at the goal but has pushed the target 3 cm
-// toward the edge from 10 cm of it does not count as reaching it; 1 cm (the
-// fingers centring it) does.
-TEST_F(CostTest, AsShippedAPlanPushingTheTargetThreeCentimetresTowardTheEdgeMissesTheGoal)
-{
-  const PlannerOptions shipped;
-  CostWeights w = shipped.cost;
-  w.w_detour = 0.0;
-  const CostModel cost(*model_, w, 0);
-  WorldState start = x_;
-  start.objects[0].position.y() = 0.2;  // 10 cm from the +y edge
-  start.robot[kRobotY] += 0.2;          // the grasp point on the target
-  const auto pushed = [&](double d)
-  {
-    WorldState end = start;
-    end.objects[0].position.y() += d;
-    end.robot[kRobotY] += d;  // the grasp point still on the target
-    return cost.planningTerminal(start, end);
-  };
-  EXPECT_GT(pushed(0.03), shipped.pbsto.cost_threshold);
-  EXPECT_LT(pushed(0.01), shipped.pbsto.cost_threshold);
-}
-
 // config/planner_paper.yaml switches off every lever of ours and nothing
 // else: each lever's setting is off, and every other setting is the shipped one.
 TEST(PlannerOptionsFile, PaperConfigSwitchesOffEveryLeverAndNothingElse)
@@ -335,7 +259,6 @@ TEST(PlannerOptionsFile, PaperConfigSwitchesOffEveryLeverAndNothingElse)
   const PlannerOptions paper = test::paperOptions(0);
   PlannerOptions levers_off;  // the shipped options, each lever switched off by hand
   levers_off.cost.w_clear = 0.0;
-  levers_off.cost.w_target = 0.0;
   levers_off.cost.w_detour = 0.0;
   levers_off.approach.angles.clear();
   levers_off.approach.avoid_failed = 0.0;
@@ -347,6 +270,7 @@ TEST(PlannerOptionsFile, PaperConfigSwitchesOffEveryLeverAndNothingElse)
   levers_off.pbsto.freeze_margin = 0.0;
   levers_off.replan.fresh_line = false;
   levers_off.replan.grasp_attempts = 1;
+  levers_off.replan.size_growth = 0.0;
   EXPECT_EQ(test::optionsText(paper), test::optionsText(levers_off));
 }
 

@@ -152,13 +152,7 @@ TEST(Pbsto, StopsAtTheGoalAndCutsTheSequenceShort)
   s.robot = {0.0, -0.15, M_PI / 2, 0.12};
   s.objects = {test::cylinder("target", 0.0, 0.0), test::box("object_1", 0.2, 0.2)};
   const auto model = WorldModel::build(s, test::worldOptions());
-  // The samples that miss the goal run on through the target and push it
-  // 30 cm toward the edge; w_target charges that so heavily that the
-  // weighted mean leaves the line, which is the cost's business, not the
-  // cut's that this tests.
-  PlannerOptions options = plannerOptions(2);
-  options.cost.w_target = 0.0;
-  Pbsto planner(model, options, 0);
+  Pbsto planner(model, plannerOptions(2), 0);
   const WorldState x0 = model->initialState();
   std::vector<Control> controls(10, Control(0.0, 0.05, 0.0, 0.0));
   const PbstoResult nominal = planner.optimize(x0, controls, 0, 1);

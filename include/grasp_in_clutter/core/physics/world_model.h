@@ -32,6 +32,12 @@ public:
   // rejects the model, or the scene's source if the scene is invalid.
   static std::shared_ptr<const WorldModel> build(const Scene& scene, const WorldOptions& options,
                                                  const std::string& scene_source = "scene");
+  // The same model with object `object`'s footprint changed to `spec`'s
+  // (a box's extents, a cylinder's radius; height, mass and pose kept):
+  // a copy of the compiled model with the geom's size, bounding sphere and
+  // the body's inertia set as the compiler sets them, so far cheaper than
+  // build() (size_growth.h).
+  std::shared_ptr<const WorldModel> resized(int object, const ObjectSpec& spec) const;
   ~WorldModel();
   WorldModel(const WorldModel&) = delete;
   WorldModel& operator=(const WorldModel&) = delete;

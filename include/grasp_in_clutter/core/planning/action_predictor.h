@@ -21,10 +21,16 @@ public:
   // that a prediction is made as PBSTO's rollouts are (frozen_objects.h).
   ActionPredictor(std::shared_ptr<const WorldModel> planning_model, double freeze_margin,
                   const std::optional<BaseConfig>& base = std::nullopt)
-    : world_(std::move(planning_model))
+    : freeze_margin_(freeze_margin), base_(base)
   {
-    if (freeze_margin > 0.0) world_.enableFreezing(freeze_margin);
-    if (base) world_.limitCommandsAsTheBase(base->limits, base->mount);
+    setModel(std::move(planning_model));
+  }
+  // The same scene with other object sizes (size_growth.h): a new World.
+  void setModel(std::shared_ptr<const WorldModel> planning_model)
+  {
+    world_ = std::make_unique<World>(std::move(planning_model));
+    if (freeze_margin_ > 0.0) world_->enableFreezing(freeze_margin_);
+    if (base_) world_->limitCommandsAsTheBase(base_->limits, base_->mount);
   }
 
   // `rest` seconds of u from x, observed at the lead point, with the
@@ -33,16 +39,18 @@ public:
   // physics breaks.
   WorldState predict(const WorldState& earlier, const WorldState& x, double window, const Control& u, double rest)
   {
-    world_.setState(x);
-    if (window > 0.0) world_.setVelocitiesFrom(earlier, x, window);
-    if (!world_.stepPhysics(u, world_.worldModel().stepsFor(rest)).ok) return x;
-    return world_.state();
+    world_->setState(x);
+    if (window > 0.0) world_->setVelocitiesFrom(earlier, x, window);
+    if (!world_->stepPhysics(u, world_->worldModel().stepsFor(rest)).ok) return x;
+    return world_->state();
   }
   // From rest: `duration` seconds of u from x.
   WorldState predict(const WorldState& x, const Control& u, double duration) { return predict(x, x, 0.0, u, duration); }
 
 private:
-  World world_;
+  double freeze_margin_;
+  std::optional<BaseConfig> base_;
+  std::unique_ptr<World> world_;
 };
 
 }  // namespace gic

@@ -40,18 +40,14 @@ public:
   // The weighted running term of step t, and the weighted terminal term.
   double step(const Control& u_previous, const Control& u, const WorldState& x_t, const WorldState& x_next) const;
   double terminal(const WorldState& x_final) const { return weights_.w_g * goal(x_final); }
-  // What PBSTO minimises at the end of a rollout from x_0: terminal(x_n)
-  // plus two terms of ours (both 0 in the paper's cost, and not part of the
+  // What PBSTO minimises at the end of a rollout: terminal(x_n) plus two
+  // terms of ours (both 0 in the paper's cost, and not part of the
   // execution cost a study reports):
   //   w_clear * how far other objects reach between the fingers at x_n
   //     (WorldModel::clutterBetweenFingers): closing should squeeze only the target;
-  //   w_target * max(0, e(x_0) - e(x_n))^2, e the target's distance from the
-  //     table's nearest edge, counted up to 2 safe-zone margins: the target
-  //     pushed toward the edge when near it (a few cm of it, unpredicted at
-  //     high uncertainty, are where runs behind a wall fail);
   //   w_g ((d_T + detour)^2 - d_T^2): c_g's distance lengthened by the way
-  //     round the clutter of x_0 (ClutterField, w_detour), 0 in the open.
-  double planningTerminal(const WorldState& x_0, const WorldState& x_final) const;
+  //     round the clutter of the rollout's start (ClutterField, w_detour), 0 in the open.
+  double planningTerminal(const WorldState& x_final) const;
   // The clutter of x_0 that planningTerminal's detour sees (none when
   // w_detour is 0); PBSTO calls it once per call, before its rollouts.
   void observeClutter(const WorldState& x_0);
@@ -63,11 +59,13 @@ public:
   int target() const { return target_; }
   // Another goal on the same planning world (Pbsto::setTarget).
   void setTarget(int target) { target_ = target; }
+  // The same scene with other object sizes (Pbsto::setModel).
+  void setModel(const WorldModel& model) { model_ = &model; }
 
 private:
   Eigen::Vector2d graspPoint(const WorldState& x) const;  // the grasp_point site, in the table's plane
 
-  const WorldModel& model_;
+  const WorldModel* model_;  // Pbsto::setModel may change it
   CostWeights weights_;
   int target_;
   double half_x_, half_y_;

@@ -100,6 +100,10 @@ public:
   // mjData stay, so that a node serving many goals on one scene allocates
   // them once (as mujoco_mpc's agent keeps its planner), not once per goal.
   void setTarget(int target);
+  // The same scene with other object sizes (size_growth.h), from the next
+  // optimize() on: the workers' mjData are made again. Never while
+  // optimize() runs (OR calls it between actions, on its own thread).
+  void setModel(std::shared_ptr<const WorldModel> model);
 
   const CostModel& cost() const { return cost_; }
   const WorldModel& model() const { return *model_; }
@@ -119,6 +123,7 @@ private:
     int line1 = 0;      // line 1's rollouts: the initial sequence and the alternatives
     bool mean = false;  // ours: the samples' cost-weighted mean after them
   };
+  void makeWorlds();  // one World per worker, freezing and the base as the options say
   Batch planBatch(int iteration, int max_iterations) const;
   void rollOut(const Batch& batch, const Snapshot& start, std::uint64_t seed, PbstoResult& result);
   void rollOutSample(int k, const Batch& batch, const Snapshot& start, std::uint64_t seed, int worker);

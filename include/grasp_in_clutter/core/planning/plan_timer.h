@@ -64,6 +64,19 @@ public:
     return std::move(result);
   }
 
+  // Ours: `update()`, a change of the planning world that the robot waits
+  // for, charged to the budget as the `rollout_actions` it reports it
+  // simulated.
+  template <typename F>
+  auto modelUpdate(F&& update)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    auto result = update();
+    budget_.addModelUpdate(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                           result.rollout_actions);
+    return result;
+  }
+
   // The lead for the next overlapped re-plan (adaptive_lead.h).
   double lead() const { return lead_.lead(); }
 

@@ -73,9 +73,6 @@ inline SettingRange turnedDegrees() { return {-90.0, 90.0, true, true, false}; }
     "ours: the safe zone is the table shrunk by this on every side [m]")                                         \
   X(cost, kNumber, double, w_clear, 100000.0, nonNegative(),                                                      \
     "ours (lever): other objects between the fingers at x_n [1/m^2]; 0: the paper's cost")                       \
-  X(cost, kNumber, double, w_target, 1000000.0, nonNegative(),                                                    \
-    "ours (lever): the target pushed toward the table's nearest edge over a rollout, within 2 safe_zone_margin "  \
-    "of it, squared [1/m^2]; 0: the paper's cost")                                                                \
   X(cost, kNumber, double, w_detour, 3.0, nonNegative(),                                                          \
     "ours (lever): c_g's distance goes round clutter, each metre crossed costing this many more; 0: the paper's")
 
@@ -125,6 +122,9 @@ inline SettingRange turnedDegrees() { return {-90.0, 90.0, true, true, false}; }
   X(replan, kNumber, double, time_limit, 900.0, positive(), "planning (as charged) plus robot time of a run [s]")   \
   X(replan, kInteger, int, grasp_attempts, 2, atLeast(1),                                                          \
     "ours (lever): closings before NOT_HELD, re-opening and backing off between; 1: the paper")                  \
+  X(replan, kNumber, double, size_growth, 0.02, nonNegative(),                                                 \
+    "ours (lever), blocking OR: an object that moved more than predicted grows until its face moves by the "  \
+    "motion missed, at most this side growth per action [m]; 0: the paper's fixed planning world")           \
   X(replan, kNumber, double, charge_per_rollout_action, 0.0015, nonNegative(),                                    \
     "ours: a PBSTO call costs the budget this per rollout action [s]; 0: its wall time (the robot)")             \
   X(replan, kFlag, bool, charge_papers_times, false, anyValue(),                                                  \

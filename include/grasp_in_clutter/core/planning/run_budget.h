@@ -53,6 +53,15 @@ public:
     planning_s_ += seconds;
     if (waited_calls_++ > 0) papers_replanning_s_ += papersCharge(plan);  // the first is the initial plan
   }
+  // Ours: a change of the planning world the robot waited for
+  // (size_growth.h), of `rollout_actions` simulated actions taking
+  // `wall_seconds`: charged as a PBSTO call of that many rollout actions.
+  // The paper has none, so its accounting charges nothing.
+  void addModelUpdate(double wall_seconds, int rollout_actions)
+  {
+    if (papers_times_) return;
+    planning_s_ += charge_per_rollout_action_ > 0.0 ? rollout_actions * charge_per_rollout_action_ : wall_seconds;
+  }
   // A call made while the robot moved, charged `seconds`: not counted.
   void addOverlapped(double seconds) { overlapped_s_ += seconds; }
   void addRobotTime(double seconds) { robot_s_ += seconds; }
