@@ -69,7 +69,7 @@ RunRecord runExperiment(const RunSpec& spec, const StudySetup& setup, const Plan
                                "\", \"success\": " + (record.success ? "true" : "false");
     trace->write(trace_dir + "/" + std::to_string(spec.scene_seed) + "_" + spec.level.name + "_" +
                      strategyName(spec.strategy) + ".json",
-                 header, record.result, execution.trueState());
+                 header, record.result, execution.trueState(), planner.model().scene());
   }
   for (double s : record.result.replan_s)
   {

@@ -112,7 +112,7 @@ RunHooks RunTrace::record(RunHooks hooks)
 }
 
 void RunTrace::write(const std::string& path, const std::string& header, const RunResult& result,
-                     const WorldState& final_state) const
+                     const WorldState& final_state, const Scene& learnt) const
 {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write the trace " + path);
@@ -131,6 +131,7 @@ void RunTrace::write(const std::string& path, const std::string& header, const R
       << ", \"pregrasp_half_width\": " << number(pregrasp_half_width_) << "},\n"
       << " \"objects\": " << json(truth_) << ",\n"
       << " \"planning_objects\": " << json(planning_) << ",\n"
+      << " \"planning_objects_learnt\": " << json(learnt) << ",\n"
       << " \"initial_state\": " << json(initial_) << ",\n"
       << " \"steps\": [";
   for (size_t i = 0; i < steps_.size(); ++i)

@@ -1,8 +1,9 @@
 // A record of one run for looking at it afterwards (scripts/plot_run.py): the
 // true and planning scenes, every executed control with the state observed
 // after it and the state the current plan predicted there, every plan's
-// predicted states, every back-off with the rule that made it, and the state
-// after the gripper closed. Written as one JSON file per run by
+// predicted states, every back-off with the rule that made it, the state
+// after the gripper closed, and the planning world's sizes at the end, as
+// it learnt them (replan.size_growth). Written as one JSON file per run by
 // `experiment --trace DIR`.
 #pragma once
 
@@ -26,8 +27,9 @@ public:
   // The state the run started from (before the first plan).
   void start(const WorldState& x) { initial_ = x; }
   // Writes the trace; `header` is put in as is ("scene_seed": 3, ...).
+  // `learnt`: the planning world's scene at the end of the run.
   void write(const std::string& path, const std::string& header, const RunResult& result,
-             const WorldState& final_state) const;
+             const WorldState& final_state, const Scene& learnt) const;
 
 private:
   struct Plan
